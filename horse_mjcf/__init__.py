@@ -1,0 +1,38 @@
+"""horse_mjcf: a 545 kg sagittal-plane musculoskeletal horse for MuJoCo.
+
+Variants: ``17D50M`` (default; MTP locked) and ``19D50M`` (MTP unlocked), each with 50
+muscle actuators on routed spatial tendons, hoof contact spheres and joint-limit springs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+
+from .variants import LIMB_ORDER, MODELS_DIR, VARIANTS, check_variant
+
+__all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep"]
+
+
+def model_path(variant: str = "17D50M") -> Path:
+    """Path of the committed MJCF file of a variant."""
+    return MODELS_DIR / f"horse_{check_variant(variant)}.xml"
+
+
+def spec(variant: str = "17D50M") -> mujoco.MjSpec:
+    """An editable MjSpec of a variant (parsed from the committed XML)."""
+    return mujoco.MjSpec.from_file(str(model_path(variant)))
+
+
+def set_timestep(spec: mujoco.MjSpec, timestep: float, delay_scale: float = 1.0,
+                 delays: dict | None = None) -> mujoco.MjSpec:
+    """Change a horse spec's step in place, resizing delayed-sensor histories (see build)."""
+    from .build import set_timestep as _set
+
+    return _set(spec, timestep, delay_scale, delays)
+
+
+def load(variant: str = "17D50M") -> mujoco.MjModel:
+    """The compiled MjModel of a variant."""
+    return mujoco.MjModel.from_xml_path(str(model_path(variant)))

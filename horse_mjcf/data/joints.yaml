@@ -1,0 +1,23 @@
+# Hinge joints of one limb (mirrored to l_/r_). Each sits at its child segment's proximal
+# landmark; angle 0 is the 'stand' pose. Positive angle = rotation about +y, which swings
+# the distal end of the child segment backward (caudally).
+# directions: the sign of the angle change for each named motion.
+# range: [min, max] deg relative to stand; beyond it the joint-limit torque acts.
+# It is also the tuning range over which muscle L0 is fitted (vanbijlert2024 L0 tuning).
+# locked_in: variants in which the joint is welded (no degree of freedom).
+limit_stiffness: [500.0, R, "N m/rad beyond each joint's range (vanbijlert2024)"]
+limit_damping: [0.0, E, "no extra damping in the limit spring; joint damping below acts everywhere"]
+joint_damping: [1.0, E, "N m s/rad, small viscous joint damping for all limb hinges (synovial friction)"]
+hard_stop_margin: [10.0, E, "deg beyond the soft range where a rigid MuJoCo limit (bone stop) engages"]
+root_damping: [0.0, E, "no damping on the root degrees of freedom"]
+
+joints:
+  sct:      {child: scapula,      directions: {retract: 1, protract: -1}, range: [[-25, 25], E, "scapular rotation +-25 deg"],  locked_in: []}
+  shoulder: {child: humerus,      directions: {extend: -1, flex: 1},      range: [[-30, 40], E, "shoulder extends ~25-30 deg, flexes ~40 deg from stand (horse_data 2)"], locked_in: []}
+  elbow:    {child: forearm,      directions: {extend: 1, flex: -1},      range: [[-60, 15], E, "elbow: flexion (forearm forward) ~60 deg, extension ~15 deg from stand"], locked_in: []}
+  wrist:    {child: fore_cannon,  directions: {extend: -1, flex: 1},      range: [[-5, 90], R, "firm carpal extension stop near 180 deg, slight hyperextension (horse_data 2); flexion estimated"], locked_in: []}
+  mcp:      {child: fore_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "fore fetlock"], locked_in: [17D50M, 19D50M]}
+  hip:      {child: thigh,        directions: {extend: 1, flex: -1},      range: [[-40, 25], E, "hip"], locked_in: []}
+  knee:     {child: crus,         directions: {extend: -1, flex: 1},      range: [[-20, 50], E, "stifle"], locked_in: []}
+  ankle:    {child: metatarsus,   directions: {extend: 1, flex: -1},      range: [[-50, 15], E, "hock"], locked_in: []}
+  mtp:      {child: hind_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "hind fetlock; extension = the fetlock sinking in stance"], locked_in: [17D50M]}

@@ -1,0 +1,114 @@
+"""``python -m horse_mjcf.info [variant]``: tables of muscles and a model summary.
+
+Per muscle: mass, anatomical fascicle length, tuned L0, F0, MTU length range, reflex delay
+and the joints crossed with the sign of each moment arm at 'stand' (+ = the table's action).
+Summary: mass, heights, degrees of freedom and the fore/hind support split of the horse
+standing passively propped (limb joints welded at 'stand', settled for 1 s on the floor).
+"""
+
+from __future__ import annotations
+
+import sys
+
+import mujoco
+import numpy as np
+
+from . import load, spec
+from .muscle_params import model_l0_f0
+from .tables import load_tables
+from .variants import LIMB_ORDER, VARIANTS, check_variant
+
+
+def moment_arms(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """(M, nv) generalised force per newton of muscle tension (= -dL/dq), m or m/rad."""
+    dense = np.zeros((model.nu, model.nv))
+    mujoco.mju_sparse2dense(dense, data.actuator_moment, data.moment_rownnz, data.moment_rowadr, data.moment_colind)
+    return -dense
+
+
+def stand_data(model: mujoco.MjModel) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("stand").id)
+    mujoco.mj_forward(model, data)
+    return data
+
+
+def propped_support(variant: str, settle: float = 1.0) -> dict:
+    """Vertical GRF per limb (N) of the horse with its limb joints welded at 'stand'."""
+    s = spec(variant)
+    for j in list(s.joints):
+        if not j.name.startswith("root_"):
+            s.delete(j)
+    for t in list(s.tendons):
+        if t.name.endswith("_limit"):
+            s.delete(t)
+    s.keys[0].delete() if hasattr(s.keys[0], "delete") else s.delete(s.keys[0])
+    m = s.compile()
+    d = mujoco.MjData(m)
+    d.qpos[1] = -0.002
+    for _ in range(int(settle / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+    return {limb: float(d.sensor(f"{limb}_grf").data[2]) for limb in LIMB_ORDER}
+
+
+def muscle_table(variant: str) -> str:
+    t = load_tables()
+    m = load(variant)
+    d = stand_data(m)
+    arms = moment_arms(m, d)
+    l0, f0 = model_l0_f0(m)
+    rows = [f"{'muscle':16s} {'mass kg':>8s} {'fasc m':>7s} {'L0 m':>7s} {'F0 N':>8s} {'MTU length range m':>19s} "
+            f"{'delay ms':>8s}  joints (action: moment arm m at stand, + = as declared)"]
+    for i in range(m.nu):
+        name = m.actuator(i).name
+        mus = t.muscles[name[2:]]
+        cross = []
+        for j, (action, _) in mus.crosses.items():
+            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{name[0]}_{j}")
+            if jid < 0:
+                cross.append(f"{j} {action}: locked")
+                continue
+            sign = t.joints[j].directions[action]
+            cross.append(f"{j} {action}: {sign * arms[i, m.jnt_dofadr[jid]]:+.3f}")
+        lr = m.actuator_lengthrange[i]
+        tag = "*" if mus.mass.estimated else " "
+        rows.append(f"{name:16s} {mus.mass.value:7.3f}{tag} {mus.fascicle.value:7.3f} {l0[i]:7.3f} {f0[i]:8.0f} "
+                    f"{lr[0]:9.3f}-{lr[1]:.3f} {1000 * m.sensor_delay[m.sensor(name + '_len_delayed').id]:8.1f}  " + "; ".join(cross))
+    rows.append("(* = mass estimated [E] in muscles.yaml)")
+    return "\n".join(rows)
+
+
+def summary(variant: str) -> str:
+    m = load(variant)
+    d = stand_data(m)
+    support = propped_support(variant)
+    fore = support["LF"] + support["RF"]
+    total = sum(support.values())
+    hip = d.body("l_thigh").xpos[2]
+    lines = [
+        f"variant {variant}: nq {m.nq}, nv {m.nv}, muscles {m.nu}, contact spheres "
+        f"{sum(1 for i in range(m.ngeom) if m.geom(i).name[:2] in LIMB_ORDER)}",
+        f"mass {m.body_subtreemass[0]:.2f} kg; withers {d.site('withers').xpos[2]:.3f} m; hip joint {hip:.3f} m; "
+        f"COM {d.subtree_com[0][2]:.3f} m high, {d.subtree_com[0][0]:+.3f} m fore of the origin",
+        f"passively propped support: fore {100 * fore / total:.1f} %, hind {100 * (1 - fore / total):.1f} % "
+        f"of {total:.0f} N (body weight {m.body_subtreemass[0] * 9.81:.0f} N)",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    variant = argv[0] if argv else "17D50M"
+    try:
+        check_variant(variant)
+    except ValueError as err:
+        print(err, file=sys.stderr)
+        return 2
+    print(muscle_table(variant))
+    print()
+    print(summary(variant))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1032 @@
+"""Campaign files: schema, validation, defaults and the resolved form.
+
+A campaign YAML file describes one CMA-ES optimisation of reflex-controller gains (or a
+series of them: a sweep over one field, repeated for several seeds). This module turns
+it into frozen dataclasses with every default filled in, or stops with a `ConfigError`
+that names the file, the dotted key and the reason for *every* problem found, before any
+work starts. Loading never writes anything.
+
+Each YAML key maps to exactly one dataclass attribute of the same name, and each
+attribute declares its check next to its default, so the schema below and the code
+explain each other.
+
+Conventions chosen here (documented because the schema leaves them open):
+
+- Numbers: a boolean is never a number; an integer is accepted where a float is
+  expected (and stored as float), not the other way round. NaN and infinities are
+  rejected. YAML ``1e-5`` (no dot) is read as a float, as in YAML 1.2, rather than as
+  the string PyYAML would make of it. A key repeated in one mapping is an error.
+- Paths (``controller.init_file``, ``output``) are resolved against the campaign file's
+  folder (``base_dir`` for a dict), ``~`` expanded, and stored absolute; ``to_dict``
+  writes them as strings, so a resolved config reloads identically from anywhere.
+- Defaults are checked like given values, so e.g. the default ``model.variant`` is
+  reported (marked "the default") when the caller's variant list lacks it.
+- Sweeps: runs happen at the sweep values only (the field's own value in the file is
+  replaced). ``optimizer.seed`` cannot be swept: list ``seeds`` instead. Sweep values
+  and seeds must be unique, so run names are unique.
+- ``expand_runs`` yields single-run campaigns (``sweep`` and ``seeds`` cleared,
+  ``optimizer.seed`` set). Continuing each sweep step from the previous best is the
+  runner's job: it knows the previous run's parameter file and can pass it with
+  ``campaign.with_value("controller.init_file", path)``.
+- ``optimizer.population`` null means 4 + floor(3 ln P) for P free parameters
+  (`OptimizerConfig.population_size`); ``workers`` null means ``os.cpu_count()``
+  (`Campaign.worker_count`).
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import math
+import numbers
+import operator
+import os
+import re
+from dataclasses import Field, dataclass, field, fields
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, Callable, Mapping, Sequence
+
+import yaml
+
+__all__ = [
+    "DEFAULT_VARIANTS",
+    "DEFAULT_WEIGHTS",
+    "Campaign",
+    "ConfigError",
+    "ControllerConfig",
+    "InitialState",
+    "MeasuresConfig",
+    "ModelConfig",
+    "OptimizerConfig",
+    "SimulationConfig",
+    "SweepConfig",
+    "Termination",
+    "ValidationContext",
+    "campaign_from_dict",
+    "format_errors",
+    "load_campaign",
+]
+
+DEFAULT_VARIANTS: tuple[str, ...] = ("17D50M", "19D50M")
+LENGTH_OFFSET_MODES = ("none", "free", "rectified")
+INIT_USE_MODES = ("mean", "best")
+DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
+    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0}
+)
+MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
+MAX_DELAY = 0.2  # s
+_MULTIPLE_RTOL = 1e-9
+_NAME_RE = re.compile(r"[A-Za-z0-9_.-]+")
+ROOT_KEY = "<root>"
+YAML_KEY = "<yaml>"
+FILE_KEY = "<file>"
+
+# Names other tools (pycma, SCONE, MyoAssist) or British spelling use for our keys.
+_ALIASES = {
+    "optimiser": "optimizer",
+    "popsize": "population",
+    "pop_size": "population",
+    "population_size": "population",
+    "lambda": "population",
+    "sigma": "sigma0",
+    "step_size": "sigma0",
+    "maxiter": "max_generations",
+    "max_iter": "max_generations",
+    "max_iterations": "max_generations",
+    "generations": "max_generations",
+    "random_seed": "seed",
+    "threads": "workers",
+    "processes": "workers",
+    "jobs": "workers",
+    "n_workers": "workers",
+    "timestep": "dt",
+    "time_step": "dt",
+    "control_timestep": "control_dt",
+    "speed": "target_speed",
+}
+
+
+# --------------------------------------------------------------------------- errors
+
+
+class ConfigError(Exception):
+    """Bad campaign input: where (file, dotted key) and why, for one or more problems.
+
+    ``errors`` lists every (key, reason); ``key`` and ``reason`` are the first of them.
+    ``str()`` gives one ``"{file}: {key}: {reason}"`` line per problem.
+    """
+
+    def __init__(self, file: str, key: str, reason: str, *more: tuple[str, str]) -> None:
+        # All state lives in args, so the error pickles across worker processes.
+        super().__init__(str(file), key, reason, *more)
+        self.file = str(file)
+        self.key = key
+        self.reason = reason
+        self.errors: list[tuple[str, str]] = [(key, reason), *more]
+
+    def __str__(self) -> str:
+        return "\n".join(f"{self.file}: {key}: {reason}" for key, reason in self.errors)
+
+
+def format_errors(err: ConfigError) -> str:
+    """Render a `ConfigError` for the command line: a header, then one problem a line."""
+    if len(err.errors) == 1:
+        return str(err)
+    lines = [f"{err.file}: {len(err.errors)} problems:"]
+    lines += [f"  {key}: {reason}" for key, reason in err.errors]
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class ValidationContext:
+    """What a campaign was validated against; kept so derived campaigns validate alike.
+
+    ``muscles`` / ``joints`` of None skip the name checks on ``delay_overrides`` /
+    ``joint_offsets``.
+    """
+
+    file: str = "<dict>"
+    base_dir: Path = field(default_factory=Path.cwd)
+    muscles: tuple[str, ...] | None = None
+    joints: tuple[str, ...] | None = None
+    variants: tuple[str, ...] = DEFAULT_VARIANTS
+
+
+class _Invalid(Exception):
+    """A value is wrong as a whole; the caller files the reason under the value's key."""
+
+
+class _Problems:
+    """Collects (key, reason) pairs during one validation pass."""
+
+    def __init__(self, context: ValidationContext) -> None:
+        self.context = context
+        self.errors: list[tuple[str, str]] = []
+
+    def add(self, key: str, reason: str) -> None:
+        self.errors.append((key, reason))
+
+
+Check = Callable[[Any, str, _Problems], Any]
+_BAD = object()  # a section that had errors and could not be built
+
+
+def _describe(value: Any) -> str:
+    """Short description of a value for 'got ...' in reasons."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return f"boolean {str(value).lower()}"
+    if isinstance(value, numbers.Integral):
+        return f"integer {value}"
+    if isinstance(value, numbers.Real):
+        return f"number {float(value)!r}"
+    if isinstance(value, str):
+        return f"string {value!r}"
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if isinstance(value, (list, tuple)):
+        return "a list" if value else "an empty list"
+    return f"a {type(value).__name__}"
+
+
+def _join(prefix: str, key: str) -> str:
+    return f"{prefix}.{key}" if prefix else key
+
+
+def _hint(name: str, candidates: Sequence[str], *, list_max: int = 8) -> str:
+    """'; did you mean ...?' for a close candidate, else the list of choices when short."""
+    lowered = {c.lower(): c for c in candidates}
+    match = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
+    if match:
+        return f"; did you mean {lowered[match[0]]!r}?"
+    if 0 < len(candidates) <= list_max:
+        return "; expected one of: " + ", ".join(candidates)
+    return ""
+
+
+# --------------------------------------------------------------------------- checks
+
+
+_BOUNDS = {
+    "gt": (">", operator.gt),
+    "ge": (">=", operator.ge),
+    "lt": ("<", operator.lt),
+    "le": ("<=", operator.le),
+}
+
+
+def _check_bounds(x: float, bounds: Mapping[str, float]) -> None:
+    if all(_BOUNDS[name][1](x, limit) for name, limit in bounds.items()):
+        return
+    text = " and ".join(f"{_BOUNDS[name][0]} {limit:g}" for name, limit in bounds.items())
+    raise _Invalid(f"must be {text}, got {x!r}")
+
+
+def _or_null(nullable: bool) -> str:
+    return " or null" if nullable else ""
+
+
+def _as_float(value: Any, *, nullable: bool) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise _Invalid(f"must be a number{_or_null(nullable)}, got {_describe(value)}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise _Invalid(f"must be a finite number, got {x!r}")
+    return x
+
+
+def _as_int(value: Any, *, nullable: bool) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise _Invalid(f"must be an integer{_or_null(nullable)}, got {_describe(value)}")
+    return int(value)
+
+
+def _number(*, nullable: bool = False, **bounds: float) -> Check:
+    """A float (ints accepted) within bounds given as gt/ge/lt/le."""
+
+    def check(value: Any, key: str, problems: _Problems) -> float | None:
+        if value is None and nullable:
+            return None
+        x = _as_float(value, nullable=nullable)
+        _check_bounds(x, bounds)
+        return x
+
+    return check
+
+
+def _integer(*, nullable: bool = False, **bounds: float) -> Check:
+    """An int (bools and floats refused) within bounds given as gt/ge/lt/le."""
+
+    def check(value: Any, key: str, problems: _Problems) -> int | None:
+        if value is None and nullable:
+            return None
+        n = _as_int(value, nullable=nullable)
+        _check_bounds(n, bounds)
+        return n
+
+    return check
+
+
+def _boolean(value: Any, key: str, problems: _Problems) -> bool:
+    if not isinstance(value, bool):
+        raise _Invalid(f"must be true or false, got {_describe(value)}")
+    return value
+
+
+def _choice(options: Sequence[Any] | Callable[[ValidationContext], Sequence[Any]]) -> Check:
+    """One of fixed options, or of options taken from the validation context."""
+
+    def check(value: Any, key: str, problems: _Problems) -> Any:
+        allowed = options(problems.context) if callable(options) else options
+        # `type(...) is` so that True does not pass for 1 nor 2.0 for 2.
+        if any(type(value) is type(o) and value == o for o in allowed):
+            return value
+        listed = ", ".join(str(o) for o in allowed)
+        raise _Invalid(f"must be one of {listed}, got {_describe(value)}")
+
+    return check
+
+
+def _run_name(value: Any, key: str, problems: _Problems) -> str:
+    if not isinstance(value, str) or not _NAME_RE.fullmatch(value) or value in (".", ".."):
+        raise _Invalid(
+            f"must be a name of letters, digits, '_', '.' and '-', got {_describe(value)}"
+        )
+    return value
+
+
+def _path(*, must_exist: bool, nullable: bool) -> Check:
+    """A path resolved against the campaign's folder; optionally an existing file."""
+
+    def check(value: Any, key: str, problems: _Problems) -> Path | None:
+        if value is None and nullable:
+            return None
+        if not isinstance(value, (str, os.PathLike)) or not os.fspath(value):
+            raise _Invalid(f"must be a path{_or_null(nullable)}, got {_describe(value)}")
+        path = (problems.context.base_dir / Path(os.fspath(value)).expanduser()).resolve()
+        if must_exist and path.is_dir():
+            raise _Invalid(f"is a directory, not a file: {path}")
+        if must_exist and not path.is_file():
+            raise _Invalid(f"file not found: {path}")
+        return path
+
+    return check
+
+
+def _patterns(value: Any, key: str, problems: _Problems) -> tuple[str, ...]:
+    if not isinstance(value, (list, tuple)):
+        raise _Invalid(f"must be a list of glob patterns such as ['*'], got {_describe(value)}")
+    for i, pattern in enumerate(value):
+        if not isinstance(pattern, str) or not pattern:
+            problems.add(
+                f"{key}[{i}]", f"must be a non-empty glob pattern, got {_describe(pattern)}"
+            )
+    return tuple(value)
+
+
+def _unique_list(item: Check, *, what: str, nullable: bool, distinct: bool = True) -> Check:
+    """A non-empty list, each item checked by `item` under key[i]; no repeats if `distinct`."""
+
+    def check(value: Any, key: str, problems: _Problems) -> tuple[Any, ...] | None:
+        if value is None and nullable:
+            return None
+        if not isinstance(value, (list, tuple)) or not value:
+            raise _Invalid(f"must be a non-empty list of {what}, got {_describe(value)}")
+        items = []
+        for i, raw in enumerate(value):
+            try:
+                items.append(item(raw, f"{key}[{i}]", problems))
+            except _Invalid as exc:
+                problems.add(f"{key}[{i}]", str(exc))
+                continue
+            if distinct and items[-1] in items[:-1]:
+                problems.add(f"{key}[{i}]", f"{raw!r} appears more than once")
+        return tuple(items)
+
+    return check
+
+
+def _scalar(value: Any, key: str, problems: _Problems) -> Any:
+    if isinstance(value, (Mapping, list, tuple)):
+        raise _Invalid(f"must be a single value, got {_describe(value)}")
+    return value
+
+
+@dataclass(frozen=True)
+class _NameMap:
+    """A mapping name -> value whose names come from a known list (muscles, joints, ...).
+
+    Given entries replace those of ``base`` one by one.
+    """
+
+    what: str
+    known: Callable[[ValidationContext], Sequence[str] | None]
+    value: Check
+    base: Mapping[str, Any] = field(default_factory=dict)
+
+    def __call__(self, raw: Any, key: str, problems: _Problems) -> dict[str, Any]:
+        raw = {} if raw is None else raw
+        if not isinstance(raw, Mapping):
+            raise _Invalid(f"must be a mapping of {self.what} name to value, got {_describe(raw)}")
+        result = dict(self.base)
+        for name, item in raw.items():
+            sub = f"{key}.{name}"
+            problem = self.name_problem(name, problems.context)
+            if problem:
+                problems.add(sub, problem)
+                continue
+            try:
+                result[name] = self.value(item, sub, problems)
+            except _Invalid as exc:
+                problems.add(sub, str(exc))
+        return result
+
+    def name_problem(self, name: Any, context: ValidationContext) -> str | None:
+        """Why `name` is not a valid entry name, or None when it is."""
+        if not isinstance(name, str):
+            return f"{self.what} names must be strings, got {_describe(name)}"
+        known = self.known(context)
+        if known is None or name in known:
+            return None
+        return f"unknown {self.what} {name!r}{_hint(name, known)}"
+
+
+# --------------------------------------------------------------------------- schema
+
+
+def _section(cls: type, *, optional: bool = False) -> Check:
+    """Check a mapping against a section dataclass and build it (_BAD on errors).
+
+    null is the empty section (a key whose children are all commented out), or no
+    section at all when `optional`.
+    """
+
+    def check(value: Any, key: str, problems: _Problems) -> Any:
+        if value is None:
+            if optional:
+                return None
+            value = {}
+        values, ok = _parse_fields(cls, value, key, problems)
+        return cls(**values) if ok else _BAD
+
+    return check
+
+
+def _leaf(default: Any, check: Check, *, sweep: bool = True) -> Any:
+    """A scalar (or immutable) field whose default is also its raw YAML default."""
+    return field(default=default, metadata={"check": check, "raw": default, "sweep": sweep})
+
+
+def _required(check: Check, *, sweep: bool = True) -> Any:
+    return field(metadata={"check": check, "required": True, "sweep": sweep})
+
+
+def _section_field(cls: type) -> Any:
+    return field(default_factory=cls, metadata={"check": _section(cls), "raw": {}, "section": cls})
+
+
+def _map_field(check: _NameMap) -> Any:
+    return field(default_factory=lambda: dict(check.base), metadata={"check": check, "raw": {}})
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    """Which horse model variant to simulate (``17D50M``: MTP locked; ``19D50M``: unlocked)."""
+
+    variant: str = _leaf("17D50M", _choice(lambda context: context.variants))
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """Start of every rollout, relative to the model's 'stand' keyframe.
+
+    forward_speed in m/s, pitch in rad, joint_offsets: joint name -> rad.
+    """
+
+    forward_speed: float = _leaf(0.0, _number())
+    pitch: float = _leaf(0.0, _number())
+    joint_offsets: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
+
+
+@dataclass(frozen=True)
+class Termination:
+    """When a rollout counts as a fall and stops.
+
+    min_com_height: fraction of the initial COM height; max_pitch: rad.
+    """
+
+    min_com_height: float = _leaf(0.75, _number(gt=0.0, lt=1.0))
+    max_pitch: float = _leaf(0.7, _number(gt=0.0))
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """Rollout timing (all in s): physics step ``dt``, reflex update every ``control_dt``."""
+
+    duration: float = _leaf(10.0, _number(gt=0.0))
+    dt: float = _leaf(0.001, _number(gt=0.0, le=MAX_DT))
+    control_dt: float = _leaf(0.005, _number(gt=0.0))
+    initial_state: InitialState = _section_field(InitialState)
+    termination: Termination = _section_field(Termination)
+
+    @property
+    def control_steps(self) -> int:
+        """Physics steps per controller step."""
+        return round(self.control_dt / self.dt)
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Reflex controller layout and where its parameters start.
+
+    length_offset: none | free | rectified, the SCONE-style KL*(L - L0ref) option.
+    delay_overrides: muscle name -> one-way delay in s. init_file: a parameter file
+    (absolute once resolved); init_use picks its ``mean`` or ``best`` column as the
+    initial mean. free: glob patterns over parameter names to optimise; the others are
+    held at their initial value.
+    """
+
+    symmetric: bool = _leaf(True, _boolean)
+    antagonistic: bool = _leaf(True, _boolean)
+    length_offset: str = _leaf("none", _choice(LENGTH_OFFSET_MODES))
+    delay_overrides: dict[str, float] = _map_field(
+        _NameMap("muscle", lambda c: c.muscles, _number(ge=0.0, lt=MAX_DELAY))
+    )
+    delay_scale: float = _leaf(1.0, _number(gt=0.0))
+    init_file: Path | None = _leaf(None, _path(must_exist=True, nullable=True))
+    init_use: str = _leaf("mean", _choice(INIT_USE_MODES))
+    init_std_scale: float = _leaf(1.0, _number(gt=0.0))
+    free: tuple[str, ...] = _leaf(("*",), _patterns, sweep=False)
+    optimize_initial_state: bool = _leaf(True, _boolean)
+
+
+@dataclass(frozen=True)
+class MeasuresConfig:
+    """Cost terms: speed target (m/s), weights, effort model settings.
+
+    weights always holds all of gait, mcot, joint_limit, effort; given keys replace the
+    defaults one by one. basal_rate in W/kg.
+    """
+
+    target_speed: float = _leaf(1.5, _number(ge=0.0))
+    speed_tolerance: float = _leaf(0.1, _number(ge=0.0))
+    weights: dict[str, float] = _map_field(
+        _NameMap("weight", lambda c: tuple(DEFAULT_WEIGHTS), _number(ge=0.0), DEFAULT_WEIGHTS)
+    )
+    effort_exponent: int = _leaf(2, _choice((2, 3)))
+    slow_twitch: float = _leaf(0.5, _number(ge=0.0, le=1.0))
+    basal_rate: float = _leaf(1.51, _number(ge=0.0))
+
+    @property
+    def speed_range(self) -> tuple[float, float]:
+        """(v_min, v_max) in m/s."""
+        return (
+            self.target_speed - self.speed_tolerance,
+            self.target_speed + self.speed_tolerance,
+        )
+
+
+@dataclass(frozen=True)
+class OptimizerConfig:
+    """CMA-ES settings; sigma0 is relative, in normalised parameter space."""
+
+    population: int | None = _leaf(None, _integer(nullable=True, ge=2))
+    sigma0: float = _leaf(0.1, _number(gt=0.0))
+    max_generations: int = _leaf(100, _integer(ge=1))
+    min_progress: float = _leaf(1.0e-5, _number(ge=0.0))
+    progress_window: int = _leaf(50, _integer(ge=2))
+    target_fitness: float | None = _leaf(None, _number(nullable=True))
+    flat_fitness_tol: float = _leaf(1.0e-9, _number(ge=0.0))
+    seed: int = _leaf(123, _integer(ge=0), sweep=False)
+
+    def population_size(self, n_params: int) -> int:
+        """CMA-ES lambda: the configured population, else 4 + floor(3 ln n_params)."""
+        if self.population is not None:
+            return self.population
+        return 4 + math.floor(3 * math.log(max(n_params, 1)))
+
+
+def _sweep_field(value: Any, key: str, problems: _Problems) -> str:
+    if not isinstance(value, str):
+        raise _Invalid(
+            f"must be a dotted field name such as 'measures.target_speed', got {_describe(value)}"
+        )
+    problem = _sweep_field_problem(value, problems.context)
+    if problem:
+        raise _Invalid(problem)
+    return value
+
+
+@dataclass(frozen=True)
+class SweepConfig:
+    """Runs in sequence at each value of one scalar field (dotted path)."""
+
+    field: str = _required(_sweep_field)
+    # Repeats are found after normalisation (1 and 1.0 are one float value).
+    values: tuple[Any, ...] = _required(
+        _unique_list(_scalar, what="values", nullable=False, distinct=False)
+    )
+
+
+@dataclass(frozen=True)
+class Campaign:
+    """A validated campaign with every default filled in.
+
+    Build it with `load_campaign` or `campaign_from_dict`; derive variants with
+    `with_value`; split it into single runs with `expand_runs`.
+    """
+
+    name: str = _required(_run_name, sweep=False)
+    model: ModelConfig = _section_field(ModelConfig)
+    simulation: SimulationConfig = _section_field(SimulationConfig)
+    controller: ControllerConfig = _section_field(ControllerConfig)
+    measures: MeasuresConfig = _section_field(MeasuresConfig)
+    optimizer: OptimizerConfig = _section_field(OptimizerConfig)
+    workers: int | None = _leaf(None, _integer(nullable=True, ge=1))
+    output: Path = _leaf(Path("runs"), _path(must_exist=False, nullable=False))
+    sweep: SweepConfig | None = field(
+        default=None,
+        metadata={
+            "check": _section(SweepConfig, optional=True),
+            "raw": None,
+            "section": SweepConfig,
+            "sweep": False,
+        },
+    )
+    seeds: tuple[int, ...] | None = _leaf(
+        None,
+        _unique_list(_integer(ge=0), what="seeds (integers >= 0)", nullable=True),
+        sweep=False,
+    )
+    context: ValidationContext = field(
+        default_factory=ValidationContext, compare=False, repr=False
+    )
+
+    @classmethod
+    def from_dict(cls, data: Any, **kwargs: Any) -> Campaign:
+        """Same as `campaign_from_dict`."""
+        return campaign_from_dict(data, **kwargs)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The resolved config as plain YAML-ready data (paths as absolute strings)."""
+        return _plain(self)
+
+    def to_yaml(self) -> str:
+        """The resolved config as YAML text, keys in schema order."""
+        return yaml.safe_dump(self.to_dict(), sort_keys=False)
+
+    def get(self, dotted: str) -> Any:
+        """The value at a dotted field path, e.g. ``get("measures.weights.gait")``."""
+        value: Any = self
+        for part in dotted.split("."):
+            if isinstance(value, Mapping) and part in value:
+                value = value[part]
+            elif hasattr(value, "__dataclass_fields__") and part in _schema_fields(type(value)):
+                value = getattr(value, part)
+            else:
+                raise KeyError(dotted)
+        return value
+
+    def with_value(self, dotted: str, value: Any) -> Campaign:
+        """A copy with one field replaced, validated like the original (raises ConfigError).
+
+        A relative path value resolves against this campaign's folder.
+        """
+        data = self.to_dict()
+        _set_path(data, dotted, value, self.context.file)
+        return _build(data, self.context)
+
+    def worker_count(self) -> int:
+        """Worker processes to use: ``workers``, else the number of CPUs."""
+        return self.workers if self.workers is not None else (os.cpu_count() or 1)
+
+    def expand_runs(self) -> list[tuple[str, Campaign]]:
+        """(run_name, single-run campaign) for every seed x sweep value.
+
+        Seeds are the outer loop, so each seed's sweep runs in order. Names look like
+        ``{name}_{field}-{value}_seed-{seed}`` (field: the last part of the sweep path),
+        or ``{name}_seed-{seed}`` without a sweep.
+        """
+        seeds = self.seeds if self.seeds is not None else (self.optimizer.seed,)
+        points: list[tuple[str | None, Any]] = [(None, None)]
+        if self.sweep is not None:
+            points = [(self.sweep.field, v) for v in self.sweep.values]
+        runs = []
+        for seed in seeds:
+            for dotted, value in points:
+                data = self.to_dict()
+                data["sweep"] = None
+                data["seeds"] = None
+                data["optimizer"]["seed"] = seed
+                if dotted is not None:
+                    _set_path(data, dotted, value, self.context.file)
+                runs.append((self._run_name(dotted, value, seed), _build(data, self.context)))
+        return runs
+
+    def _run_name(self, dotted: str | None, value: Any, seed: int) -> str:
+        if dotted is None:
+            return f"{self.name}_seed-{seed}"
+        return f"{self.name}_{dotted.rsplit('.', 1)[-1]}-{_format_value(value)}_seed-{seed}"
+
+
+@functools.cache
+def _schema_fields(cls: type) -> dict[str, Field]:
+    """The schema fields of a section class, by name (excludes bookkeeping fields)."""
+    return {f.name: f for f in fields(cls) if "check" in f.metadata}
+
+
+@functools.cache
+def _static_paths(cls: type = Campaign, prefix: str = "") -> tuple[str, ...]:
+    """Dotted paths of every key in the schema, sections included."""
+    paths: list[str] = []
+    for name, f in _schema_fields(cls).items():
+        path = _join(prefix, name)
+        paths.append(path)
+        if "section" in f.metadata:
+            paths += _static_paths(f.metadata["section"], path)
+    return tuple(paths)
+
+
+def _field_at(path: str) -> Field:
+    """The schema field at a dotted path known to exist (one of `_static_paths`)."""
+    cls: type = Campaign
+    *sections, last = path.split(".")
+    for part in sections:
+        cls = _schema_fields(cls)[part].metadata["section"]
+    return _schema_fields(cls)[last]
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _unknown_key_reason(key: str, known: Sequence[str], prefix: str) -> str:
+    """'unknown key' with the likeliest intended keys: here, or the same name elsewhere."""
+    alias = _ALIASES.get(key.lower())
+    if alias in known:
+        return f"unknown key; did you mean {alias!r}?"
+    wanted = {key, alias}
+    guesses = [
+        path
+        for path in _static_paths()
+        if path.rsplit(".", 1)[-1] in wanted and path.rpartition(".")[0] != prefix
+    ]
+    # A same-named key elsewhere is the likelier intent; then only a close local match is added.
+    lowered = {k.lower(): k for k in known}
+    cutoff = 0.8 if guesses else 0.6
+    matches = difflib.get_close_matches(key.lower(), list(lowered), n=1, cutoff=cutoff)
+    guesses += [lowered[m] for m in matches]
+    if guesses:
+        return "unknown key; did you mean " + " or ".join(repr(g) for g in guesses[:2]) + "?"
+    return "unknown key; expected one of: " + ", ".join(known)
+
+
+def _parse_fields(
+    cls: type, raw: Any, key: str, problems: _Problems
+) -> tuple[dict[str, Any], bool]:
+    """Checked values for the fields of `cls` from mapping `raw`, and whether all were valid.
+
+    Fields that failed are missing from the values (or _BAD for sections).
+    """
+    if not isinstance(raw, Mapping):
+        raise _Invalid(f"must be a mapping, got {_describe(raw)}")
+    spec = _schema_fields(cls)
+    before = len(problems.errors)
+    for name in raw:
+        if name not in spec:
+            problems.add(_join(key, str(name)), _unknown_key_reason(str(name), list(spec), key))
+    values: dict[str, Any] = {}
+    for name, f in spec.items():
+        sub = _join(key, name)
+        given = name in raw
+        if not given and f.metadata.get("required"):
+            problems.add(sub, "is required")
+            continue
+        value = raw[name] if given else f.metadata["raw"]
+        try:
+            values[name] = f.metadata["check"](value, sub, problems)
+        except _Invalid as exc:
+            problems.add(sub, str(exc) if given else f"{exc} (the default)")
+    cross_check = _CROSS_CHECKS.get(cls)
+    if cross_check is not None:
+        cross_check(values, key, problems)
+    return values, len(problems.errors) == before and _BAD not in values.values()
+
+
+def _check_control_dt(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """control_dt must be a whole number of physics steps."""
+    dt, control_dt = values.get("dt"), values.get("control_dt")
+    if dt is None or control_dt is None:
+        return
+    ratio = control_dt / dt
+    sub, dt_key = _join(key, "control_dt"), _join(key, "dt")
+    if ratio < 1 - _MULTIPLE_RTOL:
+        problems.add(sub, f"must be >= {dt_key} ({dt:g}), got {control_dt:g}")
+    elif abs(ratio - round(ratio)) > _MULTIPLE_RTOL * ratio:
+        problems.add(
+            sub,
+            f"must be an integer multiple of {dt_key} ({dt:g}); "
+            f"{control_dt:g} / {dt:g} = {ratio:.6g}",
+        )
+
+
+_CROSS_CHECKS: dict[type, Callable[[dict[str, Any], str, _Problems], None]] = {
+    SimulationConfig: _check_control_dt,
+}
+
+
+def _sweep_field_problem(dotted: str, context: ValidationContext) -> str | None:
+    """Why `dotted` cannot be swept, or None when it names a scalar field."""
+    parts = dotted.split(".")
+    cls: type = Campaign
+    for i, part in enumerate(parts):
+        spec = _schema_fields(cls)
+        f = spec.get(part)
+        here = ".".join(parts[: i + 1])
+        if f is None:
+            return f"no field {here!r}" + _hint(here, _sweep_candidates(context), list_max=0)
+        if not f.metadata.get("sweep", True):
+            advice = "; list the seeds under 'seeds'" if here == "optimizer.seed" else ""
+            return f"{here!r} cannot be swept{advice}"
+        rest = parts[i + 1 :]
+        if "section" in f.metadata:
+            if not rest:
+                return f"{here!r} is a section, not a single field"
+            cls = f.metadata["section"]
+        elif isinstance(f.metadata["check"], _NameMap):
+            if len(rest) != 1:
+                return f"{here!r} is a mapping; name one entry, e.g. '{here}.<name>'"
+            return f.metadata["check"].name_problem(rest[0], context)
+        else:
+            return f"{here!r} has no field {rest[0]!r}" if rest else None
+    return None
+
+
+def _sweep_candidates(context: ValidationContext) -> list[str]:
+    """Sweepable paths (map entries with known names included), for 'did you mean'."""
+    candidates = []
+    for path in _static_paths():
+        check = _field_at(path).metadata["check"]
+        if isinstance(check, _NameMap):
+            candidates += [f"{path}.{name}" for name in check.known(context) or ()]
+        elif _sweep_field_problem(path, context) is None:
+            candidates.append(path)
+    return candidates
+
+
+def _check_sweep_values(
+    raw: Mapping[str, Any], sweep: SweepConfig, problems: _Problems
+) -> SweepConfig:
+    """Validate each sweep value in place of its field; returns the values normalised.
+
+    Each value is put in a copy of the raw campaign and the copy validated; the problems
+    it has and the campaign itself has not are that value's (cross-field ones included).
+    """
+    known = set(problems.errors)
+    normalised = []
+    for i, value in enumerate(sweep.values):
+        trial = _plain_copy(raw)
+        trial.pop("sweep", None)
+        trial.pop("seeds", None)
+        _set_path(trial, sweep.field, value, problems.context.file)
+        campaign, errors = _validate(trial, problems.context)
+        for key, reason in errors:
+            if (key, reason) not in known:
+                where = "" if key == sweep.field else f"{key}: "
+                reason = f"{value!r} is invalid for {sweep.field}: {where}{reason}"
+                problems.add(f"sweep.values[{i}]", reason)
+        if campaign is not None:
+            normalised.append(campaign.get(sweep.field))
+    if len(normalised) != len(sweep.values):
+        return sweep
+    for i, value in enumerate(normalised):
+        if value in normalised[:i]:
+            problems.add(f"sweep.values[{i}]", f"{sweep.values[i]!r} repeats an earlier value")
+    return SweepConfig(field=sweep.field, values=tuple(normalised))
+
+
+def _validate(
+    raw: Any, context: ValidationContext
+) -> tuple[Campaign | None, list[tuple[str, str]]]:
+    """One full validation pass: the campaign (when valid) and every problem found."""
+    problems = _Problems(context)
+    if not isinstance(raw, Mapping):
+        problems.add(
+            ROOT_KEY,
+            f"a campaign must be a mapping of keys (name, model, ...), got {_describe(raw)}",
+        )
+        return None, problems.errors
+    values, _ = _parse_fields(Campaign, raw, "", problems)
+    sweep = values.get("sweep")
+    if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
+        sweep = _check_sweep_values(raw, sweep, problems)
+    if problems.errors:
+        return None, problems.errors
+    values["sweep"] = sweep
+    return Campaign(**values, context=context), []
+
+
+def _build(data: Any, context: ValidationContext) -> Campaign:
+    campaign, errors = _validate(data, context)
+    if campaign is None:
+        (key, reason), *more = errors
+        raise ConfigError(context.file, key, reason, *more)
+    return campaign
+
+
+# --------------------------------------------------------------------------- plain data
+
+
+def _plain(obj: Any) -> Any:
+    """Dataclasses, tuples and paths -> dicts, lists and strings."""
+    if hasattr(obj, "__dataclass_fields__"):
+        return {name: _plain(getattr(obj, name)) for name in _schema_fields(type(obj))}
+    if isinstance(obj, Mapping):
+        return {k: _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, Path):
+        return str(obj)
+    return obj
+
+
+def _plain_copy(obj: Any) -> Any:
+    """A copy whose mappings and lists are new dicts and lists, so it can be edited."""
+    if isinstance(obj, Mapping):
+        return {k: _plain_copy(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_plain_copy(v) for v in obj]
+    return obj
+
+
+def _set_path(data: dict[str, Any], dotted: str, value: Any, file: str) -> None:
+    """data[a][b][c] = value for dotted 'a.b.c', creating missing (or null) sections."""
+    parts = dotted.split(".") if isinstance(dotted, str) else []
+    if not parts or not all(parts):
+        raise ConfigError(
+            file, str(dotted), "not a dotted field path such as 'measures.target_speed'"
+        )
+    node = data
+    for i, part in enumerate(parts[:-1]):
+        child = node.get(part)
+        if child is None:
+            child = node[part] = {}
+        elif not isinstance(child, dict):
+            where = ".".join(parts[: i + 1])
+            raise ConfigError(file, dotted, f"{where!r} is a single value, not a section")
+        node = child
+    node[parts[-1]] = value
+
+
+def _format_value(value: Any) -> str:
+    """A sweep value as a file-name-safe run-name part."""
+    if isinstance(value, bool):
+        text = str(value).lower()
+    elif isinstance(value, Path):
+        text = value.stem
+    else:
+        text = repr(value) if isinstance(value, float) else str(value)
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", text)
+
+
+# --------------------------------------------------------------------------- YAML and entry points
+
+
+class _CampaignLoader(yaml.SafeLoader):
+    """SafeLoader that reads 1e-5 as a float and refuses repeated keys."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        first_seen: dict[Any, yaml.Mark] = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue
+            key = self.construct_object(key_node, deep=deep)
+            try:
+                earlier = first_seen.setdefault(key, key_node.start_mark)
+            except TypeError:  # unhashable key: SafeLoader reports it below
+                continue
+            if earlier is not key_node.start_mark:
+                raise yaml.constructor.ConstructorError(
+                    context=f"key {key!r} first given on line {earlier.line + 1}",
+                    problem=f"duplicate key {key!r}",
+                    problem_mark=key_node.start_mark,
+                )
+        return super().construct_mapping(node, deep=deep)
+
+
+# PyYAML follows YAML 1.1, where an exponent without a dot ('1e-5') is a string.
+_CampaignLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _yaml_reason(exc: yaml.YAMLError) -> str:
+    if not isinstance(exc, yaml.MarkedYAMLError):
+        return str(exc)
+    mark = exc.problem_mark or exc.context_mark
+    where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+    context = f" ({exc.context})" if exc.context else ""
+    return f"{where}{exc.problem}{context}"
+
+
+def _parse_yaml(text: str, file: str) -> Any:
+    try:
+        return yaml.load(text, Loader=_CampaignLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        raise ConfigError(file, YAML_KEY, _yaml_reason(exc)) from None
+
+
+def load_campaign(
+    path: str | os.PathLike[str],
+    *,
+    muscles: Sequence[str] | None = None,
+    joints: Sequence[str] | None = None,
+    variants: Sequence[str] = DEFAULT_VARIANTS,
+) -> Campaign:
+    """Read and validate a campaign YAML file; relative paths resolve against its folder.
+
+    Raises ConfigError listing every problem. Writes nothing.
+    """
+    path = Path(path)
+    file = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise ConfigError(file, FILE_KEY, f"cannot read: {reason}") from None
+    data = _parse_yaml(text, file)
+    return campaign_from_dict(
+        data,
+        file=file,
+        base_dir=path.absolute().parent,
+        muscles=muscles,
+        joints=joints,
+        variants=variants,
+    )
+
+
+def campaign_from_dict(
+    data: Any,
+    *,
+    file: str = "<dict>",
+    base_dir: str | os.PathLike[str] | None = None,
+    muscles: Sequence[str] | None = None,
+    joints: Sequence[str] | None = None,
+    variants: Sequence[str] = DEFAULT_VARIANTS,
+) -> Campaign:
+    """Validate plain data (as from YAML or `Campaign.to_dict`) into a Campaign.
+
+    base_dir (default: the current directory at call time) anchors relative paths;
+    muscles / joints of None skip those name checks. Raises ConfigError.
+    """
+    context = ValidationContext(
+        file=str(file),
+        base_dir=Path(base_dir).absolute() if base_dir is not None else Path.cwd(),
+        muscles=tuple(muscles) if muscles is not None else None,
+        joints=tuple(joints) if joints is not None else None,
+        variants=tuple(variants),
+    )
+    return _build(data, context)

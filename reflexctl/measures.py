@@ -1,0 +1,277 @@
+"""Cost terms for gait optimisation, each reported separately and weighted on request.
+
+Follows the SCONE tutorial gait scenarios: a gait (speed) measure, metabolic cost of
+transport, joint-limit torque and an optional excitation effort term.
+
+Shapes: N = population / batch, M = muscles, J = limited joints.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort")
+
+
+def cost_of_transport(
+    energy_j: ArrayLike,
+    body_mass: ArrayLike,
+    distance_m: ArrayLike,
+    min_distance: float = 1.0,
+) -> np.ndarray:
+    """Metabolic cost of transport, J/(kg m).
+
+    CoT = energy / (body_mass * max(min_distance, distance)); the floor keeps
+    standing still or walking backwards (negative distance) from dividing by ~0.
+
+    Args:
+        energy_j: metabolic energy, J, shape (N,).
+        body_mass: body mass, kg, scalar or (N,).
+        distance_m: forward COM displacement, m, shape (N,); may be negative.
+        min_distance: smallest distance used in the denominator, m.
+
+    Returns:
+        Cost of transport, J/(kg m), shape (N,).
+    """
+    energy = np.asarray(energy_j, dtype=float)
+    distance = np.maximum(min_distance, np.asarray(distance_m, dtype=float))
+    return energy / (np.asarray(body_mass, dtype=float) * distance)
+
+
+def speed_score(v: ArrayLike, v_min: float, v_max: float) -> np.ndarray:
+    """SCONE speed score of a forward speed, dimensionless in [-1, 1].
+
+    score = clamp(1 - violation / max(min(|v_min|, |v_max|), 0.1), -1, 1), where
+    violation is how far v lies outside [v_min, v_max] (0 inside): 1 in range, falling
+    linearly to -1 at twice the normalising speed outside it.
+
+    Args:
+        v: forward speed, m/s, any shape.
+        v_min, v_max: target speed range, m/s.
+
+    Returns:
+        Score, same shape as v.
+    """
+    if v_min > v_max:
+        raise ValueError(f"v_min ({v_min}) must be <= v_max ({v_max})")
+    v = np.asarray(v, dtype=float)
+    violation = np.maximum(v_min - v, 0.0) + np.maximum(v - v_max, 0.0)
+    scale = max(min(abs(v_min), abs(v_max)), 0.1)
+    return np.clip(1.0 - violation / scale, -1.0, 1.0)
+
+
+def gait_score(
+    time_reached: ArrayLike,
+    duration: float,
+    mean_speed: ArrayLike,
+    v_min: float,
+    v_max: float,
+) -> np.ndarray:
+    """SCONE-style gait measure from the mean speed, dimensionless in [0, 2].
+
+    result = 1 - (integral of speed score dt) / duration. This closed form scores the
+    *mean* speed over the simulated interval [0, time_reached] (so the integral is
+    speed_score(mean_speed) * time_reached); the unsimulated time after a fall scores
+    0. 0 is best (in range throughout), 1 means the score integrates to zero (e.g. an
+    immediate fall), 2 is worst. :class:`MeasureAccumulator` integrates the per-step
+    score instead.
+
+    Args:
+        time_reached: simulated time before termination, s, shape (N,).
+        duration: intended simulation duration, s.
+        mean_speed: mean forward COM speed over the simulated time, m/s, shape (N,).
+        v_min, v_max: target speed range, m/s.
+
+    Returns:
+        Gait measure, shape (N,).
+    """
+    if duration <= 0:
+        raise ValueError("duration must be > 0")
+    t = np.clip(np.asarray(time_reached, dtype=float), 0.0, duration)
+    return 1.0 - speed_score(mean_speed, v_min, v_max) * t / duration
+
+
+def joint_limit_torque(
+    q: ArrayLike, lower: ArrayLike, upper: ArrayLike, stiffness: float = 500.0
+) -> np.ndarray:
+    """One-sided restoring torque applied beyond each joint's range.
+
+    tau = -stiffness * (q - clip(q, lower, upper)): zero inside the range, negative
+    beyond the upper limit, positive below the lower one.
+
+    Args:
+        q: joint angles, rad, shape (N, J).
+        lower, upper: joint range, rad, shape (J,).
+        stiffness: limit stiffness, N m / rad.
+
+    Returns:
+        Limit torque, N m, shape (N, J).
+    """
+    q = np.asarray(q, dtype=float)
+    lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
+    if np.any(lower > upper):
+        raise ValueError("lower must be <= upper for every joint")
+    return -stiffness * (q - np.clip(q, lower, upper))
+
+
+def _check_weights(weights: dict[str, float]) -> None:
+    unknown = set(weights) - set(WEIGHT_KEYS)
+    if unknown:
+        raise ValueError(
+            f"unknown weight key(s) {sorted(unknown)}; expected among {WEIGHT_KEYS}"
+        )
+
+
+class MeasureAccumulator:
+    """Integrates per-step measures inside a rollout loop, vectorised over N.
+
+    Each :meth:`update` adds integrand * dt for simulations still alive; dead ones are
+    frozen (their inputs may be NaN and are ignored).
+
+    Accumulated, each shape (N,):
+        energy: metabolic energy, J.
+        time_alive: simulated time, s.
+        speed_score_integral: integral of :func:`speed_score`, s.
+        joint_limit_integral: integral of sum_j max(0, |tau_j| - threshold), N m s.
+        effort2_integral, effort3_integral: integrals of sum_m u^2 and sum_m u^3, s.
+    """
+
+    def __init__(
+        self,
+        n: int,
+        dt: float,
+        v_min: float,
+        v_max: float,
+        limit_torque_threshold: float = 0.0,
+    ) -> None:
+        """Args: n simulations, dt step, s; [v_min, v_max] target speed, m/s;
+        limit_torque_threshold, N m, below which joint-limit torque is free."""
+        if n < 1:
+            raise ValueError("n must be >= 1")
+        if dt <= 0:
+            raise ValueError("dt must be > 0")
+        if v_min > v_max:
+            raise ValueError(f"v_min ({v_min}) must be <= v_max ({v_max})")
+        if limit_torque_threshold < 0:
+            raise ValueError("limit_torque_threshold must be >= 0")
+        self.n = int(n)
+        self.dt = float(dt)
+        self.v_min = float(v_min)
+        self.v_max = float(v_max)
+        self.limit_torque_threshold = float(limit_torque_threshold)
+        zeros = lambda: np.zeros(self.n)  # noqa: E731
+        self.energy = zeros()
+        self.time_alive = zeros()
+        self.speed_score_integral = zeros()
+        self.joint_limit_integral = zeros()
+        self.effort2_integral = zeros()
+        self.effort3_integral = zeros()
+
+    def _batch(self, name: str, value: ArrayLike, ndim: int) -> np.ndarray:
+        arr = np.asarray(value)
+        if arr.ndim != ndim or arr.shape[0] != self.n:
+            raise ValueError(
+                f"{name} must be {ndim}-D with leading dimension {self.n}, "
+                f"got shape {arr.shape}"
+            )
+        return arr
+
+    def update(
+        self,
+        alive_mask: ArrayLike,
+        metabolic_power: ArrayLike,
+        com_velocity_x: ArrayLike,
+        joint_limit_torque: ArrayLike,
+        excitation: ArrayLike,
+    ) -> None:
+        """Integrate one step of length dt where alive.
+
+        Args:
+            alive_mask: bool, shape (N,); False freezes that simulation's totals.
+            metabolic_power: whole-body metabolic power, W, shape (N,).
+            com_velocity_x: forward COM velocity, m/s, shape (N,).
+            joint_limit_torque: limit torque per joint, N m, shape (N, J).
+            excitation: muscle excitations, shape (N, M), clipped to [0, 1].
+        """
+        alive = self._batch("alive_mask", alive_mask, 1).astype(bool)
+        power = self._batch("metabolic_power", metabolic_power, 1).astype(float)
+        vx = self._batch("com_velocity_x", com_velocity_x, 1).astype(float)
+        tau = self._batch("joint_limit_torque", joint_limit_torque, 2).astype(float)
+        u = np.clip(self._batch("excitation", excitation, 2).astype(float), 0.0, 1.0)
+
+        excess = np.maximum(0.0, np.abs(tau) - self.limit_torque_threshold).sum(axis=1)
+        increments = (
+            (self.energy, power),
+            (self.time_alive, np.ones(self.n)),
+            (self.speed_score_integral, speed_score(vx, self.v_min, self.v_max)),
+            (self.joint_limit_integral, excess),
+            (self.effort2_integral, (u**2).sum(axis=1)),
+            (self.effort3_integral, (u**3).sum(axis=1)),
+        )
+        for total, rate in increments:
+            # np.where rather than multiplying by the mask: NaN * 0 would poison totals.
+            total += np.where(alive, rate * self.dt, 0.0)
+
+    def result(
+        self,
+        com_x_start: ArrayLike,
+        com_x_end: ArrayLike,
+        duration: float,
+        body_mass: ArrayLike,
+        weights: dict[str, float],
+        effort_exponent: int = 2,
+    ) -> dict[str, np.ndarray]:
+        """Per-term measures and their weighted sum, each shape (N,).
+
+        Args:
+            com_x_start, com_x_end: forward COM position at start / termination, m, (N,).
+            duration: intended simulation duration, s.
+            body_mass: body mass, kg, scalar or (N,).
+            weights: weight per term, keys among "mcot", "gait", "joint_limit", "effort".
+            effort_exponent: 2 or 3, selects the sum u^2 or u^3 effort integral.
+
+        Returns:
+            dict with
+                "mcot": metabolic cost of transport, J/(kg m) (distance at least 1 m);
+                "gait": 1 - integral of per-step speed score / duration, in [0, 2]
+                    (unsimulated time after a fall scores 0);
+                "joint_limit": joint-limit torque integral / duration, N m s per s;
+                "effort": effort integral / duration (sum over muscles of u^p, mean
+                    over the full duration, unsimulated time counting 0);
+                "distance": forward COM displacement, m;
+                "mean_speed": distance / time alive, m/s (0 if no time simulated);
+                "time_simulated": time alive, s;
+                "cost": sum of weights[k] * term[k].
+        """
+        _check_weights(weights)
+        if duration <= 0:
+            raise ValueError("duration must be > 0")
+        if effort_exponent not in (2, 3):
+            raise ValueError(f"effort_exponent must be 2 or 3, got {effort_exponent}")
+        start = self._batch("com_x_start", com_x_start, 1).astype(float)
+        end = self._batch("com_x_end", com_x_end, 1).astype(float)
+        distance = end - start
+        effort_integral = (
+            self.effort2_integral if effort_exponent == 2 else self.effort3_integral
+        )
+        terms = {
+            "mcot": cost_of_transport(self.energy, body_mass, distance),
+            "gait": 1.0 - self.speed_score_integral / duration,
+            "joint_limit": self.joint_limit_integral / duration,
+            "effort": effort_integral / duration,
+        }
+        out = {k: v.copy() for k, v in terms.items()}
+        out["distance"] = distance
+        out["mean_speed"] = np.divide(
+            distance,
+            self.time_alive,
+            out=np.zeros(self.n),
+            where=self.time_alive > 0,
+        )
+        out["time_simulated"] = self.time_alive.copy()
+        out["cost"] = sum(
+            (float(w) * terms[k] for k, w in weights.items()), start=np.zeros(self.n)
+        )
+        return out

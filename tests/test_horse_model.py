@@ -1,0 +1,187 @@
+"""Physics facts about the generated horse (horse_mjcf)."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+import horse_mjcf
+from horse_mjcf import build
+from horse_mjcf.info import moment_arms, stand_data
+from horse_mjcf.muscle_params import model_l0_f0, peak_force
+from horse_mjcf.tables import load_tables
+
+
+@pytest.fixture(scope="module", params=horse_mjcf.VARIANTS)
+def model(request):
+    return horse_mjcf.load(request.param)
+
+
+def test_regeneration_is_byte_identical():
+    for variant in horse_mjcf.VARIANTS:
+        assert build.model_xml(variant) == horse_mjcf.model_path(variant).read_text(encoding="utf-8"), variant
+
+
+def test_unknown_variant_lists_the_variants():
+    with pytest.raises(ValueError, match="17D50M, 19D50M"):
+        horse_mjcf.load("18D")
+
+
+def test_mass_heights_dof(model):
+    assert abs(model.body_subtreemass[0] - 545.0) < 0.005 * 545.0
+    d = stand_data(model)
+    assert abs(d.site("withers").xpos[2] - 1.61) < 0.03
+    assert abs(d.body("l_thigh").xpos[2] - 1.11) < 0.03
+    expected = 19 if model.nq == 19 else 17
+    assert model.nq == model.nv == expected
+    assert model.nu == 50
+    names = {model.joint(i).name for i in range(model.njnt)}
+    assert {"root_x", "root_z", "root_pitch"} <= names
+    for side in "lr":
+        for j in ("hip", "knee", "ankle", "sct", "shoulder", "elbow", "wrist"):
+            assert f"{side}_{j}" in names
+        assert (f"{side}_mtp" in names) == (expected == 19)
+
+
+def test_all_hooves_touch_and_nothing_penetrates(model):
+    d = stand_data(model)
+    spheres = [i for i in range(model.ngeom) if model.geom(i).name[:2] in horse_mjcf.LIMB_ORDER]
+    assert len(spheres) == 20
+    bottoms = np.array([d.geom_xpos[i][2] - model.geom_size[i][0] for i in spheres])
+    assert bottoms.min() > -0.005 and bottoms.max() < 0.005
+    touching = {model.geom(d.contact.geom2[k] if model.geom(d.contact.geom1[k]).name == "floor"
+                           else d.contact.geom1[k]).name[:2] for k in range(d.ncon)}
+    assert touching == set(horse_mjcf.LIMB_ORDER)
+
+
+def test_only_hooves_and_trunk_collide_with_floor_only(model):
+    floor = model.geom("floor").id
+    for i in range(model.ngeom):
+        for k in range(model.ngeom):
+            if i == k:
+                continue
+            can = (model.geom_contype[i] & model.geom_conaffinity[k]) or (model.geom_contype[k] & model.geom_conaffinity[i])
+            if can:
+                assert floor in (i, k), (model.geom(i).name, model.geom(k).name)
+
+
+def _mirror_name(name):
+    return ("r_" + name[2:]) if name.startswith("l_") else name
+
+
+def test_left_right_mirror_symmetry(model):
+    for i in range(model.nu):
+        name = model.actuator(i).name
+        if not name.startswith("l_"):
+            continue
+        k = model.actuator(_mirror_name(name)).id
+        np.testing.assert_array_equal(model.actuator_gainprm[i], model.actuator_gainprm[k])
+        np.testing.assert_array_equal(model.actuator_lengthrange[i], model.actuator_lengthrange[k])
+        np.testing.assert_array_equal(model.actuator_dynprm[i], model.actuator_dynprm[k])
+    for b in range(model.nbody):
+        name = model.body(b).name
+        if name.startswith("l_"):
+            k = model.body(_mirror_name(name)).id
+            assert model.body_mass[b] == model.body_mass[k]
+            np.testing.assert_allclose(model.body_pos[b] * [1, -1, 1], model.body_pos[k], atol=1e-12)
+    for j in range(model.njnt):
+        name = model.joint(j).name
+        if name.startswith("l_"):
+            np.testing.assert_array_equal(model.jnt_range[j], model.jnt_range[model.joint(_mirror_name(name)).id])
+
+
+def test_muscle_parameters_follow_the_study(model):
+    t = load_tables()
+    l0, f0 = model_l0_f0(model)
+    for i in range(model.nu):
+        mus = t.muscles[model.actuator(i).name[2:]]
+        assert tuple(model.actuator_gainprm[i, 0:2]) == mus.tuning_range
+        assert math.isclose(f0[i], float(peak_force(mus.mass.value, l0[i])), rel_tol=1e-5)  # XML keeps 6 digits
+        assert math.isclose(model.actuator_gainprm[i, 6], 6.6)
+        np.testing.assert_allclose(model.actuator_dynprm[i, 0:2], [0.0194, 0.0775])
+
+
+def test_moment_arm_signs_match_declared_actions(model):
+    t = load_tables()
+    d = stand_data(model)
+    arms = moment_arms(model, d)
+    checked = 0
+    for i in range(model.nu):
+        name = model.actuator(i).name
+        for j, (action, _) in t.muscles[name[2:]].crosses.items():
+            jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{name[0]}_{j}")
+            if jid < 0:
+                continue
+            sign = t.joints[j].directions[action]
+            assert sign * arms[i, model.jnt_dofadr[jid]] > 0.005, (name, j, action)
+            checked += 1
+    assert checked >= 70
+
+
+def test_fibre_length_within_range_over_tuning_ranges():
+    model = horse_mjcf.load("19D50M")
+    t = load_tables()
+    d = mujoco.MjData(model)
+    rng = np.random.default_rng(0)
+    l0, _ = model_l0_f0(model)
+    for i in range(0, model.nu, 2):
+        name = model.actuator(i).name
+        mus = t.muscles[name[2:]]
+        lo = np.array([t.joints[j].range_rad[0] for j in mus.crosses])
+        hi = np.array([t.joints[j].range_rad[1] for j in mus.crosses])
+        adr = [model.jnt_qposadr[model.joint(f"{name[0]}_{j}").id] for j in mus.crosses]
+        samples = np.vstack([rng.uniform(lo, hi, size=(60, len(lo))), lo, hi])
+        for q in samples:
+            d.qpos[:] = 0
+            d.qpos[adr] = q
+            mujoco.mj_fwdPosition(model, d)
+            norm = model.actuator_gainprm[i, 0] + (d.actuator_length[i] - model.actuator_lengthrange[i, 0]) / l0[i]
+            r0, r1 = mus.tuning_range
+            assert r0 - 1e-9 <= norm <= r1 + 1e-9, (name, q, norm)
+
+
+def test_joint_limit_stiffness_is_500():
+    """Only the left knee free (all else welded), muscles off: push it past its range."""
+    t = load_tables()
+    spec = horse_mjcf.spec("17D50M")
+    for j in list(spec.joints):
+        if j.name != "l_knee":
+            spec.delete(j)
+    for ten in list(spec.tendons):
+        if ten.name.endswith("_limit") and ten.name != "l_knee_limit":
+            spec.delete(ten)
+    spec.delete(spec.keys[0])
+    m = spec.compile()
+    m.opt.gravity[:] = 0
+    m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_ACTUATION
+    m.dof_damping[0] = 50.0  # settles faster; damping does not move the static equilibrium
+    hi = t.joints["knee"].range_rad[1]
+    d = mujoco.MjData(m)
+    angles = []
+    for torque in (25.0, 50.0):  # stays inside the 10 deg before the rigid bone stop
+        mujoco.mj_resetData(m, d)
+        d.qpos[0] = hi
+        d.qfrc_applied[0] = torque
+        for _ in range(5000):
+            mujoco.mj_step(m, d)
+        assert abs(d.qvel[0]) < 1e-3
+        angles.append(d.qpos[0])
+    stiffness = (50.0 - 25.0) / (angles[1] - angles[0])
+    assert 0.7 * 500 <= stiffness <= 1.3 * 500, stiffness
+    assert angles[0] - hi == pytest.approx(25.0 / 500, rel=0.05)
+
+
+def test_passive_sag_is_stable():
+    model = horse_mjcf.load("17D50M")
+    d = stand_data(model)
+    spheres = [i for i in range(model.ngeom) if model.geom(i).name[:2] in horse_mjcf.LIMB_ORDER]
+    deepest = 0.0
+    for _ in range(2000):
+        mujoco.mj_step(model, d)
+        bottoms = d.geom_xpos[spheres, 2] - model.geom_size[spheres, 0]
+        deepest = min(deepest, bottoms.min())
+        assert np.all(np.isfinite(d.qpos)) and np.abs(d.qvel).max() < 50.0
+    assert deepest > -0.02
+    assert not any(w.number for w in d.warning)
+    assert d.subtree_com[0][2] < 1.0  # it really sags: no muscle holds it up

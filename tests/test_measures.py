@@ -1,0 +1,109 @@
+"""Behaviour of the cost terms and the rollout accumulator, against closed forms."""
+
+import numpy as np
+import pytest
+
+from reflexctl.measures import (
+    MeasureAccumulator,
+    cost_of_transport,
+    gait_score,
+    joint_limit_torque,
+    speed_score,
+)
+
+
+def test_cost_of_transport_known_and_minimum_distance():
+    cot = cost_of_transport(np.array([5000.0, 5000.0, 5000.0]), 500.0, np.array([10.0, 0.3, -4.0]))
+    np.testing.assert_allclose(cot, [1.0, 10.0, 10.0])
+
+
+def test_speed_score():
+    s = speed_score(np.array([1.5, 1.0, 2.0, 0.5, 0.0, -2.0, 3.0]), 1.0, 2.0)
+    # scale = min(1, 2) = 1
+    np.testing.assert_allclose(s, [1.0, 1.0, 1.0, 0.5, 0.0, -1.0, 0.0])
+    # scale never below 0.1
+    assert speed_score(0.1, 0.0, 1.0) == pytest.approx(1.0)
+    assert speed_score(-0.05, 0.0, 1.0) == pytest.approx(0.5)
+
+
+def test_gait_score():
+    g = gait_score(
+        np.array([10.0, 5.0, 10.0, 0.0]), 10.0, np.array([1.5, 1.5, 0.5, 1.5]), 1.0, 2.0
+    )
+    # in range / fall at half time / half-way below range / immediate fall
+    np.testing.assert_allclose(g, [0.0, 0.5, 0.5, 1.0])
+
+
+def test_joint_limit_torque_signs():
+    q = np.array([[0.5, -1.2, 0.0], [1.2, 0.0, -0.7]])
+    tau = joint_limit_torque(q, lower=np.array([-1.0, -1.0, -0.5]), upper=np.array([1.0, 1.0, 0.5]))
+    np.testing.assert_allclose(tau, [[0.0, 100.0, 0.0], [-100.0, 0.0, 100.0]])
+
+
+def _run(acc, steps, power, vx, tau, u, alive_until=None):
+    for k in range(steps):
+        alive = np.ones(acc.n, bool) if alive_until is None else k < alive_until
+        acc.update(alive, power, vx, tau, u)
+
+
+def test_accumulator_constant_inputs_closed_form():
+    n, dt, steps = 2, 0.01, 100  # T = 1 s
+    acc = MeasureAccumulator(n, dt, v_min=1.0, v_max=2.0, limit_torque_threshold=10.0)
+    power = np.array([300.0, 600.0])
+    vx = np.array([1.5, 0.5])
+    tau = np.array([[30.0, -5.0], [-20.0, 0.0]])  # excess over 10: 20 and 10
+    u = np.array([[0.5, 0.5, 0.0], [1.0, 0.0, 0.0]])
+    _run(acc, steps, power, vx, tau, u)
+    res = acc.result(np.zeros(n), np.array([1.5, 0.5]), duration=1.0, body_mass=100.0,
+                     weights={"mcot": 1.0})
+    np.testing.assert_allclose(acc.energy, [300.0, 600.0])
+    np.testing.assert_allclose(res["time_simulated"], [1.0, 1.0])
+    np.testing.assert_allclose(res["mcot"], [300.0 / (100 * 1.5), 600.0 / 100])
+    np.testing.assert_allclose(res["gait"], [0.0, 0.5], atol=1e-12)
+    np.testing.assert_allclose(res["joint_limit"], [20.0, 10.0])
+    np.testing.assert_allclose(res["effort"], [0.5, 1.0])
+    np.testing.assert_allclose(res["distance"], [1.5, 0.5])
+    np.testing.assert_allclose(res["mean_speed"], [1.5, 0.5])
+    np.testing.assert_allclose(res["cost"], res["mcot"])
+    res3 = acc.result(np.zeros(n), np.ones(n), 1.0, 100.0, {}, effort_exponent=3)
+    np.testing.assert_allclose(res3["effort"], [0.25, 1.0])
+    np.testing.assert_allclose(res3["cost"], 0.0)
+
+
+def test_accumulator_masking_stops_dead_sims():
+    n, dt = 2, 0.1
+    acc = MeasureAccumulator(n, dt, v_min=1.0, v_max=2.0)
+    power = np.array([100.0, 100.0])
+    for k in range(10):  # duration 1 s; sim 1 falls after 5 steps
+        alive = np.array([True, k < 5])
+        vx = np.array([1.5, 1.5 if k < 5 else np.nan])  # dead state may be NaN
+        acc.update(alive, power, vx, np.zeros((n, 1)), np.zeros((n, 2)))
+    res = acc.result(np.zeros(n), np.array([1.5, 0.75]), 1.0, 50.0, {"gait": 100.0})
+    np.testing.assert_allclose(acc.energy, [100.0, 50.0])
+    np.testing.assert_allclose(res["time_simulated"], [1.0, 0.5])
+    np.testing.assert_allclose(res["gait"], [0.0, 0.5], atol=1e-12)
+    np.testing.assert_allclose(res["mean_speed"], [1.5, 1.5])
+    np.testing.assert_allclose(res["mcot"], [100 / (50 * 1.5), 50 / 50])
+    np.testing.assert_allclose(res["cost"], [0.0, 50.0], atol=1e-9)
+    assert np.all(np.isfinite(acc.speed_score_integral))
+
+
+def test_weights_combine_and_unknown_key_raises():
+    acc = MeasureAccumulator(1, 0.5, v_min=1.0, v_max=2.0)
+    _run(acc, 2, np.array([200.0]), np.array([0.5]), np.array([[3.0]]), np.array([[1.0, 1.0]]))
+    w = {"mcot": 0.1, "gait": 100.0, "joint_limit": 0.01, "effort": 2.0}
+    res = acc.result(np.zeros(1), np.array([2.0]), 1.0, 10.0, w)
+    terms = {"mcot": 200 / (10 * 2.0), "gait": 0.5, "joint_limit": 3.0, "effort": 2.0}
+    for k, v in terms.items():
+        assert res[k][0] == pytest.approx(v)
+    assert res["cost"][0] == pytest.approx(sum(w[k] * terms[k] for k in w))
+    with pytest.raises(ValueError, match="speed"):
+        acc.result(np.zeros(1), np.ones(1), 1.0, 10.0, {"speed": 1.0})
+    with pytest.raises(ValueError, match="effort_exponent"):
+        acc.result(np.zeros(1), np.ones(1), 1.0, 10.0, {}, effort_exponent=4)
+
+
+def test_accumulator_bad_shape_raises():
+    acc = MeasureAccumulator(3, 0.01, 1.0, 2.0)
+    with pytest.raises(ValueError, match="metabolic_power"):
+        acc.update(np.ones(3, bool), np.ones(2), np.ones(3), np.zeros((3, 1)), np.zeros((3, 1)))
