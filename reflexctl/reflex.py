@@ -1,0 +1,346 @@
+"""Delayed length/force reflex controller: pathways, named parameter layout, excitation.
+
+Excitation of muscle i (the study's form, van Bijlert et al. 2024):
+
+    u_i = clip(C0_i + sum_j KF_ij F_j(t - d_j) + sum_j KL_ij L_j(t - d_j), 0, 1)
+
+F = normalised muscle force (-actuator_force / F0, passive force included), L = normalised
+fibre length (range0 + (actuator_length - lengthrange0) / L0), both read from MuJoCo's
+native delayed sensors (d_j = the sensed muscle's delay). Pathways:
+
+- monosynaptic (j = i) for every muscle: KL >= 0 (always excitatory), KF either sign;
+- antagonistic (i != j, same side) for every ordered pair with opposite moment-arm signs
+  on a joint both cross, at 'stand': KL <= 0 (always inhibitory), KF either sign.
+
+Optional length offset (``length_offset``): "free" uses KL (L - L0ref), "rectified" uses
+KL max(0, L - L0ref) with one L0ref per length pathway, as SCONE's MuscleReflex allows.
+
+Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
+``<target>-<source>.KL`` / ``.KF`` (and ``.L0`` with a length offset). With
+``symmetric=True`` (default) left and right share one parameter and names drop the
+``l_``/``r_`` prefix; otherwise names keep it. Initial-state parameters (``init.*``):
+forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per
+joint and side, so that left and right can start in different phases).
+
+Shapes: N = population, P = parameters, M = muscles.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import yaml
+
+from horse_mjcf.info import moment_arms, stand_data
+from horse_mjcf.muscle_params import model_l0_f0
+
+LENGTH_OFFSETS = ("none", "free", "rectified")
+
+
+class ParameterFileError(ValueError):
+    """A parameter file is unreadable or malformed: names the file, the field, the reason."""
+
+    def __init__(self, file: str, field: str, reason: str):
+        super().__init__(f"{file}: {field}: {reason}")
+        self.file, self.field, self.reason = str(file), field, reason
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """Default distribution and bounds of one named parameter."""
+
+    name: str
+    mean: float
+    std: float
+    lower: float
+    upper: float
+
+
+@dataclass(frozen=True)
+class ReflexGains:
+    """Per-simulation controller arrays: c0 (N, M); kf, kl, l0ref (N, M, M) [target, source]."""
+
+    c0: np.ndarray
+    kf: np.ndarray
+    kl: np.ndarray
+    l0ref: np.ndarray | None = None
+    rectified: bool = False
+
+
+@dataclass
+class InitialState:
+    """Per-simulation initial-state offsets: speed (N,) m/s, pitch (N,) rad, joints (N, J) rad."""
+
+    forward_speed: np.ndarray
+    pitch: np.ndarray
+    joint_offsets: np.ndarray
+    joint_names: tuple
+
+
+@dataclass
+class ReflexLayout:
+    """Maps (N, P) parameter arrays to controller gains and initial states, by name."""
+
+    muscle_names: tuple  # (M,) actuator names
+    pathways: tuple  # ((target, source), ...) antagonistic, actuator indices
+    params: tuple  # (ParamSpec, ...) in vector order
+    symmetric: bool = True
+    length_offset: str = "none"
+    init_joints: tuple = ()
+    _index: dict = field(default_factory=dict, repr=False)
+    _slots: dict = field(default_factory=dict, repr=False)
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def from_model(cls, model: mujoco.MjModel, *, symmetric: bool = True, antagonistic: bool = True,
+                   length_offset: str = "none", optimize_initial_state: bool = True,
+                   forward_speed: float = 0.0, pitch: float = 0.0,
+                   joint_offsets: dict | None = None) -> "ReflexLayout":
+        if length_offset not in LENGTH_OFFSETS:
+            raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
+        muscles = tuple(model.actuator(i).name for i in range(model.nu))
+        pathways = antagonistic_pairs(model) if antagonistic else ()
+        limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
+        layout = cls(muscles, pathways, (), symmetric, length_offset,
+                     limb_joints if optimize_initial_state else ())
+        layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {}))
+        layout._finish()
+        return layout
+
+    def _pname(self, muscle: str) -> str:
+        return muscle[2:] if self.symmetric else muscle
+
+    def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict):
+        seen = set()
+
+        def add(name, mean, std, lo, hi):
+            if name not in seen:
+                seen.add(name)
+                specs.append(ParamSpec(name, mean, std, lo, hi))
+
+        specs: list[ParamSpec] = []
+        for m in self.muscle_names:
+            p = self._pname(m)
+            add(f"{p}.C0", 0.05, 0.05, 0.0, 1.0)
+            add(f"{p}.KL", 0.1, 0.1, 0.0, 5.0)
+            add(f"{p}.KF", 0.0, 0.1, -5.0, 5.0)
+            if self.length_offset != "none":
+                add(f"{p}.L0", 1.0, 0.05, 0.5, 1.5)
+        for t, s in self.pathways:
+            name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
+            add(f"{name}.KL", -0.01, 0.05, -5.0, 0.0)
+            add(f"{name}.KF", 0.0, 0.05, -5.0, 5.0)
+            if self.length_offset != "none":
+                add(f"{name}.L0", 1.0, 0.05, 0.5, 1.5)
+        if with_init:
+            add("init.forward_speed", speed, max(0.1, 0.1 * abs(speed)), min(0.0, speed), max(5.0, speed + 1.0))
+            add("init.pitch", pitch, 0.02, pitch - 0.3, pitch + 0.3)
+            for j in self.init_joints:
+                off = float(offsets.get(j, 0.0))
+                add(f"init.{j}", off, 0.05, off - 0.5, off + 0.5)
+        return specs
+
+    def _finish(self) -> None:
+        self._index = {p.name: k for k, p in enumerate(self.params)}
+        M = len(self.muscle_names)
+        idx = {}
+        for i, m in enumerate(self.muscle_names):
+            p = self._pname(m)
+            idx[("C0", i, i)] = self._index[f"{p}.C0"]
+            idx[("KL", i, i)] = self._index[f"{p}.KL"]
+            idx[("KF", i, i)] = self._index[f"{p}.KF"]
+            if self.length_offset != "none":
+                idx[("L0", i, i)] = self._index[f"{p}.L0"]
+        for t, s in self.pathways:
+            name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
+            for kind in ("KL", "KF") + (("L0",) if self.length_offset != "none" else ()):
+                idx[(kind, t, s)] = self._index[f"{name}.{kind}"]
+        self._slots = {}
+        for kind in ("C0", "KL", "KF", "L0"):
+            keys = [k for k in idx if k[0] == kind]
+            if keys:
+                self._slots[kind] = (np.array([k[1] for k in keys]), np.array([k[2] for k in keys]),
+                                     np.array([idx[k] for k in keys]))
+        self._M = M
+
+    # ------------------------------------------------------------------ vectors
+    @property
+    def names(self) -> list[str]:
+        return [p.name for p in self.params]
+
+    @property
+    def size(self) -> int:
+        return len(self.params)
+
+    def index(self, name: str) -> int:
+        return self._index[name]
+
+    def mean(self) -> np.ndarray:
+        return np.array([p.mean for p in self.params])
+
+    def std(self) -> np.ndarray:
+        return np.array([p.std for p in self.params])
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.array([p.lower for p in self.params]), np.array([p.upper for p in self.params])
+
+    def select(self, patterns) -> np.ndarray:
+        """Boolean (P,) mask of parameters matching any glob pattern."""
+        return np.array([any(fnmatch.fnmatchcase(n, pat) for pat in patterns) for n in self.names])
+
+    def gains(self, params: np.ndarray) -> ReflexGains:
+        """(N, P) parameters -> ReflexGains with (N, M) and (N, M, M) arrays."""
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        if x.shape[1] != self.size:
+            raise ValueError(f"expected (N, {self.size}) parameters, got {x.shape}")
+        n, M = x.shape[0], self._M
+        t, s, k = self._slots["C0"]
+        c0 = np.zeros((n, M))
+        c0[:, t] = x[:, k]
+        mats = {}
+        for kind in ("KL", "KF", "L0"):
+            if kind not in self._slots:
+                continue
+            a = np.zeros((n, M, M)) if kind != "L0" else np.ones((n, M, M))
+            t, s, k = self._slots[kind]
+            a[:, t, s] = x[:, k]
+            mats[kind] = a
+        return ReflexGains(c0, mats["KF"], mats["KL"], mats.get("L0"), self.length_offset == "rectified")
+
+    def initial_state(self, params: np.ndarray) -> InitialState:
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        n = x.shape[0]
+
+        def col(name, default=0.0):
+            return x[:, self._index[name]] if name in self._index else np.full(n, default)
+
+        joints = np.stack([col(f"init.{j}") for j in self.init_joints], axis=1) if self.init_joints else np.zeros((n, 0))
+        return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints)
+
+    # ------------------------------------------------------------------ files
+    def to_dict(self, vector: np.ndarray) -> dict:
+        return {name: float(v) for name, v in zip(self.names, np.asarray(vector, dtype=float))}
+
+    def from_dict(self, values: dict, *, base: np.ndarray | None = None) -> tuple[np.ndarray, list, list]:
+        """Vector from name -> value; returns (vector, names filled from defaults, unused names)."""
+        vec = self.mean() if base is None else np.array(base, dtype=float)
+        missing = [n for n in self.names if n not in values]
+        unused = [n for n in values if n not in self._index]
+        for n, v in values.items():
+            if n in self._index:
+                vec[self._index[n]] = float(v)
+        return vec, missing, unused
+
+    def write_file(self, path: str | Path, vector: np.ndarray, extra: dict | None = None) -> Path:
+        """YAML parameter file (name -> value, under 'parameters'), written atomically."""
+        path = Path(path)
+        doc = {"parameters": self.to_dict(vector)}
+        if extra:
+            doc.update(extra)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+        tmp.replace(path)
+        return path
+
+    def read_file(self, path: str | Path, *, base: np.ndarray | None = None) -> tuple[np.ndarray, list, list]:
+        return self.from_dict(read_parameter_file(path), base=base)
+
+    # ------------------------------------------------------------------ control law
+    def clip(self, params: np.ndarray) -> np.ndarray:
+        lo, hi = self.bounds()
+        return np.clip(params, lo, hi)
+
+
+def read_parameter_file(path: str | Path, column: str = "value") -> dict:
+    """name -> float from a parameter YAML: a flat mapping, or one under 'parameters'.
+
+    Entries may be numbers or mappings with 'value' / 'mean' / 'std' (column picks one).
+    """
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ParameterFileError(path, "<file>", "file not found") from None
+    except yaml.YAMLError as err:
+        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+    if isinstance(doc, dict) and "parameters" in doc:
+        doc = doc["parameters"]
+    if not isinstance(doc, dict) or not doc:
+        raise ParameterFileError(path, "parameters", "expected a non-empty mapping of name -> value")
+    out = {}
+    for name, v in doc.items():
+        if isinstance(v, dict):
+            if column not in v:
+                raise ParameterFileError(path, f"parameters.{name}", f"has no {column!r} entry")
+            v = v[column]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise ParameterFileError(path, f"parameters.{name}", f"expected a finite number, got {v!r}")
+        out[str(name)] = float(v)
+    return out
+
+
+def antagonistic_pairs(model: mujoco.MjModel, min_arm: float = 1e-3) -> tuple:
+    """Ordered (target, source) actuator pairs, same side, opposite moment-arm signs at 'stand'."""
+    d = stand_data(model)
+    arms = moment_arms(model, d)
+    limb_dofs = [model.jnt_dofadr[j] for j in range(model.njnt) if not model.joint(j).name.startswith("root_")]
+    sign = np.where(np.abs(arms[:, limb_dofs]) > min_arm, np.sign(arms[:, limb_dofs]), 0)
+    names = [model.actuator(i).name for i in range(model.nu)]
+    pairs = []
+    for t in range(model.nu):
+        for s in range(model.nu):
+            if t != s and names[t][:2] == names[s][:2] and np.any(sign[t] * sign[s] < 0):
+                pairs.append((t, s))
+    return tuple(pairs)
+
+
+@dataclass(frozen=True)
+class SensorMap:
+    """Where the delayed length/force sensors of each muscle sit in sensordata, and scalings."""
+
+    len_adr: np.ndarray  # (M,)
+    frc_adr: np.ndarray  # (M,)
+    lr0: np.ndarray  # (M,) m
+    l0: np.ndarray  # (M,) m
+    range0: np.ndarray  # (M,)
+    f0: np.ndarray  # (M,) N
+
+    @classmethod
+    def from_model(cls, model: mujoco.MjModel) -> "SensorMap":
+        names = [model.actuator(i).name for i in range(model.nu)]
+        len_adr = np.array([model.sensor_adr[model.sensor(f"{n}_len_delayed").id] for n in names])
+        frc_adr = np.array([model.sensor_adr[model.sensor(f"{n}_frc_delayed").id] for n in names])
+        l0, f0 = model_l0_f0(model)
+        return cls(len_adr, frc_adr, model.actuator_lengthrange[:, 0].copy(), l0,
+                   model.actuator_gainprm[:, 0].copy(), f0)
+
+    def signals(self, sensordata: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(N, nsensordata) -> delayed normalised force F (N, M) and fibre length L (N, M)."""
+        F = -sensordata[:, self.frc_adr] / self.f0
+        L = self.range0 + (sensordata[:, self.len_adr] - self.lr0) / self.l0
+        return F, L
+
+    def normalise(self, length: np.ndarray, force: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Undelayed actuator_length / actuator_force (N, M) -> (F, L) normalised."""
+        return -force / self.f0, self.range0 + (length - self.lr0) / self.l0
+
+
+def excitation(gains: ReflexGains, F: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """u (N, M) = clip(C0 + KF F + KL L, 0, 1), with the optional length offset.
+
+    Row-wise products and sums (not BLAS matmul) so that every simulation's result is
+    bit-identical whatever the batch size or composition.
+    """
+    u = gains.c0 + (gains.kf * F[:, None, :]).sum(-1)
+    if gains.l0ref is None:
+        u = u + (gains.kl * L[:, None, :]).sum(-1)
+    else:
+        dl = L[:, None, :] - gains.l0ref
+        if gains.rectified:
+            dl = np.maximum(dl, 0.0)
+        u = u + (gains.kl * dl).sum(-1)
+    return np.clip(u, 0.0, 1.0)

@@ -1,0 +1,301 @@
+"""Batched closed-loop rollouts of reflex controllers on the horse (``mujoco.batch``).
+
+``Evaluator.evaluate(params)`` runs N simulations, each with its own controller and
+initial state, applying the reflex law once per control step (the excitation is held
+for ``control_dt / dt`` physics steps) and integrating the measures at the control rate.
+Simulations are sharded over worker processes; each worker steps its shard as one
+``mujoco.batch.Batch`` with the controller vectorised over the shard.
+
+Termination per simulation: COM below ``min_com_height`` x its initial height, |root
+pitch| above ``max_pitch``, a non-finite state, or a MuJoCo reset after an instability
+(time going backwards). A terminated simulation keeps its measures up to that time.
+
+Determinism: every simulation's arithmetic is independent of the others (row-wise numpy,
+one MjData each), so results are bit-identical whatever the worker count or batch mix.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+from dataclasses import dataclass, field, replace
+
+import mujoco
+import mujoco.batch
+import numpy as np
+
+import horse_mjcf
+from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
+
+from .energetics import EnergeticsParams, metabolic_power
+from .measures import MeasureAccumulator, joint_limit_torque
+from .recording import LIMBS, Recording
+from .reflex import ReflexLayout, SensorMap, excitation
+
+
+@dataclass(frozen=True)
+class SimulationSettings:
+    """Everything a rollout needs besides the parameters. Times in s, speeds in m/s."""
+
+    variant: str = "17D50M"
+    duration: float = 10.0
+    dt: float = 0.001
+    control_dt: float = 0.005
+    min_com_height: float = 0.75  # fraction of the initial COM height
+    max_pitch: float = 0.7  # rad
+    delay_scale: float = 1.0
+    delay_overrides: dict = field(default_factory=dict)  # muscle (actuator) name -> s
+    v_min: float = 1.4
+    v_max: float = 1.6
+    weights: dict = field(default_factory=lambda: {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0})
+    effort_exponent: int = 2
+    slow_twitch: float = 0.5
+    basal_rate: float = 1.51  # W/kg
+    limit_torque_threshold: float = 0.0  # N m
+
+    @property
+    def control_steps(self) -> int:
+        return max(1, int(round(self.control_dt / self.dt)))
+
+    @property
+    def n_control(self) -> int:
+        return int(round(self.duration / (self.dt * self.control_steps)))
+
+
+def build_model(settings: SimulationSettings) -> mujoco.MjModel:
+    """The horse variant with the settings' timestep and reflex delays."""
+    spec = horse_mjcf.spec(settings.variant)
+    overrides = {}
+    for muscle, delay in settings.delay_overrides.items():
+        overrides[f"{muscle}_len_delayed"] = delay
+        overrides[f"{muscle}_frc_delayed"] = delay
+    horse_mjcf.set_timestep(spec, settings.dt, settings.delay_scale, overrides)
+    return spec.compile()
+
+
+def muscle_passive_force(l_norm: np.ndarray, f0: np.ndarray, lmax: float = LMAX, fpmax: float = FPMAX) -> np.ndarray:
+    """MuJoCo's passive muscle force magnitude (N), same shape as l_norm (mju_muscleBias)."""
+    b = 0.5 * (1.0 + lmax)
+    x1 = (l_norm - 1.0) / (b - 1.0)
+    x2 = (l_norm - b) / (b - 1.0)
+    fp = np.where(l_norm <= 1.0, 0.0, np.where(l_norm <= b, 0.5 * x1 * x1, 0.5 + x2))
+    return f0 * fpmax * fp
+
+
+@dataclass
+class EvaluationResult:
+    """Per-simulation measures, each (N,). ``terms`` holds the weighted cost terms."""
+
+    cost: np.ndarray
+    terms: dict
+    fell: np.ndarray  # bool
+    time_simulated: np.ndarray
+    recordings: list | None = None
+
+    def row(self, i: int) -> dict:
+        out = {k: float(v[i]) for k, v in self.terms.items()}
+        out.update(cost=float(self.cost[i]), fell=bool(self.fell[i]), time_simulated=float(self.time_simulated[i]))
+        return out
+
+
+class _Worker:
+    """Model, sensor map and limits of one process; runs shards of simulations."""
+
+    def __init__(self, settings: SimulationSettings, layout: ReflexLayout):
+        self.s, self.layout = settings, layout
+        self.model = build_model(settings)
+        m = self.model
+        self.sensors = SensorMap.from_model(m)
+        l0, f0 = model_l0_f0(m)
+        self.f0 = f0
+        self.energetics = EnergeticsParams(mass=muscle_mass_from(f0, l0), body_mass=float(m.body_subtreemass[0]),
+                                           slow_twitch=np.full(m.nu, settings.slow_twitch),
+                                           basal_rate=settings.basal_rate)
+        limit = [m.tendon(i) for i in range(m.ntendon) if m.tendon(i).name.endswith("_limit")]
+        self.limit_qadr = np.array([m.jnt_qposadr[m.joint(t.name[: -len("_limit")]).id] for t in limit])
+        self.limit_lo = np.array([m.tendon_lengthspring[t.id][0] for t in limit])
+        self.limit_hi = np.array([m.tendon_lengthspring[t.id][1] for t in limit])
+        self.grf_adr = np.array([m.sensor_adr[m.sensor(f"{limb}_grf").id] for limb in LIMBS])
+        self.hoof_body = np.array([m.body(b).id for b in ("l_hind_hoof", "l_fore_hoof", "r_fore_hoof", "r_hind_hoof")])
+        self.delayed = [i for i in range(m.nsensor) if m.sensor_history[i, 0] > 0]
+        self.pitch_adr = m.jnt_qposadr[m.joint("root_pitch").id]
+        self.scratch = mujoco.MjData(m)
+
+    # -------------------------------------------------------------- initial states
+    def initial_state(self, params_row: np.ndarray) -> dict:
+        """qpos, qvel, act, history rows of one simulation, sensor history prefilled."""
+        m, d = self.model, self.scratch
+        init = self.layout.initial_state(params_row[None])
+        mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
+        d.qpos[self.pitch_adr] += init.pitch[0]
+        for k, j in enumerate(init.joint_names):
+            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)
+            if jid >= 0:
+                d.qpos[m.jnt_qposadr[jid]] += init.joint_offsets[0, k]
+        d.qvel[m.jnt_dofadr[m.joint("root_x").id]] = init.forward_speed[0]
+        mujoco.mj_forward(m, d)
+        for i in self.delayed:
+            adr, dim, ns = m.sensor_adr[i], m.sensor_dim[i], m.sensor_history[i, 0]
+            mujoco.mj_initSensorHistory(m, d, i, None, np.tile(d.sensordata[adr: adr + dim], (ns, 1)).copy(), 0.0)
+        mujoco.mj_forward(m, d)
+        return {"qpos": d.qpos.copy(), "qvel": d.qvel.copy(), "act": d.act.copy(), "history": d.history.copy()}
+
+    # -------------------------------------------------------------- rollout
+    def run(self, params: np.ndarray, record: bool = False) -> dict:
+        s, m = self.s, self.model
+        params = np.atleast_2d(params)
+        n = params.shape[0]
+        gains = self.layout.gains(params)
+        batch = mujoco.batch.Batch(m, n, nthread=1)
+        f = {k: batch.bind(k) for k in ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata",
+                                        "actuator_length", "actuator_velocity", "actuator_force",
+                                        "subtree_com", "xpos")}
+        for i in range(n):
+            st = self.initial_state(params[i])
+            for k, v in st.items():
+                f[k][i] = v
+        f["time"][:] = 0.0
+        batch.forward()
+        com0 = f["subtree_com"][:, 0, :].copy()
+        acc = MeasureAccumulator(n, s.dt * s.control_steps, s.v_min, s.v_max, s.limit_torque_threshold)
+        alive = np.ones(n, dtype=bool)
+        died_at = np.full(n, s.duration)
+        rec = _Recorder(n, s.n_control) if record else None
+        t_expected = 0.0
+        for step in range(s.n_control):
+            F, L = self.sensors.signals(f["sensordata"])
+            u = excitation(gains, F, L)
+            u[~alive] = 0.0
+            f["ctrl"][:] = u
+            batch.step(nstep=s.control_steps)
+            t_expected += s.control_steps * s.dt
+            qpos, qvel = f["qpos"], f["qvel"]
+            force = -f["actuator_force"]
+            Fn, Ln = self.sensors.normalise(f["actuator_length"], f["actuator_force"])
+            passive = muscle_passive_force(Ln, self.f0)
+            power = metabolic_power(self.energetics, u, f["act"], Ln, f["actuator_velocity"], force,
+                                    np.maximum(force - passive, 0.0))
+            tau = joint_limit_torque(qpos[:, self.limit_qadr], self.limit_lo, self.limit_hi)
+            com = f["subtree_com"][:, 0, :]
+            ok = (np.isfinite(qpos).all(1) & np.isfinite(qvel).all(1) & (np.abs(f["time"] - t_expected) < 0.5 * s.dt)
+                  & (com[:, 2] >= s.min_com_height * com0[:, 2]) & (np.abs(qpos[:, self.pitch_adr]) <= s.max_pitch))
+            newly_dead = alive & ~ok
+            died_at[newly_dead] = t_expected
+            alive &= ok
+            acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
+                       np.where(alive[:, None], tau, 0.0), u)
+            if alive.any():
+                last_com = np.where(alive[:, None], com, last_com) if step else com.copy()
+            if rec is not None:
+                rec.add(step, t_expected, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
+            if not alive.any():
+                break
+        if s.n_control == 0:
+            last_com = com0
+        res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
+                         effort_exponent=s.effort_exponent)
+        out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
+               "fell": ~alive, "time_simulated": np.where(alive, s.duration, died_at)}
+        if rec is not None:
+            out["recordings"] = rec.finish(self, s)
+        return out
+
+
+class _Recorder:
+    """Per-control-step copies of what a Recording needs (for small N)."""
+
+    def __init__(self, n: int, steps: int):
+        self.rows: list = []
+
+    def add(self, step, t, f, u, force, ln, grf_adr, hoof_body, power):
+        sd = f["sensordata"]
+        grf = np.stack([sd[:, a: a + 3] for a in grf_adr], axis=1)
+        self.rows.append((t, f["qpos"].copy(), f["qvel"].copy(), u.copy(), f["act"].copy(), force.copy(), ln.copy(),
+                          grf, f["xpos"][:, hoof_body, :].copy(), f["subtree_com"][:, 0, :].copy(), power.copy()))
+
+    def finish(self, worker: "_Worker", s: SimulationSettings) -> list:
+        if not self.rows:
+            return []
+        cols = list(zip(*self.rows))
+        t = np.array(cols[0])
+        arrays = [np.stack(c, axis=1) for c in cols[1:]]
+        names = [worker.model.actuator(i).name for i in range(worker.model.nu)]
+        out = []
+        for i in range(arrays[0].shape[0]):
+            a = [x[i] for x in arrays]
+            out.append(Recording(variant=s.variant, muscle_names=names, time=t, qpos=a[0], qvel=a[1], excitation=a[2],
+                                 activation=a[3], muscle_force=a[4], fibre_length=a[5], grf=a[6], hoof_pos=a[7],
+                                 com=a[8], metabolic_power=a[9], body_mass=worker.energetics.body_mass,
+                                 meta={"dt": s.dt, "control_dt": s.dt * s.control_steps}))
+        return out
+
+
+_WORKER: _Worker | None = None
+
+
+def _init_worker(settings: SimulationSettings, layout: ReflexLayout) -> None:
+    global _WORKER
+    _WORKER = _Worker(settings, layout)
+
+
+def _run_shard(args) -> dict:
+    params, record = args
+    return _WORKER.run(params, record)
+
+
+class Evaluator:
+    """Evaluates (N, P) parameter arrays; ``workers`` processes (1 = in this process)."""
+
+    def __init__(self, settings: SimulationSettings, layout: ReflexLayout, workers: int | None = None):
+        self.settings, self.layout = settings, layout
+        self.workers = max(1, workers or os.cpu_count() or 1)
+        self._pool = None
+        self._local: _Worker | None = None
+
+    def _ensure(self):
+        if self.workers == 1:
+            if self._local is None:
+                self._local = _Worker(self.settings, self.layout)
+        elif self._pool is None:
+            ctx = mp.get_context("fork")
+            self._pool = ctx.Pool(self.workers, initializer=_init_worker, initargs=(self.settings, self.layout))
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        if self._local is None:
+            self._local = _Worker(self.settings, self.layout)
+        return self._local.model
+
+    def evaluate(self, params: np.ndarray, record: bool = False) -> EvaluationResult:
+        params = np.atleast_2d(np.asarray(params, dtype=float))
+        if params.shape[1] != self.layout.size:
+            raise ValueError(f"expected (N, {self.layout.size}) parameters, got {params.shape}")
+        self._ensure()
+        if self.workers == 1 or params.shape[0] == 1:
+            worker = self._local or _Worker(self.settings, self.layout)
+            self._local = worker
+            parts = [worker.run(params, record)]
+        else:
+            shards = [c for c in np.array_split(params, min(self.workers, params.shape[0])) if len(c)]
+            parts = self._pool.map(_run_shard, [(c, record) for c in shards])
+        terms = {k: np.concatenate([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}
+        recs = [r for p in parts for r in p.get("recordings", [])] if record else None
+        return EvaluationResult(np.concatenate([p["cost"] for p in parts]), terms,
+                                np.concatenate([p["fell"] for p in parts]),
+                                np.concatenate([p["time_simulated"] for p in parts]), recs)
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool.join()
+            self._pool = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def with_settings(settings: SimulationSettings, **changes) -> SimulationSettings:
+    return replace(settings, **changes)
