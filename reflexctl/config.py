@@ -530,10 +530,15 @@ class MeasuresConfig:
 
 @dataclass(frozen=True)
 class OptimizerConfig:
-    """CMA-ES settings; sigma0 is relative, in normalised parameter space."""
+    """CMA-ES settings.
+
+    sigma0: initial CMA-ES step in normalised parameter space, where one unit is each
+    parameter's default spread (its std in the controller layout, or the init file's
+    std scaled by ``controller.init_std_scale``): 1.0 starts with exactly those spreads.
+    """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
-    sigma0: float = _leaf(0.1, _number(gt=0.0))
+    sigma0: float = _leaf(1.0, _number(gt=0.0))
     max_generations: int = _leaf(100, _integer(ge=1))
     min_progress: float = _leaf(1.0e-5, _number(ge=0.0))
     progress_window: int = _leaf(50, _integer(ge=2))

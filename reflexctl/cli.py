@@ -1,0 +1,169 @@
+"""The ``reflexctl`` command: optimize, evaluate, bench, replay, report."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+EXIT_INPUT = 2
+
+
+def _campaign(path: str | None):
+    import horse_mjcf
+
+    from .config import campaign_from_dict, load_campaign
+
+    m = horse_mjcf.load("17D50M")
+    muscles = [m.actuator(i).name for i in range(m.nu)]
+    joints = [m.joint(j).name for j in range(m.njnt) if not m.joint(j).name.startswith("root_")]
+    if path is None:
+        return campaign_from_dict({"name": "evaluate"}, muscles=muscles, joints=joints)
+    return load_campaign(path, muscles=muscles, joints=joints)
+
+
+def cmd_optimize(a) -> int:
+    from .optimize import run_campaign
+
+    c = _campaign(a.campaign)
+    dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
+                        resume=Path(a.resume) if a.resume else None, progress=not a.quiet)
+    for d in dirs:
+        print(d)
+    return 0
+
+
+def evaluate_file(params_path: str, campaign_path: str | None, duration: float | None, workers: int | None = 1,
+                  record: bool = True):
+    """Evaluate one parameter file; returns (metrics dict, Recording or None, gait report or None)."""
+    import numpy as np
+
+    from . import gait
+    from .optimize import layout_from_campaign, settings_from_campaign
+    from .reflex import read_parameter_file
+    from .rollout import Evaluator
+
+    c = _campaign(campaign_path)
+    if duration is not None:
+        c = c.with_value("simulation.duration", duration)
+    layout = layout_from_campaign(c)
+    x, missing, unused = layout.from_dict(read_parameter_file(params_path))
+    settings = settings_from_campaign(c)
+    with Evaluator(settings, layout, workers=1) as ev:
+        res = ev.evaluate(x[None], record=record)
+    row = res.row(0)
+    metrics = {"fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
+               "mean_speed": row["mean_speed"], "mcot": row["mcot"], "cost": row["cost"],
+               "terms": {k: row[k] for k in ("gait", "mcot", "joint_limit", "effort", "distance")},
+               "missing_parameters": len(missing), "unused_parameters": len(unused)}
+    report = None
+    rec = res.recordings[0] if record and res.recordings else None
+    if rec is not None and len(rec.time) > 2:
+        report = gait.analyze(rec.time, rec.grf[:, :, [0, 2]], rec.hoof_pos[:, :, 0], rec.com[:, 0],
+                              body_weight=rec.body_mass * 9.81)
+        g = report.to_dict()
+        metrics.update(gait=g["gait"], strides=g["strides"], duty_factor=g["duty_factor"],
+                       stride_length=g["stride_length"], stride_frequency=g["stride_frequency"], froude=g["froude"])
+    _ = np
+    return metrics, rec, report
+
+
+def cmd_evaluate(a) -> int:
+    metrics, _, _ = evaluate_file(a.params, a.campaign, a.duration)
+    if a.json:
+        print(json.dumps(metrics, allow_nan=False, default=lambda v: None))
+    else:
+        for k, v in metrics.items():
+            print(f"{k:20s} {v}")
+    return 0
+
+
+def _params_of(target: str) -> tuple[Path, str | None]:
+    p = Path(target)
+    if p.is_dir():
+        if not (p / "best.yaml").exists():
+            raise FileNotFoundError(f"{p}: no best.yaml in this run folder")
+        return p / "best.yaml", str(p / "campaign.yaml") if (p / "campaign.yaml").exists() else None
+    return p, None
+
+
+def cmd_replay(a) -> int:
+    from .replay import log_recording
+
+    params, campaign = _params_of(a.target)
+    _, rec, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
+    rrd = a.rrd or (str(Path(a.target) / "replay.rrd") if Path(a.target).is_dir() else str(Path(params).with_suffix(".rrd")))
+    out = log_recording(rec, rrd_path=None if a.spawn and not a.rrd else rrd, spawn=a.spawn)
+    print(out or "viewer spawned")
+    return 0
+
+
+def cmd_report(a) -> int:
+    from .report import write_report
+
+    run = Path(a.run_dir)
+    params, campaign = _params_of(a.run_dir)
+    metrics, rec, report = evaluate_file(str(params), campaign, a.duration)
+    (run / "metrics.json").write_text(json.dumps(metrics, indent=1, default=lambda v: None), encoding="utf-8")
+    hist = run / "history.csv"
+    print(write_report(run, rec, report, metrics, history_path=hist if hist.exists() else None))
+    return 0
+
+
+def cmd_bench(a, rest) -> int:
+    from . import bench
+
+    return bench.main(rest)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="reflexctl", description=__doc__)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    o = sub.add_parser("optimize", help="run a campaign (CMA-ES)")
+    o.add_argument("campaign")
+    o.add_argument("--resume", metavar="RUN_DIR", help="continue a single run from its checkpoint")
+    o.add_argument("--workers", type=int)
+    o.add_argument("--out", help="output directory (overrides the campaign's)")
+    o.add_argument("--generations", type=int, help="max generations (overrides the campaign's)")
+    o.add_argument("--quiet", action="store_true", help="no progress line")
+    e = sub.add_parser("evaluate", help="measures of one parameter file")
+    e.add_argument("params")
+    e.add_argument("--campaign")
+    e.add_argument("--duration", type=float)
+    e.add_argument("--json", action="store_true")
+    e.add_argument("--workers", type=int)
+    r = sub.add_parser("replay", help="re-simulate and log to rerun")
+    r.add_argument("target", help="RUN_DIR or parameter file")
+    r.add_argument("--rrd")
+    r.add_argument("--spawn", action="store_true")
+    r.add_argument("--campaign")
+    r.add_argument("--duration", type=float)
+    rp = sub.add_parser("report", help="figures and report.md of a run folder")
+    rp.add_argument("run_dir")
+    rp.add_argument("--duration", type=float)
+    sub.add_parser("bench", help="throughput benchmark (see reflexctl bench --help)", add_help=False)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .config import ConfigError, format_errors
+    from .reflex import ParameterFileError
+
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["bench"]:
+        return cmd_bench(None, argv[1:])
+    a = parser().parse_args(argv)
+    try:
+        return {"optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay,
+                "report": cmd_report}[a.cmd](a)
+    except ConfigError as err:
+        print(format_errors(err), file=sys.stderr)
+        return EXIT_INPUT
+    except (ParameterFileError, FileNotFoundError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

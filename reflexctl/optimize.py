@@ -1,0 +1,282 @@
+"""CMA-ES campaigns: ask / evaluate / tell, run folders, checkpoint and resume.
+
+CMA-ES (pycma) searches a normalised space z = (x - x0) / s0 over the free parameters,
+where x0 is the initial mean and s0 each parameter's initial spread (layout defaults, or
+an init file's mean/best and std); one unit of z is one spread, and
+``optimizer.sigma0`` is the initial global step in those units. Parameter bounds map to
+z-space bounds handled by pycma's BoundTransform. Non-free parameters stay at x0.
+
+Stops: max generations, target fitness, flat fitness (population cost spread below
+``flat_fitness_tol``), or min progress: the slope of a least-squares line through the
+generation-best costs over the last ``progress_window`` generations, relative to the
+line's current value, smaller than ``min_progress``.
+
+Resume: ``checkpoint.pkl`` holds the pickled optimiser, numpy's global random state
+(pycma samples from it), the history and the best so far; 3 generations + resume + 3
+equals 6 in one go, bit for bit.
+"""
+
+from __future__ import annotations
+
+import math
+import pickle
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import cma
+import numpy as np
+
+import horse_mjcf
+
+from . import results
+from .config import Campaign
+from .reflex import ReflexLayout, read_parameter_file
+from .rollout import Evaluator, SimulationSettings
+
+
+def settings_from_campaign(c: Campaign) -> SimulationSettings:
+    v_min, v_max = c.measures.speed_range
+    return SimulationSettings(
+        variant=c.model.variant, duration=c.simulation.duration, dt=c.simulation.dt,
+        control_dt=c.simulation.control_dt, min_com_height=c.simulation.termination.min_com_height,
+        max_pitch=c.simulation.termination.max_pitch, delay_scale=c.controller.delay_scale,
+        delay_overrides=dict(c.controller.delay_overrides), v_min=v_min, v_max=v_max,
+        weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
+        slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate)
+
+
+def layout_from_campaign(c: Campaign) -> ReflexLayout:
+    model = horse_mjcf.load(c.model.variant)
+    init = c.simulation.initial_state
+    return ReflexLayout.from_model(model, symmetric=c.controller.symmetric, antagonistic=c.controller.antagonistic,
+                                   length_offset=c.controller.length_offset,
+                                   optimize_initial_state=c.controller.optimize_initial_state,
+                                   forward_speed=init.forward_speed, pitch=init.pitch,
+                                   joint_offsets=dict(init.joint_offsets))
+
+
+@dataclass
+class StartPoint:
+    """Initial mean x0 (P,), spread s0 (P,), free mask (P,) and notes about the init file."""
+
+    x0: np.ndarray
+    s0: np.ndarray
+    free: np.ndarray
+    notes: list
+
+
+def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
+    x0, s0, notes = layout.mean(), layout.std(), []
+    if c.controller.init_file is not None:
+        path = c.controller.init_file
+        doc = results.read_yaml(path)
+        column = "value"
+        if isinstance(doc, dict) and isinstance(doc.get("parameters"), dict):
+            first = next(iter(doc["parameters"].values()))
+            if isinstance(first, dict):
+                column = c.controller.init_use
+        values = read_parameter_file(path, column=column)
+        x0, missing, unused = layout.from_dict(values, base=x0)
+        if isinstance(doc, dict) and isinstance(doc.get("std"), dict):
+            s0, _, _ = layout.from_dict({k: float(v) for k, v in doc["std"].items()}, base=s0)
+        s0 = s0 * c.controller.init_std_scale
+        if missing:
+            notes.append(f"{path}: {len(missing)} parameters not in the file take their defaults: "
+                         + ", ".join(missing[:8]) + (" ..." if len(missing) > 8 else ""))
+        if unused:
+            notes.append(f"{path}: {len(unused)} names not in this layout were ignored: " + ", ".join(unused[:8]))
+    return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
+
+
+class _Stop:
+    requested = False
+
+    def __call__(self, *_):
+        if _Stop.requested:
+            raise KeyboardInterrupt
+        _Stop.requested = True
+        print("\nstopping after this generation (ctrl-C again to abort now)", file=sys.stderr)
+
+
+def _progress_stop(bests: list, window: int, min_progress: float) -> bool:
+    if min_progress <= 0 or len(bests) < window:
+        return False
+    y = np.array(bests[-window:])
+    x = np.arange(window, dtype=float)
+    slope, intercept = np.polyfit(x, y, 1)
+    trend = abs(intercept + slope * (window - 1))
+    return abs(slope) * window / max(trend, 1e-12) < min_progress
+
+
+class Optimization:
+    """One run: campaign + run folder. ``run()`` continues from a checkpoint if present."""
+
+    def __init__(self, campaign: Campaign, run_dir: Path, workers: int | None = None, progress: bool = True):
+        self.c, self.dir = campaign, Path(run_dir)
+        self.layout = layout_from_campaign(campaign)
+        self.start = start_point(campaign, self.layout)
+        self.settings = settings_from_campaign(campaign)
+        self.workers = workers or campaign.worker_count()
+        self.progress = progress
+
+    # -------------------------------------------------------------- folder
+    def _write_metadata(self) -> None:
+        self.dir.mkdir(parents=True, exist_ok=True)
+        results.atomic_write(self.dir / "campaign.yaml", self.c.to_yaml())
+        results.write_yaml(self.dir / "run.yaml", {
+            "variant": self.c.model.variant,
+            "model_sha256": results.model_hash(horse_mjcf.model_path(self.c.model.variant)),
+            "seed": self.c.optimizer.seed, "parameters": self.layout.size,
+            "free_parameters": int(self.start.free.sum()), "versions": results.package_versions(),
+            "notes": self.start.notes})
+
+    def _x(self, z: np.ndarray) -> np.ndarray:
+        x = np.tile(self.start.x0, (len(z), 1))
+        x[:, self.start.free] = self.start.x0[self.start.free] + self.start.s0[self.start.free] * np.asarray(z)
+        return self.layout.clip(x)
+
+    def _new_state(self) -> dict:
+        free = self.start.free
+        lo, hi = self.layout.bounds()
+        zlo = (lo[free] - self.start.x0[free]) / self.start.s0[free]
+        zhi = (hi[free] - self.start.x0[free]) / self.start.s0[free]
+        popsize = self.c.optimizer.population_size(int(free.sum()))
+        opts = {"seed": self.c.optimizer.seed, "popsize": popsize, "bounds": [list(zlo), list(zhi)],
+                "verbose": -9, "maxiter": 10**9, "tolflatfitness": 10**9, "tolfun": 0, "tolfunhist": 0,
+                "tolx": 0, "tolstagnation": 10**9}
+        es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), self.c.optimizer.sigma0, opts)
+        return {"es": es, "rng": np.random.get_state(), "history": [], "best_cost": math.inf, "best_x": None,
+                "best_measures": None, "generation": 0, "evaluations": 0, "wall_s": 0.0, "stop": None}
+
+    def _save(self, st: dict) -> None:
+        results.atomic_write(self.dir / "checkpoint.pkl", pickle.dumps(st))
+        results.atomic_write(self.dir / "history.csv", results.history_text(st["history"]))
+
+    def _load(self) -> dict | None:
+        path = self.dir / "checkpoint.pkl"
+        return pickle.loads(path.read_bytes()) if path.exists() else None
+
+    def _write_best(self, st: dict) -> None:
+        self.layout.write_file(self.dir / "best.yaml", st["best_x"], extra={
+            "generation": st["generation"], "cost": float(st["best_cost"]), "measures": st["best_measures"],
+            "mean": self.layout.to_dict(self._x(np.asarray(st["es"].mean)[None])[0]),
+            "std": self.layout.to_dict(self._std(st))})
+
+    def _std(self, st: dict) -> np.ndarray:
+        s = self.start.s0.copy()
+        es = st["es"]
+        s[self.start.free] = self.start.s0[self.start.free] * es.sigma * np.asarray(es.sigma_vec.scaling) * np.sqrt(np.diag(es.C))
+        return s
+
+    # -------------------------------------------------------------- loop
+    def run(self, max_generations: int | None = None) -> dict:
+        st = self._load()
+        if st is None:
+            self._write_metadata()
+            st = self._new_state()
+        if st["stop"] and max_generations is None:
+            return st
+        o = self.c.optimizer
+        limit = max_generations if max_generations is not None else o.max_generations
+        np.random.set_state(st["rng"])
+        es = st["es"]
+        _Stop.requested = False
+        old = signal.signal(signal.SIGINT, _Stop()) if _is_main_thread() else None
+        try:
+            with Evaluator(self.settings, self.layout, self.workers) as ev:
+                while st["generation"] < limit and not _Stop.requested:
+                    t0 = time.perf_counter()
+                    z = np.array(es.ask())
+                    x = self._x(z)
+                    res = ev.evaluate(x)
+                    costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
+                    es.tell(list(z), list(costs))
+                    st["generation"] += 1
+                    st["evaluations"] += len(z)
+                    dt = time.perf_counter() - t0
+                    st["wall_s"] += dt
+                    k = int(np.argmin(costs))
+                    if costs[k] < st["best_cost"]:
+                        st["best_cost"], st["best_x"], st["best_measures"] = float(costs[k]), x[k].copy(), res.row(k)
+                        improved = True
+                    else:
+                        improved = False
+                    b = res.row(k)
+                    st["history"].append({
+                        "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
+                        "median": float(np.median(costs)), "sigma": float(es.sigma),
+                        **{f"best_{t}": b[t] for t in ("mcot", "gait", "joint_limit", "effort", "mean_speed", "time_simulated")},
+                        "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) / dt, 3)})
+                    st["stop"] = self._stop_reason(st, costs)
+                    st["rng"] = np.random.get_state()
+                    if improved:
+                        self._write_best(st)
+                    self._save(st)
+                    self._show(st, limit, dt)
+                    if st["stop"]:
+                        break
+        finally:
+            if old is not None:
+                signal.signal(signal.SIGINT, old)
+        if self.progress:
+            print(file=sys.stderr)
+        return st
+
+    def _stop_reason(self, st: dict, costs: np.ndarray) -> str | None:
+        o = self.c.optimizer
+        if o.target_fitness is not None and st["best_cost"] <= o.target_fitness:
+            return "target fitness"
+        if np.ptp(costs) <= o.flat_fitness_tol:
+            return "flat fitness"
+        if _progress_stop([h["best"] for h in st["history"]], o.progress_window, o.min_progress):
+            return "min progress"
+        if st["generation"] >= o.max_generations:
+            return "max generations"
+        return None
+
+    def _show(self, st: dict, limit: int, dt: float) -> None:
+        if not self.progress:
+            return
+        h = st["history"][-1]
+        eta = (limit - st["generation"]) * st["wall_s"] / st["generation"]
+        print(f"\r{self.dir.name}: gen {st['generation']}/{limit} best {st['best_cost']:.4g} "
+              f"median {h['median']:.4g} sigma {h['sigma']:.3g} {h['evals_per_s']:.1f} eval/s "
+              f"ETA {eta / 60:.1f} min   ", end="", file=sys.stderr, flush=True)
+
+
+def _is_main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
+def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | None = None,
+                 generations: int | None = None, resume: Path | None = None, progress: bool = True) -> list[Path]:
+    """Run every (sweep value x seed) run of a campaign; a sweep continues from the previous best."""
+    base = Path(out) if out is not None else campaign.output
+    if generations is not None:
+        campaign = campaign.with_value("optimizer.max_generations", generations)
+    runs = campaign.expand_runs()
+    dirs = []
+    previous_best: dict[int, Path] = {}
+    for name, c in runs:
+        run_dir = (Path(resume) if resume is not None and len(runs) == 1 else base / name)
+        seed = c.optimizer.seed
+        if campaign.sweep is not None and seed in previous_best:
+            c = c.with_value("controller.init_file", str(previous_best[seed]))
+            c = c.with_value("controller.init_use", "best")
+        opt = Optimization(c, run_dir, workers=workers, progress=progress)
+        for note in opt.start.notes:
+            print(note, file=sys.stderr)
+        st = opt.run()
+        if (run_dir / "best.yaml").exists():
+            previous_best[seed] = run_dir / "best.yaml"
+        dirs.append(run_dir)
+        if _Stop.requested:
+            break
+        print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
+              file=sys.stderr)
+    return dirs

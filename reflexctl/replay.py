@@ -1,0 +1,507 @@
+"""Replay a :class:`~reflexctl.recording.Recording` in the rerun viewer (rerun-sdk 0.41).
+
+Kinematics are re-computed from ``recording.qpos`` (one ``mujoco.mj_forward`` per logged
+frame); everything else is read from the recording. Data go to a fresh
+``rr.RecordingStream`` (never the global one), sent column by column with
+``send_columns``, so two calls in one process never mix.
+
+Conventions
+-----------
+- World frame of the model: x forward, z up, metres (``world`` is logged as
+  ``RIGHT_HAND_Z_UP``).
+- Timeline ``sim_time``: a duration in seconds, equal to ``recording.time``.
+- 3D frames are subsampled to ``fps``: the first sample at or after each multiple of
+  ``1 / fps`` from ``time[0]``. Plots use every sample unless ``plot_fps`` is given.
+- Quaternions are sent to rerun as xyzw (MuJoCo stores wxyz).
+- One body weight (BW) = ``recording.body_mass * |gravity|`` N.
+
+Entity paths
+------------
+- ``world/bodies/<body>``: ``Transform3D`` per frame (body pose in the world frame).
+- ``world/bodies/<body>/{capsules,ellipsoids,boxes,cylinders}``: static visual geometry
+  in the body frame (geom groups ``GEOM_GROUPS``; planes and invisible geoms skipped).
+- ``world/muscles/<muscle>``: ``LineStrips3D`` per frame, the tendon path (m), coloured by
+  activation (blue = 0 to red = 1).
+- ``world/grf/<limb>``: ``Arrows3D`` per frame from the hoof body origin, the force of the
+  floor on the hoof, ``grf_scale`` m per BW. Limbs LH, LF, RF, RH.
+- ``world/com_path``: static ``LineStrips3D`` of the whole COM path (m);
+  ``world/com``: ``Points3D`` per frame, the current COM.
+- ``plots/forward_speed``: COM x velocity, m/s (finite differences of ``recording.com``).
+- ``plots/grf_bw/<limb>``: vertical GRF, BW.
+- ``plots/excitation/<muscle>``, ``plots/activation/<muscle>``: in [0, 1].
+- ``plots/metabolic_power``: whole-body metabolic power, W.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from .recording import LIMBS, Recording
+
+TIMELINE = "sim_time"
+GEOM_GROUPS = (0, 1, 2)  # 1 = bones, 2 = hoof spheres; 3-5 are contact/wrap helpers
+LIMB_COLORS = {"LH": (31, 119, 180), "LF": (255, 127, 14), "RF": (44, 160, 44), "RH": (214, 39, 40)}
+COM_COLOR = (255, 215, 0)
+MUSCLE_RADIUS = 0.006  # m, line-strip radius of a tendon path
+ARROW_RADIUS = 0.01  # m
+_CAPSULE, _SPHERE, _CYLINDER = (int(t) for t in (
+    mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_CYLINDER))
+_GEOM_KINDS = {  # mjtGeom -> entity suffix of the drawn archetype
+    _CAPSULE: "capsules",
+    _SPHERE: "ellipsoids",
+    int(mujoco.mjtGeom.mjGEOM_ELLIPSOID): "ellipsoids",
+    int(mujoco.mjtGeom.mjGEOM_BOX): "boxes",
+    _CYLINDER: "cylinders",
+}
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """Forward kinematics at the logged frames (F frames, B bodies, M muscles).
+
+    Attributes:
+        xpos: body positions, m, shape (F, B, 3).
+        xquat: body orientations, wxyz, shape (F, B, 4).
+        tendon_paths: ``tendon_paths[k][f]`` = path of muscle k at frame f, m, shape (P, 3).
+        hoof_pos: hoof body positions, m, shape (F, 4, 3), LIMBS order.
+    """
+
+    xpos: np.ndarray
+    xquat: np.ndarray
+    tendon_paths: list[list[np.ndarray]]
+    hoof_pos: np.ndarray
+
+
+# ------------------------------------------------------------------ small helpers
+
+
+def frame_indices(time: np.ndarray, fps: float | None) -> np.ndarray:
+    """Indices of the samples logged at ``fps`` frames per second.
+
+    Args:
+        time: sample times, s, shape (T,), increasing.
+        fps: frames per second; None = every sample.
+
+    Returns:
+        Increasing unique indices into ``time``, shape (F,).
+    """
+    n = len(time)
+    if fps is None or n == 0:
+        return np.arange(n)
+    if fps <= 0:
+        raise ValueError(f"fps must be > 0, got {fps}")
+    n_frames = int(np.floor((time[-1] - time[0]) * fps + 1e-9)) + 1
+    targets = time[0] + np.arange(n_frames) / fps
+    idx = np.searchsorted(time, targets - 1e-9)  # tolerance for float time stamps
+    return np.unique(np.clip(idx, 0, n - 1))
+
+
+def activation_colors(activation: np.ndarray) -> np.ndarray:
+    """RGB colours blue (a = 0) to red (a = 1); activation shape (...,) -> (..., 3) uint8."""
+    a = np.clip(np.asarray(activation, dtype=float), 0.0, 1.0)[..., None]
+    blue, red = np.array([0.0, 0.0, 255.0]), np.array([255.0, 0.0, 0.0])
+    return np.round((1.0 - a) * blue + a * red).astype(np.uint8)
+
+
+def wxyz_to_xyzw(q: np.ndarray) -> np.ndarray:
+    """Reorder quaternions, shape (..., 4): MuJoCo wxyz -> rerun xyzw."""
+    return np.asarray(q)[..., [1, 2, 3, 0]]
+
+
+def quat_to_mat(q: np.ndarray) -> np.ndarray:
+    """Rotation matrix (3, 3) of a unit quaternion q (wxyz, shape (4,))."""
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(q, dtype=float))
+    return mat.reshape(3, 3)
+
+
+def capsule_pose(pos: np.ndarray, quat: np.ndarray, half_length: float) -> np.ndarray:
+    """Start of a rerun capsule (which runs from its translation along local +z).
+
+    Args:
+        pos: MuJoCo capsule centre in the parent frame, m, shape (3,).
+        quat: its orientation, wxyz, shape (4,) (the capsule axis is its local z).
+        half_length: half the length of the cylindrical part, m.
+
+    Returns:
+        Translation of the capsule's first end-cap centre, m, shape (3,).
+    """
+    return np.asarray(pos, dtype=float) - quat_to_mat(quat)[:, 2] * half_length
+
+
+def tendon_path(model: mujoco.MjModel, data: mujoco.MjData, tendon_id: int) -> np.ndarray:
+    """World path of a spatial tendon after ``mj_forward``, m, shape (P, 3).
+
+    The sites and wrap tangent points of ``data.wrap_xpos``, with the arc around each
+    engaged wrap geom filled in (``data.wrap_obj`` marks two tangent points of geom g with
+    g; sites and pulleys are negative). Points exactly at the origin are dropped as unused
+    wrap slots; MuJoCo 4.0.1 already leaves disengaged wraps out of ``ten_wrapnum``.
+    """
+    adr, num = data.ten_wrapadr[tendon_id], data.ten_wrapnum[tendon_id]
+    pts = data.wrap_xpos.reshape(-1, 3)[adr : adr + num]
+    obj = data.wrap_obj.reshape(-1)[adr : adr + num]
+    used = np.any(pts != 0.0, axis=1)
+    out: list[np.ndarray] = []
+    for i in np.flatnonzero(used):
+        out.append(pts[i])
+        if i + 1 < num and used[i + 1] and obj[i] >= 0 and obj[i + 1] == obj[i]:
+            out.extend(wrap_arc(model, data, int(obj[i]), pts[i], pts[i + 1]))
+    return np.array(out).reshape(-1, 3)
+
+
+def wrap_arc(model: mujoco.MjModel, data: mujoco.MjData, geom: int, p0: np.ndarray,
+             p1: np.ndarray, max_step: float = np.pi / 36) -> np.ndarray:
+    """Interior points of the tendon arc from p0 to p1 (m, world) on a wrap geom, shape (K, 3).
+
+    Cylinder: helix about the geom's z axis (shorter way round, z linear); sphere: great
+    circle. Steps of at most ``max_step`` rad. Other geom types give no points.
+    """
+    centre, rot = data.geom_xpos[geom], data.geom_xmat[geom].reshape(3, 3)
+    a, b = rot.T @ (p0 - centre), rot.T @ (p1 - centre)  # geom frame
+    gtype = int(model.geom_type[geom])
+    if gtype == _CYLINDER:
+        t0, t1 = np.arctan2(a[1], a[0]), np.arctan2(b[1], b[0])
+        dt = (t1 - t0 + np.pi) % (2 * np.pi) - np.pi
+        s = _arc_fractions(abs(dt), max_step)
+        r = 0.5 * (np.hypot(a[0], a[1]) + np.hypot(b[0], b[1]))
+        ang = t0 + s * dt
+        local = np.column_stack([r * np.cos(ang), r * np.sin(ang), a[2] + s * (b[2] - a[2])])
+    elif gtype == _SPHERE:
+        r = 0.5 * (np.linalg.norm(a) + np.linalg.norm(b))
+        ua, ub = a / np.linalg.norm(a), b / np.linalg.norm(b)
+        theta = float(np.arccos(np.clip(ua @ ub, -1.0, 1.0)))
+        s = _arc_fractions(theta, max_step)
+        if theta < 1e-9:
+            return np.empty((0, 3))
+        local = r * (np.outer(np.sin((1 - s) * theta), ua) + np.outer(np.sin(s * theta), ub)) / np.sin(theta)
+    else:
+        return np.empty((0, 3))
+    return centre + local @ rot.T
+
+
+def _arc_fractions(angle: float, max_step: float) -> np.ndarray:
+    """Fractions in (0, 1) of the interior points of an arc of ``angle`` rad, shape (K,)."""
+    n = int(np.ceil(angle / max_step))
+    return np.arange(1, n) / n if n > 1 else np.empty(0)
+
+
+def muscle_tendon_ids(model: mujoco.MjModel, names: list[str]) -> list[int]:
+    """Tendon id of each muscle: its actuator's tendon, else the tendon of the same name."""
+    ids = []
+    for name in names:
+        try:
+            act = model.actuator(name)
+        except KeyError:
+            ids.append(model.tendon(name).id)
+            continue
+        if int(model.actuator_trntype[act.id]) != int(mujoco.mjtTrn.mjTRN_TENDON):
+            raise ValueError(f"actuator {name!r} does not act on a tendon")
+        ids.append(int(model.actuator_trnid[act.id, 0]))
+    return ids
+
+
+def hoof_body_ids(model: mujoco.MjModel) -> list[int]:
+    """Body id of each limb's hoof (LIMBS order): the body of the geoms named ``<limb>_*``."""
+    ids = []
+    for limb in LIMBS:
+        bodies = {
+            int(model.geom_bodyid[g])
+            for g in range(model.ngeom)
+            if model.geom(g).name.startswith(f"{limb}_")
+        }
+        if len(bodies) != 1:
+            raise ValueError(f"expected the geoms {limb}_* on one hoof body, found {len(bodies)}")
+        ids.append(bodies.pop())
+    return ids
+
+
+def body_weight(recording: Recording, model: mujoco.MjModel) -> float:
+    """One body weight, N."""
+    return float(recording.body_mass * np.linalg.norm(model.opt.gravity))
+
+
+# ------------------------------------------------------------------ kinematics
+
+
+def compute_kinematics(
+    model: mujoco.MjModel, qpos: np.ndarray, tendon_ids: list[int], hoofs: list[int]
+) -> Kinematics:
+    """Run ``mj_forward`` on each row of ``qpos`` (shape (F, nq)) and collect poses/paths."""
+    data = mujoco.MjData(model)
+    n = len(qpos)
+    xpos = np.empty((n, model.nbody, 3))
+    xquat = np.empty((n, model.nbody, 4))
+    paths: list[list[np.ndarray]] = [[] for _ in tendon_ids]
+    for f, q in enumerate(qpos):
+        data.qpos[:] = q
+        mujoco.mj_forward(model, data)
+        xpos[f], xquat[f] = data.xpos, data.xquat
+        for k, t in enumerate(tendon_ids):
+            paths[k].append(tendon_path(model, data, t))
+    return Kinematics(xpos, xquat, paths, xpos[:, hoofs])
+
+
+# ------------------------------------------------------------------ static geometry
+
+
+def _geom_archetypes(model: mujoco.MjModel, body: int, groups: tuple[int, ...]) -> dict:
+    """Visual geoms of a body as ``{entity suffix: rerun archetype}`` in the body frame."""
+    parts: dict[str, dict[str, list]] = {}
+    for g in np.flatnonzero(model.geom_bodyid == body):
+        kind = _geom_kind(model, g, groups)
+        if kind is None:
+            continue
+        size, pos, quat = model.geom_size[g], model.geom_pos[g], model.geom_quat[g]
+        p = parts.setdefault(kind, {"a": [], "b": [], "pos": [], "quat": [], "rgba": []})
+        gtype = int(model.geom_type[g])
+        if gtype == _CAPSULE:
+            p["a"].append(2.0 * size[1])  # length
+            p["b"].append(size[0])  # radius
+            pos = capsule_pose(pos, quat, size[1])
+        elif gtype == _CYLINDER:
+            p["a"].append(2.0 * size[1])
+            p["b"].append(size[0])
+        elif gtype == _SPHERE:
+            p["a"].append(np.full(3, size[0]))  # half sizes
+        else:
+            p["a"].append(size.copy())  # half sizes (ellipsoid, box)
+        p["pos"].append(pos)
+        p["quat"].append(wxyz_to_xyzw(quat))
+        p["rgba"].append(np.round(model.geom_rgba[g] * 255).astype(np.uint8))
+    return {kind: _archetype(kind, p) for kind, p in parts.items()}
+
+
+def _geom_kind(model: mujoco.MjModel, g: int, groups: tuple[int, ...]) -> str | None:
+    """Entity suffix of a drawable visual geom, or None to skip it."""
+    if model.geom_group[g] not in groups or model.geom_rgba[g, 3] == 0.0:
+        return None
+    return _GEOM_KINDS.get(int(model.geom_type[g]))  # planes, meshes, hfields: not drawn
+
+
+def _archetype(kind: str, p: dict[str, list]):
+    """Build the rerun archetype of one geometry kind from its collected instances."""
+    common = dict(quaternions=p["quat"], colors=p["rgba"], fill_mode=rr.components.FillMode.Solid)
+    if kind == "capsules":
+        return rr.Capsules3D(lengths=p["a"], radii=p["b"], translations=p["pos"], **common)
+    if kind == "cylinders":
+        return rr.Cylinders3D(lengths=p["a"], radii=p["b"], centers=p["pos"], **common)
+    if kind == "ellipsoids":
+        return rr.Ellipsoids3D(half_sizes=p["a"], centers=p["pos"], **common)
+    return rr.Boxes3D(half_sizes=p["a"], centers=p["pos"], **common)
+
+
+def log_geometry(rec: rr.RecordingStream, model: mujoco.MjModel, groups=GEOM_GROUPS) -> None:
+    """Log every body's visual geometry once, static, under ``world/bodies/<body>/``."""
+    for b in range(1, model.nbody):
+        for kind, arch in _geom_archetypes(model, b, tuple(groups)).items():
+            rec.log(f"world/bodies/{model.body(b).name}/{kind}", arch, static=True)
+
+
+# ------------------------------------------------------------------ time-varying data
+
+
+def _time(times: np.ndarray) -> list[rr.TimeColumn]:
+    """The ``sim_time`` index of one ``send_columns`` call (times in s, shape (F,))."""
+    return [rr.TimeColumn(TIMELINE, duration=np.asarray(times, dtype=float))]
+
+
+def log_bodies(rec: rr.RecordingStream, model: mujoco.MjModel, times: np.ndarray,
+               kin: Kinematics) -> None:
+    """One ``Transform3D`` column per body (world pose at each frame)."""
+    for b in range(1, model.nbody):
+        cols = rr.Transform3D.columns(
+            translation=kin.xpos[:, b], quaternion=wxyz_to_xyzw(kin.xquat[:, b])
+        )
+        rec.send_columns(f"world/bodies/{model.body(b).name}", indexes=_time(times), columns=cols)
+
+
+def log_muscles(rec: rr.RecordingStream, names: list[str], times: np.ndarray,
+                kin: Kinematics, activation: np.ndarray) -> None:
+    """Tendon paths per frame, coloured by activation (shape (F, M), in [0, 1])."""
+    colors = activation_colors(activation)
+    for k, name in enumerate(names):
+        cols = rr.LineStrips3D.columns(
+            strips=kin.tendon_paths[k], colors=colors[:, k], radii=np.full(len(times), MUSCLE_RADIUS)
+        )
+        rec.send_columns(f"world/muscles/{name}", indexes=_time(times), columns=cols)
+
+
+def log_grf_arrows(rec: rr.RecordingStream, times: np.ndarray, origins: np.ndarray,
+                   grf: np.ndarray, weight: float, scale: float) -> None:
+    """GRF arrows per limb: origins (F, 4, 3) m, grf (F, 4, 3) N, ``scale`` m per BW."""
+    vectors = grf * (scale / weight)
+    for j, limb in enumerate(LIMBS):
+        rec.log(f"world/grf/{limb}", rr.Arrows3D.from_fields(colors=LIMB_COLORS[limb],
+                                                             radii=ARROW_RADIUS), static=True)
+        cols = rr.Arrows3D.columns(origins=origins[:, j], vectors=vectors[:, j])
+        rec.send_columns(f"world/grf/{limb}", indexes=_time(times), columns=cols)
+
+
+def log_com(rec: rr.RecordingStream, times: np.ndarray, com: np.ndarray) -> None:
+    """Static whole COM path and the current COM point per frame (com (F, 3), m)."""
+    rec.log("world/com_path", rr.LineStrips3D([com], colors=COM_COLOR, radii=0.004), static=True)
+    rec.log("world/com", rr.Points3D.from_fields(colors=COM_COLOR, radii=0.03), static=True)
+    rec.send_columns("world/com", indexes=_time(times), columns=rr.Points3D.columns(positions=com))
+
+
+def forward_speed(time: np.ndarray, com: np.ndarray) -> np.ndarray:
+    """COM x velocity, m/s, shape (T,), by finite differences (zeros for T < 2)."""
+    if len(time) < 2:
+        return np.zeros(len(time))
+    return np.gradient(com[:, 0], time)
+
+
+def _scalars(rec: rr.RecordingStream, path: str, times: np.ndarray, values: np.ndarray,
+             name: str, color=None) -> None:
+    """One plotted series: static style, then the values (shape (F,)) as one column."""
+    rec.log(path, rr.SeriesLines(names=name, colors=color), static=True)
+    rec.send_columns(path, indexes=_time(times), columns=rr.Scalars.columns(scalars=values))
+
+
+def log_plots(rec: rr.RecordingStream, recording: Recording, idx: np.ndarray,
+              weight: float) -> None:
+    """Time series under ``plots/`` at the samples ``idx`` (shape (S,))."""
+    t = recording.time[idx]
+    speed = forward_speed(recording.time, recording.com)[idx]
+    _scalars(rec, "plots/forward_speed", t, speed, "forward speed (m/s)")
+    for j, limb in enumerate(LIMBS):
+        grf_bw = recording.grf[idx, j, 2] / weight
+        _scalars(rec, f"plots/grf_bw/{limb}", t, grf_bw, limb, LIMB_COLORS[limb])
+    for k, name in enumerate(recording.muscle_names):
+        _scalars(rec, f"plots/excitation/{name}", t, recording.excitation[idx, k], name)
+        _scalars(rec, f"plots/activation/{name}", t, recording.activation[idx, k], name)
+    _scalars(rec, "plots/metabolic_power", t, recording.metabolic_power[idx], "metabolic power (W)")
+
+
+# ------------------------------------------------------------------ stream and entry point
+
+
+def blueprint() -> rrb.Blueprint:
+    """Default layout: the 3D horse beside speed, GRF, muscle and power plots."""
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(origin="world", name="horse"),
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="plots/forward_speed", name="forward speed (m/s)"),
+                rrb.TimeSeriesView(origin="plots/grf_bw", name="vertical GRF (BW)"),
+                rrb.Tabs(
+                    rrb.TimeSeriesView(origin="plots/activation", name="activation"),
+                    rrb.TimeSeriesView(origin="plots/excitation", name="excitation"),
+                ),
+                rrb.TimeSeriesView(origin="plots/metabolic_power", name="metabolic power (W)"),
+            ),
+            column_shares=[2, 1],
+        )
+    )
+
+
+def open_stream(app_id: str, rrd_path: Path | None, spawn: bool) -> rr.RecordingStream:
+    """A fresh (non-global) recording stream writing to ``rrd_path`` and/or a spawned viewer."""
+    rec = rr.RecordingStream(app_id)
+    bp = blueprint()
+    if spawn and rrd_path is not None:
+        rec.spawn(connect=False)
+        rec.set_sinks(rr.GrpcSink(), rr.FileSink(str(rrd_path)), default_blueprint=bp)
+    elif spawn:
+        rec.spawn(default_blueprint=bp)
+    else:
+        rec.save(rrd_path, default_blueprint=bp)
+    return rec
+
+
+def _check_shapes(recording: Recording, model: mujoco.MjModel) -> None:
+    """Raise ValueError when the recording does not fit the model."""
+    n, m = len(recording.time), len(recording.muscle_names)
+    expected = {
+        "qpos": (n, model.nq), "excitation": (n, m), "activation": (n, m), "grf": (n, 4, 3),
+        "com": (n, 3), "metabolic_power": (n,),
+    }
+    for name, shape in expected.items():
+        got = np.shape(getattr(recording, name))
+        if got != shape:
+            raise ValueError(f"recording.{name} has shape {got}, expected {shape}")
+
+
+def log_recording(
+    recording: Recording,
+    model: mujoco.MjModel | None = None,
+    *,
+    rrd_path: str | Path | None = None,
+    spawn: bool = False,
+    app_id: str = "reflexctl",
+    fps: float = 100.0,
+    plot_fps: float | None = None,
+    grf_scale: float = 1.0,
+) -> Path | None:
+    """Log a recording to rerun (see the module docstring for the entity layout).
+
+    Args:
+        recording: the rollout; its arrays share T samples.
+        model: the horse model; default ``horse_mjcf.load(recording.variant)``.
+        rrd_path: .rrd file to write (parent folders are created).
+        spawn: open a rerun viewer and stream to it (also writes ``rrd_path`` if given).
+        app_id: rerun application id.
+        fps: 3D frames per second of ``sim_time`` (bodies, muscles, GRF arrows, COM).
+        plot_fps: samples per second of the plots; None = every recorded sample.
+        grf_scale: GRF arrow length, m per body weight.
+
+    Returns:
+        The .rrd path written, or None when only a viewer was spawned.
+    """
+    if rrd_path is None and not spawn:
+        raise ValueError("give rrd_path, spawn=True, or both")
+    if model is None:
+        import horse_mjcf
+
+        model = horse_mjcf.load(recording.variant)
+    _check_shapes(recording, model)
+    path = None if rrd_path is None else Path(rrd_path)
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+
+    idx = frame_indices(recording.time, fps)
+    times = recording.time[idx]
+    kin = compute_kinematics(model, recording.qpos[idx], muscle_tendon_ids(model, recording.muscle_names),
+                             hoof_body_ids(model))
+    weight = body_weight(recording, model)
+
+    rec = open_stream(app_id, path, spawn)
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    log_geometry(rec, model)
+    log_bodies(rec, model, times, kin)
+    log_muscles(rec, recording.muscle_names, times, kin, recording.activation[idx])
+    log_grf_arrows(rec, times, kin.hoof_pos, recording.grf[idx], weight, grf_scale)
+    log_com(rec, times, recording.com[idx])
+    log_plots(rec, recording, frame_indices(recording.time, plot_fps), weight)
+    rec.flush()
+    rec.disconnect()  # closes the file sink (footer written)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m reflexctl.replay rec.npz [-o out.rrd] [--spawn] [--fps 100]``."""
+    parser = argparse.ArgumentParser(prog="python -m reflexctl.replay", description=__doc__.splitlines()[0])
+    parser.add_argument("recording", type=Path, help="a Recording .npz")
+    parser.add_argument("-o", "--output", type=Path, default=None, help=".rrd to write (default: next to the input)")
+    parser.add_argument("--spawn", action="store_true", help="open the rerun viewer")
+    parser.add_argument("--fps", type=float, default=100.0, help="3D frames per second")
+    args = parser.parse_args(argv)
+    out = args.output
+    if out is None and not args.spawn:
+        out = args.recording.with_suffix(".rrd")
+    written = log_recording(Recording.load(args.recording), rrd_path=out, spawn=args.spawn, fps=args.fps)
+    if written is not None:
+        print(f"wrote {written}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

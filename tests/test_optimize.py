@@ -1,0 +1,83 @@
+"""Campaign runs: resume == uninterrupted, run folder contents, CLI errors."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from reflexctl import cli
+from reflexctl.config import campaign_from_dict
+from reflexctl.optimize import Optimization
+from reflexctl.results import read_history
+
+EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
+
+
+def _campaign(tmp_path, **opt):
+    return campaign_from_dict({"name": "t", "simulation": {"duration": 0.25},
+                               "optimizer": {"population": 5, "max_generations": 6, "seed": 7, **opt},
+                               "workers": 1}, base_dir=tmp_path)
+
+
+def test_resume_equals_uninterrupted(tmp_path):
+    c = _campaign(tmp_path)
+    one = Optimization(c, tmp_path / "one", progress=False).run()
+    Optimization(c, tmp_path / "two", progress=False).run(max_generations=3)
+    two = Optimization(c, tmp_path / "two", progress=False).run()
+    assert two["generation"] == one["generation"] == 6
+    h1, h2 = read_history(tmp_path / "one" / "history.csv"), read_history(tmp_path / "two" / "history.csv")
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    assert strip(h1) == strip(h2)
+    assert (tmp_path / "one" / "best.yaml").read_text().split("mean:")[0] == \
+        (tmp_path / "two" / "best.yaml").read_text().split("mean:")[0]
+    assert (one["best_x"] == two["best_x"]).all()
+
+
+def test_run_folder_contents(tmp_path):
+    c = _campaign(tmp_path, max_generations=2)
+    Optimization(c, tmp_path / "run", progress=False).run()
+    files = {p.name for p in (tmp_path / "run").iterdir()}
+    assert {"campaign.yaml", "run.yaml", "history.csv", "best.yaml", "checkpoint.pkl"} <= files
+    assert not [f for f in files if ".tmp" in f]
+    meta = yaml.safe_load((tmp_path / "run" / "run.yaml").read_text())
+    assert meta["variant"] == "17D50M" and len(meta["model_sha256"]) == 64 and meta["seed"] == 7
+    best = yaml.safe_load((tmp_path / "run" / "best.yaml").read_text())
+    assert "l_glut_med.C0" not in best["parameters"] and "glut_med.C0" in best["parameters"]
+    assert len(read_history(tmp_path / "run" / "history.csv")) == 2
+
+
+def test_smoke_campaign_via_cli(tmp_path, capsys):
+    rc = cli.main(["optimize", str(EXPERIMENTS / "smoke.yaml"), "--out", str(tmp_path), "--quiet", "--generations", "2"])
+    assert rc == 0
+    run = tmp_path / "smoke_seed-1"
+    assert len(read_history(run / "history.csv")) == 2
+    rc = cli.main(["evaluate", str(run / "best.yaml"), "--campaign", str(run / "campaign.yaml"), "--duration", "0.3", "--json"])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    for key in ("fell", "time_simulated", "target_speed", "mean_speed", "mcot", "cost", "gait", "strides",
+                "duty_factor", "stride_length"):
+        assert key in out
+
+
+@pytest.mark.parametrize("doc, key", [
+    ({"name": "x", "simulation": {"duration": -1}}, "simulation.duration"),
+    ({"name": "x", "optimizer": {"population": 1}}, "optimizer.population"),
+    ({"name": "x", "controller": {"delay_overrides": {"l_nope": 0.01}}}, "controller.delay_overrides.l_nope"),
+    ({"name": "x", "controller": {"init_file": "missing.yaml"}}, "controller.init_file"),
+    ({"name": "x", "optimiser": {}}, "optimiser"),
+])
+def test_bad_campaign_exits_2_and_writes_nothing(tmp_path, capsys, doc, key):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump({**doc, "output": str(tmp_path / "out")}))
+    assert cli.main(["optimize", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.yaml" in err and key in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_bad_parameter_file_exits_2(tmp_path, capsys):
+    p = tmp_path / "p.yaml"
+    p.write_text("parameters: {glut_med.C0: abc}\n")
+    assert cli.main(["evaluate", str(p)]) == 2
+    assert "p.yaml" in capsys.readouterr().err
