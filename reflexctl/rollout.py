@@ -134,9 +134,16 @@ class _Worker:
                 d.qpos[m.jnt_qposadr[jid]] += init.joint_offsets[0, k]
         d.qvel[m.jnt_dofadr[m.joint("root_x").id]] = init.forward_speed[0]
         mujoco.mj_forward(m, d)
+        # Prefill with the *undelayed* quantity: the delayed sensor's own sensordata still reads
+        # the empty (zero) history here.
+        undelayed = {int(mujoco.mjtSensor.mjSENS_ACTUATORPOS): d.actuator_length,
+                     int(mujoco.mjtSensor.mjSENS_ACTUATORFRC): d.actuator_force}
         for i in self.delayed:
-            adr, dim, ns = m.sensor_adr[i], m.sensor_dim[i], m.sensor_history[i, 0]
-            mujoco.mj_initSensorHistory(m, d, i, None, np.tile(d.sensordata[adr: adr + dim], (ns, 1)).copy(), 0.0)
+            src = undelayed.get(int(m.sensor_type[i]))
+            if src is None or m.sensor_dim[i] != 1:
+                raise NotImplementedError(f"prefill of delayed sensor {m.sensor(i).name!r} (type {m.sensor_type[i]})")
+            ns = m.sensor_history[i, 0]
+            mujoco.mj_initSensorHistory(m, d, i, None, np.full((ns, 1), src[m.sensor_objid[i]]), 0.0)
         mujoco.mj_forward(m, d)
         return {"qpos": d.qpos.copy(), "qvel": d.qvel.copy(), "act": d.act.copy(), "history": d.history.copy()}
 
