@@ -34,8 +34,6 @@ Entity paths
 
 from __future__ import annotations
 
-import argparse
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -52,6 +50,7 @@ LIMB_COLORS = {"LH": (31, 119, 180), "LF": (255, 127, 14), "RF": (44, 160, 44), 
 COM_COLOR = (255, 215, 0)
 MUSCLE_RADIUS = 0.006  # m, line-strip radius of a tendon path
 ARROW_RADIUS = 0.01  # m
+VIEWER_TIMEOUT_S = 30.0  # s, longest wait for a spawned viewer to take the data
 _CAPSULE, _SPHERE, _CYLINDER = (int(t) for t in (
     mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_CYLINDER))
 _GEOM_KINDS = {  # mjtGeom -> entity suffix of the drawn archetype
@@ -141,8 +140,8 @@ def tendon_path(model: mujoco.MjModel, data: mujoco.MjData, tendon_id: int) -> n
     """World path of a spatial tendon after ``mj_forward``, m, shape (P, 3).
 
     The sites and wrap tangent points of ``data.wrap_xpos``, with the arc around each
-    engaged wrap geom filled in (``data.wrap_obj`` marks two tangent points of geom g with
-    g; sites and pulleys are negative). Points exactly at the origin are dropped as unused
+    engaged wrap geom filled in (``data.wrap_obj`` marks the two tangent points on geom g
+    with g; sites are -1, pulleys -2). Points exactly at the origin are dropped as unused
     wrap slots; MuJoCo 4.0.1 already leaves disengaged wraps out of ``ten_wrapnum``.
     """
     adr, num = data.ten_wrapadr[tendon_id], data.ten_wrapnum[tendon_id]
@@ -152,39 +151,64 @@ def tendon_path(model: mujoco.MjModel, data: mujoco.MjData, tendon_id: int) -> n
     out: list[np.ndarray] = []
     for i in np.flatnonzero(used):
         out.append(pts[i])
-        if i + 1 < num and used[i + 1] and obj[i] >= 0 and obj[i + 1] == obj[i]:
-            out.extend(wrap_arc(model, data, int(obj[i]), pts[i], pts[i + 1]))
+        tangent_pair = 0 < i < num - 1 and used[i + 1] and obj[i] >= 0 and obj[i + 1] == obj[i]
+        if tangent_pair:  # pts[i - 1] is the site before the wrap
+            out.extend(wrap_arc(model, data, int(obj[i]), pts[i - 1], pts[i], pts[i + 1]))
     return np.array(out).reshape(-1, 3)
 
 
-def wrap_arc(model: mujoco.MjModel, data: mujoco.MjData, geom: int, p0: np.ndarray,
-             p1: np.ndarray, max_step: float = np.pi / 36) -> np.ndarray:
-    """Interior points of the tendon arc from p0 to p1 (m, world) on a wrap geom, shape (K, 3).
+def wrap_arc(model: mujoco.MjModel, data: mujoco.MjData, geom: int, before: np.ndarray,
+             p0: np.ndarray, p1: np.ndarray, max_step: float = np.pi / 36) -> np.ndarray:
+    """Interior points of the tendon arc from tangent point p0 to p1 on a wrap geom.
 
-    Cylinder: helix about the geom's z axis (shorter way round, z linear); sphere: great
-    circle. Steps of at most ``max_step`` rad. Other geom types give no points.
+    The tendon arrives at p0 from ``before`` (all world, m, shape (3,)), which tells which
+    way round it goes: MuJoCo may wrap the long way (beyond 180 degrees) when a side site
+    asks for it. Cylinder: helix about the geom's z axis, z linear in angle; sphere: great
+    circle. Steps of at most ``max_step`` rad.
+
+    Returns:
+        Points strictly between p0 and p1, m, shape (K, 3); K = 0 for other geom types.
     """
     centre, rot = data.geom_xpos[geom], data.geom_xmat[geom].reshape(3, 3)
-    a, b = rot.T @ (p0 - centre), rot.T @ (p1 - centre)  # geom frame
+    a, b, v = rot.T @ (p0 - centre), rot.T @ (p1 - centre), rot.T @ (p0 - before)  # geom frame
     gtype = int(model.geom_type[geom])
     if gtype == _CYLINDER:
-        t0, t1 = np.arctan2(a[1], a[0]), np.arctan2(b[1], b[0])
-        dt = (t1 - t0 + np.pi) % (2 * np.pi) - np.pi
-        s = _arc_fractions(abs(dt), max_step)
-        r = 0.5 * (np.hypot(a[0], a[1]) + np.hypot(b[0], b[1]))
-        ang = t0 + s * dt
-        local = np.column_stack([r * np.cos(ang), r * np.sin(ang), a[2] + s * (b[2] - a[2])])
+        local = _cylinder_arc(a, b, v, max_step)
     elif gtype == _SPHERE:
-        r = 0.5 * (np.linalg.norm(a) + np.linalg.norm(b))
-        ua, ub = a / np.linalg.norm(a), b / np.linalg.norm(b)
-        theta = float(np.arccos(np.clip(ua @ ub, -1.0, 1.0)))
-        s = _arc_fractions(theta, max_step)
-        if theta < 1e-9:
-            return np.empty((0, 3))
-        local = r * (np.outer(np.sin((1 - s) * theta), ua) + np.outer(np.sin(s * theta), ub)) / np.sin(theta)
+        local = _sphere_arc(a, b, v, max_step)
     else:
         return np.empty((0, 3))
     return centre + local @ rot.T
+
+
+def _cylinder_arc(a: np.ndarray, b: np.ndarray, v: np.ndarray, max_step: float) -> np.ndarray:
+    """Helix points between a and b (geom frame, m) turning the way the arrival v turns."""
+    t0, t1 = np.arctan2(a[1], a[0]), np.arctan2(b[1], b[0])
+    sweep = (t1 - t0 + np.pi) % (2 * np.pi) - np.pi  # shorter way, (-pi, pi]
+    turn = np.sign(a[0] * v[1] - a[1] * v[0])  # +1: counter-clockwise about z
+    if abs(sweep) < 1e-9:  # coincident tangent points (inside wrap): no arc
+        return np.empty((0, 3))
+    if turn * sweep < 0:
+        sweep += turn * 2 * np.pi
+    s = _arc_fractions(abs(sweep), max_step)
+    r = 0.5 * (np.hypot(a[0], a[1]) + np.hypot(b[0], b[1]))
+    ang = t0 + s * sweep
+    return np.column_stack([r * np.cos(ang), r * np.sin(ang), a[2] + s * (b[2] - a[2])])
+
+
+def _sphere_arc(a: np.ndarray, b: np.ndarray, v: np.ndarray, max_step: float) -> np.ndarray:
+    """Great-circle points between a and b (geom frame, m), leaving a along v."""
+    r = 0.5 * (np.linalg.norm(a) + np.linalg.norm(b))
+    u = a / np.linalg.norm(a)
+    w = b - (b @ u) * u  # towards b along the shorter arc
+    if np.linalg.norm(w) < 1e-12:
+        return np.empty((0, 3))
+    w /= np.linalg.norm(w)
+    theta = float(np.arccos(np.clip(u @ b / np.linalg.norm(b), -1.0, 1.0)))
+    if v @ w < 0:  # leaves a away from b: the longer way round
+        w, theta = -w, 2 * np.pi - theta
+    phi = _arc_fractions(theta, max_step) * theta
+    return r * (np.outer(np.cos(phi), u) + np.outer(np.sin(phi), w))
 
 
 def _arc_fractions(angle: float, max_step: float) -> np.ndarray:
@@ -417,6 +441,18 @@ def open_stream(app_id: str, rrd_path: Path | None, spawn: bool) -> rr.Recording
     return rec
 
 
+def close_stream(rec: rr.RecordingStream, spawn: bool) -> None:
+    """Flush and disconnect (which closes a file sink, writing its footer).
+
+    Raises RuntimeError if a spawned viewer took no data within ``VIEWER_TIMEOUT_S``
+    (without a timeout the flush waits forever); a file sink is still closed.
+    """
+    try:
+        rec.flush(timeout_sec=VIEWER_TIMEOUT_S if spawn else 1e38)
+    finally:
+        rec.disconnect()
+
+
 def _check_shapes(recording: Recording, model: mujoco.MjModel) -> None:
     """Raise ValueError when the recording does not fit the model."""
     n, m = len(recording.time), len(recording.muscle_names)
@@ -481,27 +517,5 @@ def log_recording(
     log_grf_arrows(rec, times, kin.hoof_pos, recording.grf[idx], weight, grf_scale)
     log_com(rec, times, recording.com[idx])
     log_plots(rec, recording, frame_indices(recording.time, plot_fps), weight)
-    rec.flush()
-    rec.disconnect()  # closes the file sink (footer written)
+    close_stream(rec, spawn)
     return path
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m reflexctl.replay rec.npz [-o out.rrd] [--spawn] [--fps 100]``."""
-    parser = argparse.ArgumentParser(prog="python -m reflexctl.replay", description=__doc__.splitlines()[0])
-    parser.add_argument("recording", type=Path, help="a Recording .npz")
-    parser.add_argument("-o", "--output", type=Path, default=None, help=".rrd to write (default: next to the input)")
-    parser.add_argument("--spawn", action="store_true", help="open the rerun viewer")
-    parser.add_argument("--fps", type=float, default=100.0, help="3D frames per second")
-    args = parser.parse_args(argv)
-    out = args.output
-    if out is None and not args.spawn:
-        out = args.recording.with_suffix(".rrd")
-    written = log_recording(Recording.load(args.recording), rrd_path=out, spawn=args.spawn, fps=args.fps)
-    if written is not None:
-        print(f"wrote {written}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

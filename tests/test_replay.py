@@ -99,6 +99,38 @@ def test_body_transforms_one_row_per_frame(logged, model):
         assert all("sim_time" in c.timeline_names for c in chunks[entity] if not c.is_static)
 
 
+def column(chunks: list, name: str) -> np.ndarray:
+    """A component column of an entity's temporal chunks, rows in sim_time order."""
+    rows = []
+    for c in chunks:
+        if not c.is_static:
+            batch = c.to_record_batch()
+            t = batch.column("sim_time").to_numpy()
+            rows += [(ti, np.asarray(v.as_py()[0])) for ti, v in zip(t, batch.column(name))]
+    return np.array([v for _, v in sorted(rows, key=lambda r: r[0])])
+
+
+def test_logged_values_match_mujoco_and_recording(logged, model):
+    rec, _, chunks = logged
+    idx = frame_indices(rec.time, FPS)
+    data = mujoco.MjData(model)
+    torso = model.body("torso").id
+    xpos = []
+    for i in idx:
+        data.qpos[:] = rec.qpos[i]
+        mujoco.mj_forward(model, data)
+        xpos.append(data.xpos[torso].copy())
+    translation = column(chunks["world/bodies/torso"], "Transform3D:translation")
+    np.testing.assert_allclose(translation, xpos, atol=1e-6)  # float32 in the file
+    vectors = column(chunks["world/grf/LH"], "Arrows3D:vectors")
+    weight = rec.body_mass * np.linalg.norm(model.opt.gravity)
+    np.testing.assert_allclose(vectors[:, 2], 1300.0 / weight, rtol=1e-6)  # 1 m per BW
+    colors = column(chunks["world/muscles/l_glut_med"], "LineStrips3D:colors").astype(np.uint32)
+    red, blue = colors >> 24, (colors >> 8) & 0xFF
+    np.testing.assert_array_equal(red, activation_colors(rec.activation[idx, 0])[:, 0])
+    np.testing.assert_array_equal(blue, activation_colors(rec.activation[idx, 0])[:, 2])
+
+
 def test_static_geometry_per_body(logged):
     _, _, chunks = logged
     assert chunks["world/bodies/torso/ellipsoids"][0].is_static
@@ -194,27 +226,62 @@ def test_capsule_pose_matches_mujoco_geom_centres(model):
                                    data.geom_xmat[g].reshape(3, 3)[:, 2], atol=1e-9)
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
-def test_tendon_paths_follow_mujoco_lengths(model, seed):
-    """Polyline length (sites + filled wrap arcs) = MuJoCo's tendon length, in random poses."""
-    rng = np.random.default_rng(seed)
+def polyline_length(path: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+
+
+def test_tendon_paths_follow_mujoco_lengths(model):
+    """Polyline length (sites + filled wrap arcs) = MuJoCo's tendon length, in 40 poses
+    (the stand keyframe and random joint angles; some wraps go beyond 180 degrees)."""
+    rng = np.random.default_rng(0)
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, 0)
-    if seed:
-        lo, hi = model.jnt_range[3:].T
-        data.qpos[3:] = rng.uniform(lo, hi)
-    mujoco.mj_forward(model, data)
     names = [model.actuator(i).name for i in range(model.nu)]
     ids = muscle_tendon_ids(model, names)
     assert ids[0] == model.tendon(names[0]).id
     n_wrapped = 0
-    for t in ids:
-        path = tendon_path(model, data, t)
-        n_wrapped += path.shape[0] > data.ten_wrapnum[t]
-        assert path.shape[0] >= 2 and np.all(np.any(path != 0.0, axis=1))
-        length = np.linalg.norm(np.diff(path, axis=0), axis=1).sum()
-        assert length == pytest.approx(data.ten_length[t], rel=2e-3), model.tendon(t).name
+    for pose in range(40):
+        mujoco.mj_resetDataKeyframe(model, data, 0)
+        if pose:
+            data.qpos[3:] = rng.uniform(*model.jnt_range[3:].T)
+        mujoco.mj_forward(model, data)
+        for t in ids:
+            path = tendon_path(model, data, t)
+            n_wrapped += path.shape[0] > data.ten_wrapnum[t]
+            assert path.shape[0] >= 2 and np.all(np.any(path != 0.0, axis=1))
+            assert polyline_length(path) == pytest.approx(data.ten_length[t], rel=1e-3), (
+                pose, model.tendon(t).name)
     assert n_wrapped > 0
+
+
+WRAP_XML = """
+<mujoco>
+  <worldbody>
+    <site name="a" pos="-0.3 0 0.05"/>
+    <site name="b" pos="0.3 0 0.05"/>
+    <site name="side" pos="0 0 -0.5"/>
+    <geom name="ball" type="sphere" size="0.1" pos="0 0 0"/>
+    <geom name="drum" type="cylinder" size="0.1 0.05" pos="0 0 0" euler="90 0 0"/>
+  </worldbody>
+  <tendon>
+    <spatial name="over_ball"><site site="a"/><geom geom="ball"/><site site="b"/></spatial>
+    <spatial name="under_drum">
+      <site site="a"/><geom geom="drum" sidesite="side"/><site site="b"/>
+    </spatial>
+  </tendon>
+</mujoco>
+"""
+
+
+@pytest.mark.parametrize("tendon", ["over_ball", "under_drum"])
+def test_wrap_arcs_on_a_sphere_and_the_long_way_round_a_cylinder(tendon):
+    m = mujoco.MjModel.from_xml_string(WRAP_XML)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    path = tendon_path(m, d, m.tendon(tendon).id)
+    assert path.shape[0] > 4  # arc filled in
+    assert polyline_length(path) == pytest.approx(d.ten_length[m.tendon(tendon).id], rel=1e-3)
+    if tendon == "under_drum":  # the side site pulls it under, past 180 degrees
+        assert path[:, 2].min() < -0.09
 
 
 # ------------------------------------------------------------------ Recording round trip
