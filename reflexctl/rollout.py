@@ -148,7 +148,15 @@ class _Worker:
         return {"qpos": d.qpos.copy(), "qvel": d.qvel.copy(), "act": d.act.copy(), "history": d.history.copy()}
 
     # -------------------------------------------------------------- rollout
-    def run(self, params: np.ndarray, record: bool = False) -> dict:
+    def run(self, params: np.ndarray, record: bool = False, *, stop_when_all_dead: bool = True,
+            return_ctrl: bool = False) -> dict:
+        """Closed-loop rollout of (n, P) parameter rows; measures per row, each (n,).
+
+        stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
+        for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
+        each control step (held for control_steps physics steps), and "state0" (n, nstate),
+        the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop.
+        """
         s, m = self.s, self.model
         params = np.atleast_2d(params)
         n = params.shape[0]
@@ -164,6 +172,9 @@ class _Worker:
         f["time"][:] = 0.0
         batch.forward()
         com0 = f["subtree_com"][:, 0, :].copy()
+        last_com = com0.copy()  # COM at termination; com0 for a row dead at its first control step
+        state0 = batch.state.copy() if return_ctrl else None
+        ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
         acc = MeasureAccumulator(n, s.dt * s.control_steps, s.v_min, s.v_max, s.limit_torque_threshold)
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
@@ -174,6 +185,8 @@ class _Worker:
             u = excitation(gains, F, L)
             u[~alive] = 0.0
             f["ctrl"][:] = u
+            if ctrl_hist is not None:
+                ctrl_hist[:, step] = u
             batch.step(nstep=s.control_steps)
             t_expected += s.control_steps * s.dt
             qpos, qvel = f["qpos"], f["qvel"]
@@ -191,20 +204,20 @@ class _Worker:
             alive &= ok
             acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
                        np.where(alive[:, None], tau, 0.0), u)
-            if alive.any():
-                last_com = np.where(alive[:, None], com, last_com) if step else com.copy()
+            last_com = np.where(alive[:, None], com, last_com)
             if rec is not None:
                 rec.add(step, t_expected, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
-            if not alive.any():
+            if stop_when_all_dead and not alive.any():
+                ctrl_hist = ctrl_hist[:, : step + 1] if ctrl_hist is not None else None
                 break
-        if s.n_control == 0:
-            last_com = com0
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
                          effort_exponent=s.effort_exponent)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": np.where(alive, s.duration, died_at)}
         if rec is not None:
             out["recordings"] = rec.finish(self, s)
+        if return_ctrl:
+            out["ctrl"], out["state0"] = ctrl_hist, state0
         return out
 
 

@@ -1,0 +1,277 @@
+"""``reflexctl bench``: closed-loop throughput against the bare-physics limit, and accuracy.
+
+Throughput (``main`` / :func:`throughput`): a batch of ``population`` controllers drawn
+from the layout's default distribution (``layout.mean() + layout.std() * N(0, 1)``,
+clipped to the bounds, fixed seed) runs ``duration`` s of simulated time on the horse,
+for control_dt = dt and for the default control_dt:
+
+- closed loop: ``_Worker.run`` with the Python reflex controller and the measures, run to
+  the full duration even after falls (``stop_when_all_dead=False``; dead rows get ctrl 0);
+- limit (bare physics): the ctrl sequence that closed loop applied, replayed open loop in
+  C (``mujoco.batch.Batch.rollout`` with ``control_spec=mjSTATE_CTRL``, each excitation
+  held for ``control_steps`` physics steps) from the same initial state rows, the same
+  number of steps, no Python work between steps.
+
+With W workers, W processes each run a 1/W share of the batch at the same time (a
+barrier starts them together); the wall time is that of the whole, first start to last
+end. Reported per configuration (sim-s = simulated seconds summed over simulations):
+
+- ``limit_sim_s_per_s`` / ``closed_loop_sim_s_per_s``: sim-s per wall-s per core (/ W);
+- ``ratio``: closed-loop wall time / limit wall time (1 = no controller overhead);
+- ``limit_x_realtime`` / ``closed_loop_x_realtime``: sim-s per wall-s of the whole
+  machine (all W workers), i.e. how many times faster than real time the batch runs.
+
+Accuracy (``reflexctl bench --accuracy`` / :func:`accuracy_study`): 8 fixed controllers for
+2 s at dt in {0.00025 (reference), 0.0005, 0.001, 0.002} s and control_dt in {dt, 0.002,
+0.005, 0.01} s (a control_dt is rounded to a whole number of steps, and skipped when
+below dt or a duplicate). Per combination: RMS COM distance from the reference (mm),
+max |cost - reference cost|, Spearman rank correlation of the 8 costs with the
+reference's, and the wall time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import sys
+import time
+from dataclasses import replace
+
+import mujoco
+import mujoco.batch
+import numpy as np
+
+from .reflex import ReflexLayout
+from .rollout import Evaluator, SimulationSettings, _Worker, build_model
+
+ACCURACY_DTS = (0.00025, 0.0005, 0.001, 0.002)  # s; the first is the reference
+ACCURACY_CONTROL_DTS = (None, 0.002, 0.005, 0.01)  # s; None = control_dt = dt
+_BARRIER_TIMEOUT = 900.0  # s, so that a crashed worker cannot hang the others forever
+
+
+def default_population(layout: ReflexLayout, n: int, seed: int = 0) -> np.ndarray:
+    """(n, P) parameters: layout.mean() + layout.std() * N(0, 1), clipped to the bounds."""
+    rng = np.random.default_rng(seed)
+    return layout.clip(layout.mean() + layout.std() * rng.standard_normal((n, layout.size)))
+
+
+def replay(model: mujoco.MjModel, state0: np.ndarray, ctrl: np.ndarray, control_steps: int,
+           chunk: int = 1000) -> np.ndarray:
+    """Open-loop replay in C of a recorded ctrl sequence; returns the final qpos (n, nq).
+
+    Args:
+        model: the model the sequence was recorded on.
+        state0: (n, nstate) mjSTATE_INTEGRATION rows at t = 0 (``_Worker.run`` "state0").
+        ctrl: (n, steps, nu) ctrl per control step, each held for control_steps physics steps.
+        control_steps: physics steps per control step.
+        chunk: physics steps per ``Batch.rollout`` call (bounds the control/record memory).
+    """
+    n, steps, nu = ctrl.shape
+    batch = mujoco.batch.Batch(model, n, nthread=1)
+    batch.state[:] = state0
+    spec = mujoco.mjtState.mjSTATE_CTRL
+    per = max(1, chunk // control_steps)  # control steps per rollout call
+    qpos = None
+    for k in range(0, steps, per):
+        c = np.repeat(ctrl[:, k: k + per], control_steps, axis=1)
+        qpos = batch.rollout(c.shape[1], control=c, control_spec=spec, record=("qpos",))["qpos"]
+    return qpos[:, -1] if qpos is not None else batch.bind("qpos").copy()
+
+
+def _shard(settings: SimulationSettings, layout: ReflexLayout, params: np.ndarray, barrier, conn) -> None:
+    """One worker process: closed loop, then the open-loop replay of its ctrl, both timed."""
+    try:
+        worker = _Worker(settings, layout)
+        barrier.wait(_BARRIER_TIMEOUT)
+        t0 = time.perf_counter()
+        out = worker.run(params, stop_when_all_dead=False, return_ctrl=True)
+        t1 = time.perf_counter()
+        barrier.wait(_BARRIER_TIMEOUT)
+        t2 = time.perf_counter()
+        replay(worker.model, out["state0"], out["ctrl"], settings.control_steps)
+        t3 = time.perf_counter()
+        conn.send({"closed": (t0, t1), "limit": (t2, t3), "n": len(params),
+                   "steps": out["ctrl"].shape[1] * settings.control_steps})
+    except BaseException as err:  # report, and let the parent raise
+        barrier.abort()
+        conn.send({"error": f"{type(err).__name__}: {err}"})
+    finally:
+        conn.close()
+
+
+def _measure(settings: SimulationSettings, layout: ReflexLayout, params: np.ndarray, workers: int) -> dict:
+    """Run the batch as ``workers`` processes at once; one result row (see the module doc)."""
+    ctx = mp.get_context("fork")
+    barrier = ctx.Barrier(workers)
+    procs, conns = [], []
+    for part in np.array_split(params, workers):
+        rx, tx = ctx.Pipe(duplex=False)
+        p = ctx.Process(target=_shard, args=(settings, layout, part, barrier, tx))
+        p.start()
+        tx.close()
+        procs.append(p)
+        conns.append(rx)
+    parts = [c.recv() for c in conns]
+    for p in procs:
+        p.join()
+    errors = [r["error"] for r in parts if "error" in r]
+    if errors:
+        raise RuntimeError("bench worker failed: " + "; ".join(errors))
+    sim_s = sum(r["n"] * r["steps"] for r in parts) * settings.dt
+    wall = {k: max(r[k][1] for r in parts) - min(r[k][0] for r in parts) for k in ("closed", "limit")}
+    return {"dt": settings.dt, "control_dt": settings.dt * settings.control_steps, "workers": workers,
+            "limit_sim_s_per_s": sim_s / wall["limit"] / workers,
+            "closed_loop_sim_s_per_s": sim_s / wall["closed"] / workers,
+            "ratio": wall["closed"] / wall["limit"],
+            "limit_x_realtime": sim_s / wall["limit"], "closed_loop_x_realtime": sim_s / wall["closed"],
+            "_wall_s": wall}
+
+
+def throughput(duration: float = 10.0, population: int = 32, workers=(1, 2), seed: int = 0,
+               variant: str = "17D50M", control_dts=None) -> list[dict]:
+    """Result rows (see the module doc) for each control_dt (default: dt and the default) x workers."""
+    base = SimulationSettings(variant=variant, duration=duration)
+    layout = ReflexLayout.from_model(build_model(base))
+    params = default_population(layout, population, seed)
+    rows = []
+    for cdt in control_dts or (base.dt, base.control_dt):
+        s = replace(base, control_dt=cdt)
+        for w in workers:
+            rows.append(_measure(s, layout, params, min(int(w), population)))
+    return rows
+
+
+def format_table(rows: list[dict]) -> str:
+    head = (f"{'dt ms':>6s} {'ctrl ms':>7s} {'workers':>7s} {'limit sim-s/s/core':>18s} "
+            f"{'closed sim-s/s/core':>19s} {'ratio':>6s} {'limit x RT':>10s} {'closed x RT':>11s} "
+            f"{'wall limit s':>12s} {'wall closed s':>13s}")
+    out = [head]
+    for r in rows:
+        out.append(f"{1000 * r['dt']:6.3g} {1000 * r['control_dt']:7.3g} {r['workers']:7d} "
+                   f"{r['limit_sim_s_per_s']:18.2f} {r['closed_loop_sim_s_per_s']:19.2f} {r['ratio']:6.3f} "
+                   f"{r['limit_x_realtime']:10.2f} {r['closed_loop_x_realtime']:11.2f} "
+                   f"{r['_wall_s']['limit']:12.2f} {r['_wall_s']['closed']:13.2f}")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------- accuracy
+def _ranks(x: np.ndarray) -> np.ndarray:
+    """Ranks 1..n, ties sharing their mean rank."""
+    x = np.asarray(x, dtype=float)
+    order = np.argsort(x, kind="stable")
+    r = np.empty(len(x))
+    r[order] = np.arange(1, len(x) + 1)
+    for v in np.unique(x):
+        tie = x == v
+        r[tie] = r[tie].mean()
+    return r
+
+
+def spearman(a: np.ndarray, b: np.ndarray) -> float:
+    """Spearman rank correlation of two (n,) samples (nan if either is constant)."""
+    ra, rb = _ranks(a), _ranks(b)
+    if ra.std() == 0 or rb.std() == 0:
+        return float("nan")
+    return float(np.corrcoef(ra, rb)[0, 1])
+
+
+def _com_track(rec, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """(times (T,), COM (T, 3)) of a recording; a sample taken after the step to t describes t - dt."""
+    return rec.time - dt, rec.com
+
+
+def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURACY_DTS,
+                   control_dts=ACCURACY_CONTROL_DTS, variant: str = "17D50M") -> list[dict]:
+    """Rows {dt, control_dt, rms_com_mm, max_abs_dcost, spearman, n_fell, wall_s} vs the reference.
+
+    The reference is dts[0] with control_dt = dt. COM distances are taken over each
+    simulation's time alive in both runs (the candidate's COM linearly interpolated at the
+    reference's sample times) and pooled over the n controllers as one RMS.
+    """
+    base = SimulationSettings(variant=variant, duration=duration)
+    layout = ReflexLayout.from_model(build_model(base))
+    params = default_population(layout, n, seed)
+    combos = []
+    for dt in dts:
+        seen = set()
+        for cdt in control_dts:
+            s = replace(base, dt=dt, control_dt=dt if cdt is None else cdt)
+            if (cdt is not None and cdt < dt) or s.control_steps in seen:
+                continue
+            seen.add(s.control_steps)
+            combos.append(s)
+    rows, ref = [], None
+    for s in combos:
+        t0 = time.perf_counter()
+        with Evaluator(s, layout, workers=1) as ev:
+            res = ev.evaluate(params, record=True)
+        wall = time.perf_counter() - t0
+        tracks = [_com_track(r, s.dt) for r in res.recordings]
+        if ref is None:
+            ref = (res, tracks)
+        rres, rtracks = ref
+        sq, count = 0.0, 0
+        for i in range(n):
+            (tr, cr), (tc, cc) = rtracks[i], tracks[i]
+            t_end = min(rres.time_simulated[i], res.time_simulated[i])
+            keep = (tr <= t_end) & (tr >= tc[0]) & (tr <= tc[-1])
+            if not keep.any():
+                continue
+            ci = np.stack([np.interp(tr[keep], tc, cc[:, k]) for k in range(3)], axis=1)
+            sq += float(((ci - cr[keep]) ** 2).sum())
+            count += int(keep.sum())
+        rows.append({"dt": s.dt, "control_dt": s.dt * s.control_steps,
+                     "rms_com_mm": 1000 * np.sqrt(sq / count) if count else float("nan"),
+                     "max_abs_dcost": float(np.max(np.abs(res.cost - rres.cost))),
+                     "spearman": spearman(res.cost, rres.cost), "n_fell": int(res.fell.sum()),
+                     "mean_time_simulated": float(res.time_simulated.mean()), "wall_s": wall})
+    return rows
+
+
+def format_accuracy(rows: list[dict]) -> str:
+    out = [f"{'dt ms':>6s} {'ctrl ms':>7s} {'RMS COM mm':>10s} {'max|dcost|':>10s} {'spearman':>8s} "
+           f"{'fell':>4s} {'mean t s':>8s} {'wall s':>7s}"]
+    for r in rows:
+        out.append(f"{1000 * r['dt']:6.3g} {1000 * r['control_dt']:7.3g} {r['rms_com_mm']:10.3f} "
+                   f"{r['max_abs_dcost']:10.4f} {r['spearman']:8.4f} {r['n_fell']:4d} "
+                   f"{r['mean_time_simulated']:8.3f} {r['wall_s']:7.2f}")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------- command
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="reflexctl bench", description=__doc__.split("\n\n")[0])
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.add_argument("--duration", type=float, default=10.0, help="simulated s per rollout (default 10)")
+    p.add_argument("--population", type=int, default=32, help="simulations in the batch (default 32)")
+    p.add_argument("--workers", default="1,2", help="comma-separated worker counts (default 1,2)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the controller draw (default 0)")
+    p.add_argument("--accuracy", action="store_true",
+                   help="run the dt / control_dt accuracy study (2 s, 8 controllers) instead")
+    a = p.parse_args(sys.argv[1:] if argv is None else argv)
+    if a.accuracy:
+        rows = accuracy_study()
+        print(json.dumps({"accuracy": rows}) if a.json else format_accuracy(rows))
+        return 0
+    try:
+        workers = [int(w) for w in a.workers.split(",") if w.strip()]
+    except ValueError:
+        p.error(f"--workers: expected comma-separated integers, got {a.workers!r}")
+    if not workers or min(workers) < 1 or a.population < 1 or a.duration <= 0:
+        p.error("--workers, --population and --duration must be positive")
+    rows = throughput(a.duration, a.population, workers, a.seed)
+    if a.json:
+        keys = ("dt", "control_dt", "workers", "limit_sim_s_per_s", "closed_loop_sim_s_per_s", "ratio",
+                "limit_x_realtime", "closed_loop_x_realtime")
+        print(json.dumps({"results": [{k: r[k] for k in keys} for r in rows],
+                          "duration": a.duration, "population": a.population, "seed": a.seed}))
+    else:
+        print(f"17D50M, {a.population} controllers, {a.duration:g} s simulated each, full duration "
+              f"(no early stop); sim-s/s/core = simulated s per wall s per worker")
+        print(format_table(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,149 @@
+"""Behaviour of the batched closed-loop engine: determinism, termination, recording,
+cost bookkeeping, and the open-loop replay the benchmark relies on.
+
+Short rollouts (0.3-0.5 s simulated) keep the file fast; the default controllers of the
+layout fall within about 0.3 s, which exercises termination too.
+"""
+
+import mujoco
+import numpy as np
+import pytest
+
+from reflexctl.bench import default_population, replay
+from reflexctl.reflex import ReflexLayout
+from reflexctl.rollout import Evaluator, SimulationSettings, _Worker, build_model
+
+SETTINGS = SimulationSettings(duration=0.5)
+
+
+@pytest.fixture(scope="module")
+def layout():
+    return ReflexLayout.from_model(build_model(SETTINGS))
+
+
+@pytest.fixture(scope="module")
+def params(layout):
+    return default_population(layout, 4, seed=11)  # (4, P)
+
+
+@pytest.fixture(scope="module")
+def local(layout):
+    with Evaluator(SETTINGS, layout, workers=1) as ev:
+        yield ev
+
+
+def _assert_same(a, b, rows_a=slice(None), rows_b=slice(None)):
+    """Bit-identical cost, terms, fell and time_simulated (rows selected from each)."""
+    assert np.array_equal(a.cost[rows_a], b.cost[rows_b])
+    assert np.array_equal(a.fell[rows_a], b.fell[rows_b])
+    assert np.array_equal(a.time_simulated[rows_a], b.time_simulated[rows_b])
+    assert a.terms.keys() == b.terms.keys()
+    for k in a.terms:
+        assert np.array_equal(a.terms[k][rows_a], b.terms[k][rows_b]), k
+
+
+def _zero_controller(layout):
+    """All excitations 0: C0 = 0 and every gain 0 (initial state at 'stand')."""
+    return np.zeros((1, layout.size))
+
+
+# ------------------------------------------------------------------------------ determinism
+def test_same_results_any_worker_count_batch_and_order(layout, params, local):
+    ref = local.evaluate(params)
+    assert np.all(np.isfinite(ref.cost))
+    with Evaluator(SETTINGS, layout, workers=2) as ev2:
+        _assert_same(ref, ev2.evaluate(params))
+    for i in range(len(params)):
+        _assert_same(ref, local.evaluate(params[i: i + 1]), [i], [0])
+    _assert_same(ref, local.evaluate(params[::-1]), slice(None), slice(None, None, -1))
+    _assert_same(ref, local.evaluate(params))  # repeat: no state left over between calls
+
+
+# ------------------------------------------------------------------------------ termination
+def test_zero_excitation_falls_early(layout):
+    s = SimulationSettings(duration=1.0)
+    with Evaluator(s, layout, workers=1) as ev:
+        res = ev.evaluate(_zero_controller(layout))
+    assert res.fell[0]
+    assert 0.0 < res.time_simulated[0] < s.duration
+    assert res.terms["time_simulated"][0] <= res.time_simulated[0]
+    assert np.isfinite(res.cost[0])
+
+
+@pytest.mark.parametrize("case", ["speed", "gains"])
+def test_nan_row_does_not_spoil_the_batch(layout, params, local, case):
+    bad = params[1].copy()
+    if case == "speed":
+        bad[layout.index("init.forward_speed")] = 1e6  # m/s: unstable at the first step
+    else:
+        bad[layout.select(["*.KL", "*.KF"])] *= 1e6
+    batch = np.vstack([params[0], bad, params[2]])
+    res = local.evaluate(batch)
+    assert res.fell[1] and res.time_simulated[1] < SETTINGS.duration
+    if case == "speed":  # MuJoCo flags the instability and resets that row at once
+        assert res.time_simulated[1] == pytest.approx(SETTINGS.control_dt)
+    alone = local.evaluate(params[[0, 2]])
+    _assert_same(alone, res, slice(None), [0, 2])
+    res_bad = local.evaluate(bad[None])  # alone too: no crash even if it dies at its first step
+    assert res_bad.fell[0]
+    assert np.isfinite(res_bad.terms["distance"][0])
+
+
+# ------------------------------------------------------------------------------ recording
+def test_recording_shapes_grf_and_com(layout):
+    s = SimulationSettings(duration=0.3, control_dt=0.001)
+    x = np.zeros((1, layout.size))
+    x[0, layout.select(["*.C0"])] = 0.5  # co-contraction: stands a little longer
+    with Evaluator(s, layout, workers=1) as ev:
+        res = ev.evaluate(x, record=True)
+        model = ev.model
+    (rec,) = res.recordings
+    T = int(round(res.time_simulated[0] / (s.dt * s.control_steps)))
+    M = model.nu
+    assert len(rec.time) == T
+    assert rec.qpos.shape == (T, model.nq) and rec.qvel.shape == (T, model.nv)
+    for a in (rec.excitation, rec.activation, rec.muscle_force, rec.fibre_length):
+        assert a.shape == (T, M)
+    assert rec.grf.shape == (T, 4, 3) and rec.hoof_pos.shape == (T, 4, 3)
+    assert rec.com.shape == (T, 3) and rec.metabolic_power.shape == (T,)
+    np.testing.assert_allclose(rec.time, s.control_dt * np.arange(1, T + 1), rtol=0, atol=1e-9)
+    assert rec.meta["dt"] == s.dt and rec.meta["control_dt"] == pytest.approx(s.control_dt)
+    assert np.all((rec.excitation >= 0) & (rec.excitation <= 1))
+    np.testing.assert_allclose(rec.excitation[:, 0], 0.5)
+    # standing at first: floor carries about the body weight (first 5 ms)
+    weight = rec.body_mass * 9.81
+    early = rec.grf[:5, :, 2].sum(1).mean()
+    assert 0.5 * weight < early < 1.5 * weight
+    assert abs(rec.body_mass - model.body_subtreemass[0]) < 1e-9
+    # COM starts at the standing height and drops when it falls
+    d = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, d, model.key("stand").id)
+    mujoco.mj_forward(model, d)
+    assert abs(rec.com[0, 2] - d.subtree_com[0, 2]) < 0.01
+    assert rec.com[-1, 2] < rec.com[0, 2]
+
+
+# ------------------------------------------------------------------------------ measures
+def test_cost_is_weighted_sum_of_terms(layout, params, local):
+    res = local.evaluate(params)
+    total = sum(w * res.terms[k] for k, w in SETTINGS.weights.items())
+    np.testing.assert_allclose(res.cost, total, rtol=1e-12, atol=0)
+    row = res.row(0)
+    assert row["cost"] == res.cost[0] and row["fell"] == bool(res.fell[0])
+
+
+# ------------------------------------------------------------------------------ replay (bench)
+def test_open_loop_replay_reproduces_closed_loop(layout, params):
+    s = SimulationSettings(duration=0.3)
+    w = _Worker(s, layout)
+    out = w.run(params[:2], record=True, stop_when_all_dead=False, return_ctrl=True)
+    assert out["ctrl"].shape == (2, s.n_control, w.model.nu)
+    assert out["state0"].shape == (2, mujoco.mj_stateSize(w.model, mujoco.mjtState.mjSTATE_INTEGRATION))
+    assert all(len(r.time) == s.n_control for r in out["recordings"])  # full duration despite falls
+    qpos = replay(w.model, out["state0"], out["ctrl"], s.control_steps, chunk=37)
+    closed = np.stack([r.qpos[-1] for r in out["recordings"]])
+    assert np.array_equal(qpos, closed)
+    # stopping early keeps the results up to termination: same measures
+    early = w.run(params[:2])
+    for k in early["terms"]:
+        assert np.array_equal(early["terms"][k], out["terms"][k]), k
