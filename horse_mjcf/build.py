@@ -348,7 +348,7 @@ def tuned_length_ranges() -> dict:
     out = {}
     for name, mus in t.muscles.items():
         qadr = [m.jnt_qposadr[m.joint(f"l_{j}").id] for j in mus.crosses]
-        grids = [np.linspace(*t.joints[j].range_rad, 9) for j in mus.crosses]
+        grids = [np.linspace(*t.joints[j].tuning_rad, 9) for j in mus.crosses]
         tid = m.tendon(f"l_{name}").id
         lengths = []
         for combo in np.stack(np.meshgrid(*grids, indexing="ij"), -1).reshape(-1, len(grids)):
@@ -368,9 +368,32 @@ def build_spec(variant: str = "17D50M") -> mujoco.MjSpec:
     spec = _base_spec(variant, tuned_length_ranges())
     m = spec.compile()
     qpos = np.zeros(m.nq)
-    qpos[m.jnt_qposadr[m.joint("root_z").id]] = -STAND_PENETRATION
+    qpos[:3] = settled_stand(spec)
+    qpos[0] = 0.0
     spec.add_key(name="stand", qpos=qpos.tolist())
     return spec
+
+
+def settled_stand(spec: mujoco.MjSpec, seconds: float = 1.0) -> np.ndarray:
+    """Standing qpos: limb joints at 0, root settled on the hooves of the rigid horse.
+
+    The hooves then press into the floor by the static contact penetration, so a rollout
+    from 'stand' starts with the floor already carrying the body weight.
+    """
+    rigid = mujoco.MjSpec.from_string(spec.to_xml())
+    for j in list(rigid.joints):
+        if not j.name.startswith("root_"):
+            rigid.delete(j)
+    for t in list(rigid.tendons):
+        if t.name.endswith("_limit"):
+            rigid.delete(t)
+    m = rigid.compile()
+    d = mujoco.MjData(m)
+    d.qpos[1] = -STAND_PENETRATION
+    for _ in range(int(seconds / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+        d.qvel[:] *= 0.98  # settle quickly; only the end state matters
+    return np.round(d.qpos[:3], 6)
 
 
 def model_xml(variant: str) -> str:

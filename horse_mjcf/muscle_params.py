@@ -17,7 +17,8 @@ RHO = 1060.0  # kg/m^3, muscle density
 VMAX = 6.6  # L0/s, mixed fibre type
 TIMECONST = (0.0194, 0.0775)  # s, activation / deactivation
 LMIN, LMAX = 0.5, 1.6  # MuJoCo FL curve support (normalised), defaults kept
-FPMAX, FVMAX = 1.3, 1.2  # MuJoCo defaults: passive force at lmax, eccentric force plateau
+FPMAX = 0.35  # passive-force scale [E]: 0.12 F0 at 1.25 L0, 0.41 F0 at 1.5 L0, near the Thelen 2003 curve (0.08, 0.5 F0); MuJoCo default 1.3 buckled the carpus at stand
+FVMAX = 1.2  # eccentric force plateau (MuJoCo default)
 
 
 def optimal_fibre_length(length_range: np.ndarray, tuning_range: np.ndarray) -> np.ndarray:

@@ -87,12 +87,17 @@ class Joint:
     name: str
     child: str
     directions: dict  # motion name -> +1 / -1 (sign of the angle change)
-    range_deg: Tagged  # [min, max] relative to stand
+    range_deg: Tagged  # [min, max] relative to stand: joint-limit torque beyond it
+    tuning_deg: Tagged  # [min, max] relative to stand: muscle L0 tuning range
     locked_in: tuple
 
     @property
     def range_rad(self) -> np.ndarray:
         return np.deg2rad(np.asarray(self.range_deg.value, dtype=float))
+
+    @property
+    def tuning_rad(self) -> np.ndarray:
+        return np.deg2rad(np.asarray(self.tuning_deg.value, dtype=float))
 
 
 @dataclass(frozen=True)
@@ -160,7 +165,8 @@ def _joints(data: dict, segments: dict) -> tuple[dict, dict]:
         if row["child"] not in segments:
             raise TableError(f, f"joints.{name}.child", f"unknown segment {row['child']!r}")
         joints[name] = Joint(name, row["child"], dict(row["directions"]),
-                             _tagged(row["range"], f, f"joints.{name}.range"), tuple(row["locked_in"]))
+                             _tagged(row["range"], f, f"joints.{name}.range"),
+                             _tagged(row["tuning"], f, f"joints.{name}.tuning"), tuple(row["locked_in"]))
     params = {k: _tagged(v, f, k) for k, v in data.items() if k != "joints"}
     return joints, params
 

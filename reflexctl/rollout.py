@@ -122,8 +122,20 @@ class _Worker:
         self.scratch = mujoco.MjData(m)
 
     # -------------------------------------------------------------- initial states
-    def initial_state(self, params_row: np.ndarray) -> dict:
-        """qpos, qvel, act, history rows of one simulation, sensor history prefilled."""
+    def initial_state(self, params_row: np.ndarray, gains=None) -> dict:
+        """qpos, qvel, act, history rows of one simulation, sensor history prefilled.
+
+        With ``gains`` (that row's ReflexGains), activation starts at the controller's own
+        initial excitation (computed from the prefilled sensors, then prefilled again), as
+        if the reflexes had been running before t = 0; without, activation starts at 0.
+        """
+        state = self._initial_state(params_row, None)
+        if gains is None:
+            return state
+        F, L = self.sensors.signals(self.scratch.sensordata[None])
+        return self._initial_state(params_row, excitation(gains, F, L)[0])
+
+    def _initial_state(self, params_row: np.ndarray, act0) -> dict:
         m, d = self.model, self.scratch
         init = self.layout.initial_state(params_row[None])
         mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
@@ -133,6 +145,8 @@ class _Worker:
             if jid >= 0:
                 d.qpos[m.jnt_qposadr[jid]] += init.joint_offsets[0, k]
         d.qvel[m.jnt_dofadr[m.joint("root_x").id]] = init.forward_speed[0]
+        if act0 is not None:
+            d.act[:] = act0
         mujoco.mj_forward(m, d)
         # Prefill with the *undelayed* quantity: the delayed sensor's own sensordata still reads
         # the empty (zero) history here.
@@ -166,7 +180,7 @@ class _Worker:
                                         "actuator_length", "actuator_velocity", "actuator_force",
                                         "subtree_com", "xpos")}
         for i in range(n):
-            st = self.initial_state(params[i])
+            st = self.initial_state(params[i], _row(gains, i))
             for k, v in st.items():
                 f[k][i] = v
         f["time"][:] = 0.0
@@ -219,6 +233,14 @@ class _Worker:
         if return_ctrl:
             out["ctrl"], out["state0"] = ctrl_hist, state0
         return out
+
+
+def _row(gains, i: int):
+    """Row i of a ReflexGains as a batch of one."""
+    from .reflex import ReflexGains
+
+    pick = lambda a: None if a is None else a[i: i + 1]
+    return ReflexGains(pick(gains.c0), pick(gains.kf), pick(gains.kl), pick(gains.l0ref), gains.rectified)
 
 
 class _Recorder:

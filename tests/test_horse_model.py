@@ -128,8 +128,8 @@ def test_fibre_length_within_range_over_tuning_ranges():
     for i in range(0, model.nu, 2):
         name = model.actuator(i).name
         mus = t.muscles[name[2:]]
-        lo = np.array([t.joints[j].range_rad[0] for j in mus.crosses])
-        hi = np.array([t.joints[j].range_rad[1] for j in mus.crosses])
+        lo = np.array([t.joints[j].tuning_rad[0] for j in mus.crosses])
+        hi = np.array([t.joints[j].tuning_rad[1] for j in mus.crosses])
         adr = [model.jnt_qposadr[model.joint(f"{name[0]}_{j}").id] for j in mus.crosses]
         samples = np.vstack([rng.uniform(lo, hi, size=(60, len(lo))), lo, hi])
         for q in samples:

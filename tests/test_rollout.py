@@ -110,10 +110,12 @@ def test_recording_shapes_grf_and_com(layout):
     assert rec.meta["dt"] == s.dt and rec.meta["control_dt"] == pytest.approx(s.control_dt)
     assert np.all((rec.excitation >= 0) & (rec.excitation <= 1))
     np.testing.assert_allclose(rec.excitation[:, 0], 0.5)
-    # standing at first: floor carries about the body weight (first 5 ms)
+    # the floor pushes up (GRF in N, world frame) with a good part of the body weight while the
+    # co-contracting horse sinks at the start (about 0.5 body weights, accelerating down)
     weight = rec.body_mass * 9.81
     early = rec.grf[:5, :, 2].sum(1).mean()
-    assert 0.5 * weight < early < 1.5 * weight
+    assert 0.3 * weight < early < 1.2 * weight
+    assert np.all(rec.grf[:5, :, 2] >= 0)
     assert abs(rec.body_mass - model.body_subtreemass[0]) < 1e-9
     # COM starts at the standing height and drops when it falls
     d = mujoco.MjData(model)

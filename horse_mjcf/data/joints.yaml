@@ -3,7 +3,11 @@
 # the distal end of the child segment backward (caudally).
 # directions: the sign of the angle change for each named motion.
 # range: [min, max] deg relative to stand; beyond it the joint-limit torque acts.
-# It is also the tuning range over which muscle L0 is fitted (vanbijlert2024 L0 tuning).
+# tuning: [min, max] deg, the "chosen set of joint ranges" over which muscle L0 is fitted
+# (vanbijlert2024 L0 tuning): locomotion ranges of motion, narrower than the limit range,
+# so that L0 (and with it F0 = m sigma / (rho L0)) stays near anatomical values. With the
+# limit ranges as tuning ranges the elbow and shoulder extensors could not carry the
+# standing forelimb load even at full activation.
 # locked_in: variants in which the joint is welded (no degree of freedom).
 limit_stiffness: [500.0, R, "N m/rad beyond each joint's range (vanbijlert2024)"]
 limit_damping: [0.0, E, "no extra damping in the limit spring; joint damping below acts everywhere"]
@@ -12,12 +16,12 @@ hard_stop_margin: [10.0, E, "deg beyond the soft range where a rigid MuJoCo limi
 root_damping: [0.0, E, "no damping on the root degrees of freedom"]
 
 joints:
-  sct:      {child: scapula,      directions: {retract: 1, protract: -1}, range: [[-25, 25], E, "scapular rotation +-25 deg"],  locked_in: []}
-  shoulder: {child: humerus,      directions: {extend: -1, flex: 1},      range: [[-30, 40], E, "shoulder extends ~25-30 deg, flexes ~40 deg from stand (horse_data 2)"], locked_in: []}
-  elbow:    {child: forearm,      directions: {extend: 1, flex: -1},      range: [[-60, 15], E, "elbow: flexion (forearm forward) ~60 deg, extension ~15 deg from stand"], locked_in: []}
-  wrist:    {child: fore_cannon,  directions: {extend: -1, flex: 1},      range: [[-5, 90], R, "firm carpal extension stop near 180 deg, slight hyperextension (horse_data 2); flexion estimated"], locked_in: []}
-  mcp:      {child: fore_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "fore fetlock"], locked_in: [17D50M, 19D50M]}
-  hip:      {child: thigh,        directions: {extend: 1, flex: -1},      range: [[-40, 25], E, "hip"], locked_in: []}
-  knee:     {child: crus,         directions: {extend: -1, flex: 1},      range: [[-20, 50], E, "stifle"], locked_in: []}
-  ankle:    {child: metatarsus,   directions: {extend: 1, flex: -1},      range: [[-50, 15], E, "hock"], locked_in: []}
-  mtp:      {child: hind_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "hind fetlock; extension = the fetlock sinking in stance"], locked_in: [17D50M]}
+  sct:      {child: scapula,      directions: {retract: 1, protract: -1}, range: [[-25, 25], E, "scapular rotation +-25 deg"], tuning: [[-15, 15], E, "locomotion range of motion (walk/trot), narrower than the limit range"], locked_in: []}
+  shoulder: {child: humerus,      directions: {extend: -1, flex: 1},      range: [[-30, 40], E, "shoulder extends ~25-30 deg, flexes ~40 deg from stand (horse_data 2)"], tuning: [[-15, 20], E, "locomotion range of motion (walk ~25-30 deg)"], locked_in: []}
+  elbow:    {child: forearm,      directions: {extend: 1, flex: -1},      range: [[-60, 15], E, "elbow: flexion (forearm forward) ~60 deg, extension ~15 deg from stand"], tuning: [[-40, 5], E, "locomotion range of motion"], locked_in: []}
+  wrist:    {child: fore_cannon,  directions: {extend: -1, flex: 1},      range: [[-5, 90], R, "firm carpal extension stop near 180 deg, slight hyperextension (horse_data 2); flexion estimated"], tuning: [[-10, 60], E, "swing flexion ~60 deg; 10 deg of loaded hyperextension"], locked_in: []}
+  mcp:      {child: fore_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "fore fetlock"], tuning: [[-30, 45], E, "locomotion range of motion"], locked_in: [17D50M, 19D50M]}
+  hip:      {child: thigh,        directions: {extend: 1, flex: -1},      range: [[-40, 25], E, "hip"], tuning: [[-30, 20], E, "locomotion range of motion"], locked_in: []}
+  knee:     {child: crus,         directions: {extend: -1, flex: 1},      range: [[-20, 50], E, "stifle"], tuning: [[-15, 40], E, "locomotion range of motion"], locked_in: []}
+  ankle:    {child: metatarsus,   directions: {extend: 1, flex: -1},      range: [[-50, 15], E, "hock"], tuning: [[-40, 10], E, "locomotion range of motion"], locked_in: []}
+  mtp:      {child: hind_pastern, directions: {extend: -1, flex: 1},      range: [[-35, 60], E, "hind fetlock; extension = the fetlock sinking in stance"], tuning: [[-30, 45], E, "locomotion range of motion"], locked_in: [17D50M]}
