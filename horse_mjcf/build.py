@@ -374,12 +374,8 @@ def build_spec(variant: str = "17D50M") -> mujoco.MjSpec:
     return spec
 
 
-def settled_stand(spec: mujoco.MjSpec, seconds: float = 1.0) -> np.ndarray:
-    """Standing qpos: limb joints at 0, root settled on the hooves of the rigid horse.
-
-    The hooves then press into the floor by the static contact penetration, so a rollout
-    from 'stand' starts with the floor already carrying the body weight.
-    """
+def rigid_horse(spec: mujoco.MjSpec) -> mujoco.MjSpec:
+    """A copy of a horse spec with every limb joint welded at 'stand' (root kept, no keyframes)."""
     rigid = mujoco.MjSpec.from_string(spec.to_xml())
     for j in list(rigid.joints):
         if not j.name.startswith("root_"):
@@ -387,7 +383,18 @@ def settled_stand(spec: mujoco.MjSpec, seconds: float = 1.0) -> np.ndarray:
     for t in list(rigid.tendons):
         if t.name.endswith("_limit"):
             rigid.delete(t)
-    m = rigid.compile()
+    for k in list(rigid.keys):
+        rigid.delete(k)
+    return rigid
+
+
+def settled_stand(spec: mujoco.MjSpec, seconds: float = 1.0) -> np.ndarray:
+    """Standing qpos: limb joints at 0, root settled on the hooves of the rigid horse.
+
+    The hooves then press into the floor by the static contact penetration, so a rollout
+    from 'stand' starts with the floor already carrying the body weight.
+    """
+    m = rigid_horse(spec).compile()
     d = mujoco.MjData(m)
     d.qpos[1] = -STAND_PENETRATION
     for _ in range(int(seconds / m.opt.timestep)):

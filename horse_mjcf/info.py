@@ -35,17 +35,11 @@ def stand_data(model: mujoco.MjModel) -> mujoco.MjData:
 
 def propped_support(variant: str, settle: float = 1.0) -> dict:
     """Vertical GRF per limb (N) of the horse with its limb joints welded at 'stand'."""
-    s = spec(variant)
-    for j in list(s.joints):
-        if not j.name.startswith("root_"):
-            s.delete(j)
-    for t in list(s.tendons):
-        if t.name.endswith("_limit"):
-            s.delete(t)
-    s.keys[0].delete() if hasattr(s.keys[0], "delete") else s.delete(s.keys[0])
+    from .build import rigid_horse
+
+    s = rigid_horse(spec(variant))
     m = s.compile()
     d = mujoco.MjData(m)
-    d.qpos[1] = -0.002
     for _ in range(int(settle / m.opt.timestep)):
         mujoco.mj_step(m, d)
     return {limb: float(d.sensor(f"{limb}_grf").data[2]) for limb in LIMB_ORDER}

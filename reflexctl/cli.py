@@ -111,6 +111,29 @@ def cmd_report(a) -> int:
     return 0
 
 
+def cmd_static(a) -> int:
+    import horse_mjcf
+
+    from .reflex import ReflexLayout
+    from .results import write_yaml
+    from .static import standing_activations
+
+    model = horse_mjcf.load(a.variant)
+    act, residual = standing_activations(model)
+    layout = ReflexLayout.from_model(model, symmetric=True)
+    values = {n: 0.0 for n in layout.names if not n.startswith("init.")}
+    for i in range(model.nu):
+        name = model.actuator(i).name
+        if name.startswith("l_"):
+            values[f"{name[2:]}.C0"] = round(float(act[i]), 6)
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_yaml(out, {"parameters": values, "source": f"static optimisation of 'stand' ({a.variant})",
+                     "max_residual_torque_Nm": round(float(abs(residual).max()), 6)})
+    print(out)
+    return 0
+
+
 def cmd_bench(a, rest) -> int:
     from . import bench
 
@@ -142,6 +165,9 @@ def parser() -> argparse.ArgumentParser:
     rp = sub.add_parser("report", help="figures and report.md of a run folder")
     rp.add_argument("run_dir")
     rp.add_argument("--duration", type=float)
+    st = sub.add_parser("static", help="static-optimisation standing activations -> parameter file")
+    st.add_argument("--variant", default="17D50M")
+    st.add_argument("--out", default="stand_static.yaml")
     sub.add_parser("bench", help="throughput benchmark (see reflexctl bench --help)", add_help=False)
     return p
 
@@ -156,7 +182,7 @@ def main(argv: list[str] | None = None) -> int:
     a = parser().parse_args(argv)
     try:
         return {"optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay,
-                "report": cmd_report}[a.cmd](a)
+                "report": cmd_report, "static": cmd_static}[a.cmd](a)
     except ConfigError as err:
         print(format_errors(err), file=sys.stderr)
         return EXIT_INPUT
