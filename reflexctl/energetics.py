@@ -315,3 +315,30 @@ def metabolic_power(
         force_active,
     )
     return params.basal_rate * params.body_mass + per_muscle.sum(axis=-1)
+
+
+class BatchMetabolicPower:
+    """Hot-loop form of :func:`metabolic_power` for (N, M) arrays of matching shapes.
+
+    Same formulas, with the per-muscle constants folded once and no shape checks or
+    broadcasting copies; ``tests/test_energetics.py`` checks it against the reference.
+    """
+
+    def __init__(self, params: EnergeticsParams):
+        m, r = params.mass, params.slow_twitch
+        self._act_s, self._act_f = m * _ACT_SLOW * r, m * _ACT_FAST * (1.0 - r)
+        self._mnt_s, self._mnt_f = m * _MAINT_SLOW * r, m * _MAINT_FAST * (1.0 - r)
+        self._floor = params.min_muscle_rate * m
+        self._basal = params.basal_rate * params.body_mass
+        self._from_activation = params.maintenance_from == "activation"
+
+    def __call__(self, u, a, l, v, f, f_act) -> np.ndarray:
+        """u, a, l (normalised), v (m/s), f, f_act (N, magnitudes): (N, M) each -> (N,) W."""
+        hu = (0.5 * np.pi) * np.clip(u, 0.0, 1.0)
+        hx = (0.5 * np.pi) * np.clip(a, 0.0, 1.0) if self._from_activation else hu
+        g = np.where(l < 1.0, np.maximum(l, 0.5), np.maximum(3.0 - 2.0 * l, 0.0))
+        short = np.maximum(-v, 0.0)
+        total = (self._act_s * np.sin(hu) + self._act_f * (1.0 - np.cos(hu))
+                 + g * (self._mnt_s * np.sin(hx) + self._mnt_f * (1.0 - np.cos(hx)))
+                 + (_SHORTENING_COEF * np.abs(f) + np.abs(f_act)) * short)
+        return self._basal + np.maximum(total, self._floor).sum(axis=1)

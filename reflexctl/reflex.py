@@ -249,6 +249,13 @@ class ReflexLayout:
     def read_file(self, path: str | Path, *, base: np.ndarray | None = None) -> tuple[np.ndarray, list, list]:
         return self.from_dict(read_parameter_file(path), base=base)
 
+    def pathway_mask(self) -> np.ndarray:
+        """(M, M) bool [target, source]: monosynaptic and antagonistic pathways."""
+        mask = np.eye(len(self.muscle_names), dtype=bool)
+        for t, s in self.pathways:
+            mask[t, s] = True
+        return mask
+
     # ------------------------------------------------------------------ control law
     def clip(self, params: np.ndarray) -> np.ndarray:
         lo, hi = self.bounds()
@@ -329,12 +336,49 @@ class SensorMap:
         return -force / self.f0, self.range0 + (length - self.lr0) / self.l0
 
 
-def excitation(gains: ReflexGains, F: np.ndarray, L: np.ndarray) -> np.ndarray:
+@dataclass(frozen=True)
+class SparseGains:
+    """ReflexGains restricted to a fixed pathway list, for the per-step hot loop.
+
+    source (K,) and starts (M,) index pathways sorted by target; kf, kl, l0ref are (N, K).
+    The pathway list comes from the layout (never from the gain values), so a row's result
+    does not depend on what else is in the batch.
+    """
+
+    c0: np.ndarray
+    kf: np.ndarray
+    kl: np.ndarray
+    l0ref: np.ndarray | None
+    rectified: bool
+    source: np.ndarray
+    starts: np.ndarray
+
+    @classmethod
+    def from_dense(cls, gains: ReflexGains, mask: np.ndarray) -> "SparseGains":
+        """mask (M, M) bool [target, source]: the pathways; every target needs one (its own)."""
+        target, source = np.nonzero(mask)  # row-major: sorted by target
+        starts = np.searchsorted(target, np.arange(mask.shape[0]))
+        if len(np.unique(target)) != mask.shape[0]:
+            raise ValueError("every muscle needs at least one pathway (its monosynaptic one)")
+        pick = lambda a: None if a is None else np.ascontiguousarray(a[:, target, source])
+        return cls(gains.c0, pick(gains.kf), pick(gains.kl), pick(gains.l0ref), gains.rectified, source, starts)
+
+
+def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -> np.ndarray:
     """u (N, M) = clip(C0 + KF F + KL L, 0, 1), with the optional length offset.
 
     Row-wise products and sums (not BLAS matmul) so that every simulation's result is
-    bit-identical whatever the batch size or composition.
+    bit-identical whatever the batch size or composition. SparseGains give the same law
+    summed over the pathway list only (rounding may differ from the dense form).
     """
+    if isinstance(gains, SparseGains):
+        Fs, Ls = F[:, gains.source], L[:, gains.source]
+        if gains.l0ref is not None:
+            Ls = Ls - gains.l0ref
+            if gains.rectified:
+                Ls = np.maximum(Ls, 0.0)
+        contrib = gains.kf * Fs + gains.kl * Ls
+        return np.clip(gains.c0 + np.add.reduceat(contrib, gains.starts, axis=1), 0.0, 1.0)
     u = gains.c0 + (gains.kf * F[:, None, :]).sum(-1)
     if gains.l0ref is None:
         u = u + (gains.kl * L[:, None, :]).sum(-1)

@@ -27,10 +27,10 @@ import numpy as np
 import horse_mjcf
 from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
-from .energetics import EnergeticsParams, metabolic_power
+from .energetics import BatchMetabolicPower, EnergeticsParams
 from .measures import MeasureAccumulator, joint_limit_torque
 from .recording import LIMBS, Recording
-from .reflex import ReflexLayout, SensorMap, excitation
+from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
 
 @dataclass(frozen=True)
@@ -111,6 +111,7 @@ class _Worker:
         self.energetics = EnergeticsParams(mass=muscle_mass_from(f0, l0), body_mass=float(m.body_subtreemass[0]),
                                            slow_twitch=np.full(m.nu, settings.slow_twitch),
                                            basal_rate=settings.basal_rate)
+        self.power = BatchMetabolicPower(self.energetics)
         limit = [m.tendon(i) for i in range(m.ntendon) if m.tendon(i).name.endswith("_limit")]
         self.limit_qadr = np.array([m.jnt_qposadr[m.joint(t.name[: -len("_limit")]).id] for t in limit])
         self.limit_lo = np.array([m.tendon_lengthspring[t.id][0] for t in limit])
@@ -175,6 +176,7 @@ class _Worker:
         params = np.atleast_2d(params)
         n = params.shape[0]
         gains = self.layout.gains(params)
+        sparse = SparseGains.from_dense(gains, self.layout.pathway_mask())
         batch = mujoco.batch.Batch(m, n, nthread=1)
         f = {k: batch.bind(k) for k in ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata",
                                         "actuator_length", "actuator_velocity", "actuator_force",
@@ -196,7 +198,7 @@ class _Worker:
         t_expected = 0.0
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
-            u = excitation(gains, F, L)
+            u = excitation(sparse, F, L)
             u[~alive] = 0.0
             f["ctrl"][:] = u
             if ctrl_hist is not None:
@@ -207,8 +209,7 @@ class _Worker:
             force = -f["actuator_force"]
             Fn, Ln = self.sensors.normalise(f["actuator_length"], f["actuator_force"])
             passive = muscle_passive_force(Ln, self.f0)
-            power = metabolic_power(self.energetics, u, f["act"], Ln, f["actuator_velocity"], force,
-                                    np.maximum(force - passive, 0.0))
+            power = self.power(u, f["act"], Ln, f["actuator_velocity"], force, np.maximum(force - passive, 0.0))
             tau = joint_limit_torque(qpos[:, self.limit_qadr], self.limit_lo, self.limit_hi)
             com = f["subtree_com"][:, 0, :]
             ok = (np.isfinite(qpos).all(1) & np.isfinite(qvel).all(1) & (np.abs(f["time"] - t_expected) < 0.5 * s.dt)

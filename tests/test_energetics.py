@@ -141,3 +141,16 @@ def test_params_are_frozen():
         params.body_mass = 1.0
     with pytest.raises(ValueError):
         params.mass[0] = 5.0  # read-only array
+
+
+def test_batch_hot_loop_form_matches_reference():
+    from reflexctl.energetics import BatchMetabolicPower
+
+    rng = np.random.default_rng(3)
+    n, m = 7, 5
+    for source in ("activation", "excitation"):
+        p = EnergeticsParams(mass=rng.uniform(0.5, 9, m), body_mass=545.0, slow_twitch=rng.uniform(0, 1, m),
+                             maintenance_from=source, min_muscle_rate=0.5)
+        args = (rng.uniform(-0.2, 1.2, (n, m)), rng.uniform(0, 1, (n, m)), rng.uniform(0.3, 1.7, (n, m)),
+                rng.normal(0, 0.5, (n, m)), -rng.uniform(0, 5000, (n, m)), rng.uniform(0, 4000, (n, m)))
+        np.testing.assert_allclose(BatchMetabolicPower(p)(*args), metabolic_power(p, *args), rtol=1e-12)
