@@ -2,7 +2,11 @@
 
 ``Evaluator.evaluate(params)`` runs N simulations, each with its own controller and
 initial state, applying the reflex law once per control step (the excitation is held
-for ``control_dt / dt`` physics steps) and integrating the measures at the control rate.
+for ``control_dt / dt`` physics steps). Measures (metabolic power, speed score, joint-limit
+torque, effort) and the termination tests are sampled every ``measure_dt`` (default 5 ms,
+a whole number of control steps; every control step when recording) and integrated as
+piecewise constant: muscle states change on 20-80 ms time constants, and sampling them
+at every 1 ms control step cost more than the controller itself.
 Simulations are sharded over worker processes; each worker steps its shard as one
 ``mujoco.batch.Batch`` with the controller vectorised over the shard.
 
@@ -52,6 +56,13 @@ class SimulationSettings:
     slow_twitch: float = 0.5
     basal_rate: float = 1.51  # W/kg
     limit_torque_threshold: float = 0.0  # N m
+    measure_dt: float = 0.005  # s: measures and termination sampled this often (>= control_dt)
+
+    def measure_every(self, record: bool = False) -> int:
+        """Control steps per measure sample (1 when recording)."""
+        if record:
+            return 1
+        return max(1, int(round(self.measure_dt / (self.dt * self.control_steps))))
 
     @property
     def control_steps(self) -> int:
@@ -191,7 +202,8 @@ class _Worker:
         last_com = com0.copy()  # COM at termination; com0 for a row dead at its first control step
         state0 = batch.state.copy() if return_ctrl else None
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
-        acc = MeasureAccumulator(n, s.dt * s.control_steps, s.v_min, s.v_max, s.limit_torque_threshold)
+        every = s.measure_every(record)
+        acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -205,6 +217,8 @@ class _Worker:
                 ctrl_hist[:, step] = u
             batch.step(nstep=s.control_steps)
             t_expected += s.control_steps * s.dt
+            if (step + 1) % every and step + 1 < s.n_control:
+                continue
             qpos, qvel = f["qpos"], f["qvel"]
             force = -f["actuator_force"]
             Fn, Ln = self.sensors.normalise(f["actuator_length"], f["actuator_force"])
