@@ -182,7 +182,8 @@ def _com_track(rec, dt: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURACY_DTS,
-                   control_dts=ACCURACY_CONTROL_DTS, variant: str = "17D50M") -> list[dict]:
+                   control_dts=ACCURACY_CONTROL_DTS, variant: str = "17D50M",
+                   params_file: str | None = None, spread: float = 0.2) -> list[dict]:
     """Rows {dt, control_dt, rms_com_mm, max_abs_dcost, spearman, n_fell, wall_s} vs the reference.
 
     The reference is dts[0] with control_dt = dt. COM distances are taken over each
@@ -191,7 +192,16 @@ def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURAC
     """
     base = SimulationSettings(variant=variant, duration=duration)
     layout = ReflexLayout.from_model(build_model(base))
-    params = default_population(layout, n, seed)
+    if params_file is None:
+        params = default_population(layout, n, seed)
+    else:  # controllers that do not fall at once: a parameter file and n - 1 perturbations of it
+        from .reflex import read_parameter_file
+
+        x, _, _ = layout.from_dict(read_parameter_file(params_file))
+        rng = np.random.default_rng(seed)
+        noise = rng.standard_normal((n, layout.size)) * layout.std() * spread
+        noise[0] = 0.0
+        params = layout.clip(x + noise)
     combos = []
     for dt in dts:
         seen = set()
@@ -249,9 +259,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0, help="seed of the controller draw (default 0)")
     p.add_argument("--accuracy", action="store_true",
                    help="run the dt / control_dt accuracy study (2 s, 8 controllers) instead")
+    p.add_argument("--params", help="with --accuracy: perturb this parameter file instead of the defaults")
+    p.add_argument("--accuracy-duration", type=float, default=2.0, help="with --accuracy: simulated s (default 2)")
     a = p.parse_args(sys.argv[1:] if argv is None else argv)
     if a.accuracy:
-        rows = accuracy_study()
+        rows = accuracy_study(duration=a.accuracy_duration, params_file=a.params)
         print(json.dumps({"accuracy": rows}) if a.json else format_accuracy(rows))
         return 0
     try:
