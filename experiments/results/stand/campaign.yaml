@@ -1,50 +1,22 @@
+# Stage 1 of issue 6: stand for 5 s with minimal effort, reflexes tuned from the
+# static-optimisation activations (reflexctl static). Target speed 0 +- 0.1 m/s.
 name: stand
-model:
-  variant: 17D50M
 simulation:
   duration: 5.0
   dt: 0.001
   control_dt: 0.005
-  initial_state:
-    forward_speed: 0.0
-    pitch: 0.0
-    joint_offsets: {}
-  termination:
-    min_com_height: 0.75
-    max_pitch: 0.7
 controller:
   symmetric: true
-  antagonistic: true
-  length_offset: none
-  delay_overrides: {}
-  delay_scale: 1.0
-  init_file: /work/main/experiments/results/stand_static/params.yaml
+  init_file: ../stand_static/params.yaml
   init_use: mean
-  init_std_scale: 1.0
-  free:
-  - '*'
   optimize_initial_state: false
 measures:
   target_speed: 0.0
   speed_tolerance: 0.1
-  weights:
-    gait: 100.0
-    mcot: 0.1
-    joint_limit: 0.01
-    effort: 0.0
-  effort_exponent: 2
-  slow_twitch: 0.5
-  basal_rate: 1.51
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
 optimizer:
-  population: null
   sigma0: 0.5
   max_generations: 300
-  min_progress: 1.0e-05
   progress_window: 100
-  target_fitness: null
-  flat_fitness_tol: 1.0e-09
   seed: 123
-workers: null
-output: /work/main/runs
-sweep: null
-seeds: null
+output: ../../../runs
