@@ -141,7 +141,7 @@ class ReflexLayout:
             add("init.pitch", pitch, 0.02, pitch - 0.3, pitch + 0.3)
             for j in self.init_joints:
                 off = float(offsets.get(j, 0.0))
-                add(f"init.{j}", off, 0.05, off - 0.5, off + 0.5)
+                add(f"init.{j}", off, 0.15, off - 0.5, off + 0.5)  # rad: room for limbs in different phases
         return specs
 
     def _finish(self) -> None:
