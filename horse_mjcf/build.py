@@ -292,11 +292,11 @@ def _base_spec(variant: str, length_ranges: dict | None) -> mujoco.MjSpec:
 
 def _add_sensors(spec: mujoco.MjSpec, t: Tables) -> None:
     """Delayed proprioceptive sensors (reflex inputs), hoof GRFs and the whole-body COM."""
-    for side in SIDES:
-        for name, m in t.muscles.items():
-            delay = float(m.delay.value)
-            for kind, stype in (("len", mujoco.mjtSensor.mjSENS_ACTUATORPOS),
-                                ("frc", mujoco.mjtSensor.mjSENS_ACTUATORFRC)):
+    # all length sensors, then all force sensors, each in actuator order: contiguous blocks
+    for kind, stype in (("len", mujoco.mjtSensor.mjSENS_ACTUATORPOS), ("frc", mujoco.mjtSensor.mjSENS_ACTUATORFRC)):
+        for side in SIDES:
+            for name, m in t.muscles.items():
+                delay = float(m.delay.value)
                 s = spec.add_sensor(name=f"{side}_{name}_{kind}_delayed", type=stype,
                                     objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=f"{side}_{name}")
                 s.delay = delay

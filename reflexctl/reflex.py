@@ -327,9 +327,19 @@ class SensorMap:
 
     def signals(self, sensordata: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(N, nsensordata) -> delayed normalised force F (N, M) and fibre length L (N, M)."""
-        F = -sensordata[:, self.frc_adr] / self.f0
-        L = self.range0 + (sensordata[:, self.len_adr] - self.lr0) / self.l0
+        F = sensordata[:, self._frc] * self._neg_inv_f0
+        L = (sensordata[:, self._len] - self.lr0) * self._inv_l0 + self.range0
         return F, L
+
+    def __post_init__(self):
+        # contiguous sensor blocks (as the generator writes them) read as slices, not gathers
+        def block(adr):
+            return slice(int(adr[0]), int(adr[0]) + len(adr)) if np.array_equal(adr, adr[0] + np.arange(len(adr))) else adr
+
+        object.__setattr__(self, "_frc", block(self.frc_adr))
+        object.__setattr__(self, "_len", block(self.len_adr))
+        object.__setattr__(self, "_neg_inv_f0", -1.0 / self.f0)
+        object.__setattr__(self, "_inv_l0", 1.0 / self.l0)
 
     def normalise(self, length: np.ndarray, force: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Undelayed actuator_length / actuator_force (N, M) -> (F, L) normalised."""
@@ -363,6 +373,23 @@ class SparseGains:
         pick = lambda a: None if a is None else np.ascontiguousarray(a[:, target, source])
         return cls(gains.c0, pick(gains.kf), pick(gains.kl), pick(gains.l0ref), gains.rectified, source, starts)
 
+    def __post_init__(self):
+        # fused form: per target, its force terms then its length terms, over [F | L] columns
+        M, K = len(self.starts), len(self.source)
+        ends = np.append(self.starts[1:], K)
+        order, src2, starts2 = [], [], []
+        for t in range(M):
+            ks = np.arange(self.starts[t], ends[t])
+            starts2.append(len(order))
+            order.extend(ks)
+            order.extend(ks + K)
+            src2.extend(self.source[ks])
+            src2.extend(self.source[ks] + M)
+        both = np.concatenate([self.kf, self.kl], axis=1)
+        object.__setattr__(self, "kfl", np.ascontiguousarray(both[:, order]))
+        object.__setattr__(self, "source2", np.array(src2))
+        object.__setattr__(self, "starts2", np.array(starts2))
+
 
 def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -> np.ndarray:
     """u (N, M) = clip(C0 + KF F + KL L, 0, 1), with the optional length offset.
@@ -372,12 +399,14 @@ def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -
     summed over the pathway list only (rounding may differ from the dense form).
     """
     if isinstance(gains, SparseGains):
-        Fs, Ls = F[:, gains.source], L[:, gains.source]
-        if gains.l0ref is not None:
-            Ls = Ls - gains.l0ref
-            if gains.rectified:
-                Ls = np.maximum(Ls, 0.0)
-        contrib = gains.kf * Fs + gains.kl * Ls
+        if gains.l0ref is None:
+            FL = np.concatenate([F, L], axis=1)[:, gains.source2]
+            contrib = gains.kfl * FL
+            return np.clip(gains.c0 + np.add.reduceat(contrib, gains.starts2, axis=1), 0.0, 1.0)
+        Ls = L[:, gains.source] - gains.l0ref
+        if gains.rectified:
+            Ls = np.maximum(Ls, 0.0)
+        contrib = gains.kf * F[:, gains.source] + gains.kl * Ls
         return np.clip(gains.c0 + np.add.reduceat(contrib, gains.starts, axis=1), 0.0, 1.0)
     u = gains.c0 + (gains.kf * F[:, None, :]).sum(-1)
     if gains.l0ref is None:

@@ -11,8 +11,9 @@ Simulations are sharded over worker processes; each worker steps its shard as on
 ``mujoco.batch.Batch`` with the controller vectorised over the shard.
 
 Termination per simulation: COM below ``min_com_height`` x its initial height, |root
-pitch| above ``max_pitch``, a non-finite state, or a MuJoCo reset after an instability
-(time going backwards). A terminated simulation keeps its measures up to that time.
+pitch| above ``max_pitch``, a generalised velocity above ``BLOWUP_VELOCITY``, or a
+non-finite state (MuJoCo's automatic reset after an
+instability is disabled, so the NaN stays visible). A terminated simulation keeps its measures up to that time.
 
 Determinism: every simulation's arithmetic is independent of the others (row-wise numpy,
 one MjData each), so results are bit-identical whatever the worker count or batch mix.
@@ -35,6 +36,9 @@ from .energetics import BatchMetabolicPower, EnergeticsParams
 from .measures import MeasureAccumulator, joint_limit_torque
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
+
+
+BLOWUP_VELOCITY = 1e3  # m/s or rad/s: any generalised velocity beyond this is a numerical blow-up
 
 
 @dataclass(frozen=True)
@@ -81,7 +85,11 @@ def build_model(settings: SimulationSettings) -> mujoco.MjModel:
         overrides[f"{muscle}_len_delayed"] = delay
         overrides[f"{muscle}_frc_delayed"] = delay
     horse_mjcf.set_timestep(spec, settings.dt, settings.delay_scale, overrides)
-    return spec.compile()
+    model = spec.compile()
+    # an unstable simulation keeps its non-finite state (caught as a termination) instead of
+    # being silently reset to qpos0 by MuJoCo
+    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    return model
 
 
 def muscle_passive_force(l_norm: np.ndarray, f0: np.ndarray, lmax: float = LMAX, fpmax: float = FPMAX) -> np.ndarray:
@@ -226,7 +234,8 @@ class _Worker:
             power = self.power(u, f["act"], Ln, f["actuator_velocity"], force, np.maximum(force - passive, 0.0))
             tau = joint_limit_torque(qpos[:, self.limit_qadr], self.limit_lo, self.limit_hi)
             com = f["subtree_com"][:, 0, :]
-            ok = (np.isfinite(qpos).all(1) & np.isfinite(qvel).all(1) & (np.abs(f["time"] - t_expected) < 0.5 * s.dt)
+            ok = (np.isfinite(qpos).all(1) & (np.abs(qvel) < BLOWUP_VELOCITY).all(1)
+                  & (np.abs(f["time"] - t_expected) < 0.5 * s.dt)
                   & (com[:, 2] >= s.min_com_height * com0[:, 2]) & (np.abs(qpos[:, self.pitch_adr]) <= s.max_pitch))
             newly_dead = alive & ~ok
             died_at[newly_dead] = t_expected

@@ -864,201 +864,201 @@
 
     <actuatorpos actuator="l_glut_med" name="l_glut_med_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="l_glut_med" name="l_glut_med_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="l_bf_vert" name="l_bf_vert_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="l_bf_vert" name="l_bf_vert_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="l_hamstring" name="l_hamstring_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="l_hamstring" name="l_hamstring_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="l_iliopsoas" name="l_iliopsoas_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_iliopsoas" name="l_iliopsoas_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_rect_fem" name="l_rect_fem_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="l_rect_fem" name="l_rect_fem_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="l_vasti" name="l_vasti_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="l_vasti" name="l_vasti_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="l_gastroc" name="l_gastroc_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="l_gastroc" name="l_gastroc_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="l_sdf_h" name="l_sdf_h_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="l_sdf_h" name="l_sdf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="l_ddf_h" name="l_ddf_h_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="l_ddf_h" name="l_ddf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="l_tib_cran" name="l_tib_cran_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="l_tib_cran" name="l_tib_cran_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="l_lde" name="l_lde_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="l_lde" name="l_lde_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="l_rhomboid" name="l_rhomboid_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_rhomboid" name="l_rhomboid_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_serr_cerv" name="l_serr_cerv_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="l_serr_cerv" name="l_serr_cerv_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="l_serr_thor" name="l_serr_thor_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_serr_thor" name="l_serr_thor_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_brachioceph" name="l_brachioceph_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="l_brachioceph" name="l_brachioceph_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="l_pect_desc" name="l_pect_desc_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_pect_desc" name="l_pect_desc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_pect_asc" name="l_pect_asc_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="l_pect_asc" name="l_pect_asc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="l_lat_dorsi" name="l_lat_dorsi_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_lat_dorsi" name="l_lat_dorsi_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_supraspin" name="l_supraspin_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="l_supraspin" name="l_supraspin_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="l_delt_teres" name="l_delt_teres_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="l_delt_teres" name="l_delt_teres_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="l_biceps" name="l_biceps_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="l_biceps" name="l_biceps_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="l_triceps_long" name="l_triceps_long_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="l_triceps_long" name="l_triceps_long_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="l_triceps_short" name="l_triceps_short_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="l_triceps_short" name="l_triceps_short_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="l_ecr" name="l_ecr_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="l_ecr" name="l_ecr_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="l_carpal_flex" name="l_carpal_flex_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="l_carpal_flex" name="l_carpal_flex_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="r_glut_med" name="r_glut_med_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="r_glut_med" name="r_glut_med_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="r_bf_vert" name="r_bf_vert_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="r_bf_vert" name="r_bf_vert_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="r_hamstring" name="r_hamstring_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="r_hamstring" name="r_hamstring_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="r_iliopsoas" name="r_iliopsoas_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_iliopsoas" name="r_iliopsoas_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_rect_fem" name="r_rect_fem_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="r_rect_fem" name="r_rect_fem_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="r_vasti" name="r_vasti_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="r_vasti" name="r_vasti_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="r_gastroc" name="r_gastroc_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="r_gastroc" name="r_gastroc_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="r_sdf_h" name="r_sdf_h_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="r_sdf_h" name="r_sdf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="r_ddf_h" name="r_ddf_h_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="r_ddf_h" name="r_ddf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="r_tib_cran" name="r_tib_cran_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="r_tib_cran" name="r_tib_cran_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="r_lde" name="r_lde_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
-    <actuatorfrc actuator="r_lde" name="r_lde_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorpos actuator="r_rhomboid" name="r_rhomboid_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_rhomboid" name="r_rhomboid_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_serr_cerv" name="r_serr_cerv_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="r_serr_cerv" name="r_serr_cerv_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="r_serr_thor" name="r_serr_thor_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_serr_thor" name="r_serr_thor_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_brachioceph" name="r_brachioceph_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="r_brachioceph" name="r_brachioceph_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="r_pect_desc" name="r_pect_desc_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_pect_desc" name="r_pect_desc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_pect_asc" name="r_pect_asc_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="r_pect_asc" name="r_pect_asc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="r_lat_dorsi" name="r_lat_dorsi_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_lat_dorsi" name="r_lat_dorsi_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_supraspin" name="r_supraspin_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
-    <actuatorfrc actuator="r_supraspin" name="r_supraspin_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
     <actuatorpos actuator="r_delt_teres" name="r_delt_teres_len_delayed" nsample="20" interp="linear" delay="0.0175"/>
 
-    <actuatorfrc actuator="r_delt_teres" name="r_delt_teres_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
-
     <actuatorpos actuator="r_biceps" name="r_biceps_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="r_biceps" name="r_biceps_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="r_triceps_long" name="r_triceps_long_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
-    <actuatorfrc actuator="r_triceps_long" name="r_triceps_long_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
     <actuatorpos actuator="r_triceps_short" name="r_triceps_short_len_delayed" nsample="30" interp="linear" delay="0.0275"/>
-
-    <actuatorfrc actuator="r_triceps_short" name="r_triceps_short_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
 
     <actuatorpos actuator="r_ecr" name="r_ecr_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
-    <actuatorfrc actuator="r_ecr" name="r_ecr_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
-
     <actuatorpos actuator="r_carpal_flex" name="r_carpal_flex_len_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_glut_med" name="l_glut_med_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_bf_vert" name="l_bf_vert_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_hamstring" name="l_hamstring_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_iliopsoas" name="l_iliopsoas_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_rect_fem" name="l_rect_fem_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_vasti" name="l_vasti_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_gastroc" name="l_gastroc_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_sdf_h" name="l_sdf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_ddf_h" name="l_ddf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_tib_cran" name="l_tib_cran_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_lde" name="l_lde_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_rhomboid" name="l_rhomboid_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_serr_cerv" name="l_serr_cerv_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_serr_thor" name="l_serr_thor_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_brachioceph" name="l_brachioceph_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_pect_desc" name="l_pect_desc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_pect_asc" name="l_pect_asc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_lat_dorsi" name="l_lat_dorsi_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_supraspin" name="l_supraspin_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_delt_teres" name="l_delt_teres_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="l_biceps" name="l_biceps_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_triceps_long" name="l_triceps_long_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_triceps_short" name="l_triceps_short_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="l_ecr" name="l_ecr_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="l_carpal_flex" name="l_carpal_flex_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_glut_med" name="r_glut_med_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_bf_vert" name="r_bf_vert_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_hamstring" name="r_hamstring_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_iliopsoas" name="r_iliopsoas_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_rect_fem" name="r_rect_fem_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_vasti" name="r_vasti_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_gastroc" name="r_gastroc_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_sdf_h" name="r_sdf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_ddf_h" name="r_ddf_h_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_tib_cran" name="r_tib_cran_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_lde" name="r_lde_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
+
+    <actuatorfrc actuator="r_rhomboid" name="r_rhomboid_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_serr_cerv" name="r_serr_cerv_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_serr_thor" name="r_serr_thor_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_brachioceph" name="r_brachioceph_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_pect_desc" name="r_pect_desc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_pect_asc" name="r_pect_asc_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_lat_dorsi" name="r_lat_dorsi_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_supraspin" name="r_supraspin_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_delt_teres" name="r_delt_teres_frc_delayed" nsample="20" interp="linear" delay="0.0175"/>
+
+    <actuatorfrc actuator="r_biceps" name="r_biceps_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_triceps_long" name="r_triceps_long_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_triceps_short" name="r_triceps_short_frc_delayed" nsample="30" interp="linear" delay="0.0275"/>
+
+    <actuatorfrc actuator="r_ecr" name="r_ecr_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
 
     <actuatorfrc actuator="r_carpal_flex" name="r_carpal_flex_frc_delayed" nsample="45" interp="linear" delay="0.0425"/>
     <contact subtree1="world" body2="l_fore_hoof" data="force" reduce="netforce" name="LF_grf"/>
