@@ -484,7 +484,8 @@ class ControllerConfig:
     length_offset: none | free | rectified, the SCONE-style KL*(L - L0ref) option.
     delay_overrides: muscle name -> one-way delay in s. init_file: a parameter file
     (absolute once resolved); init_use picks its ``mean`` or ``best`` column as the
-    initial mean. free: glob patterns over parameter names to optimise; the others are
+    initial mean. free: glob patterns over parameter names to optimise (a pattern starting
+    with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
     """
 

@@ -189,8 +189,14 @@ class ReflexLayout:
         return np.array([p.lower for p in self.params]), np.array([p.upper for p in self.params])
 
     def select(self, patterns) -> np.ndarray:
-        """Boolean (P,) mask of parameters matching any glob pattern."""
-        return np.array([any(fnmatch.fnmatchcase(n, pat) for pat in patterns) for n in self.names])
+        """Boolean (P,) mask: names matching any glob pattern and no ``!``-prefixed one.
+
+        Example: ``["*", "!*-*"]`` selects everything but the antagonistic pathways.
+        """
+        inc = [p for p in patterns if not p.startswith("!")]
+        exc = [p[1:] for p in patterns if p.startswith("!")]
+        return np.array([any(fnmatch.fnmatchcase(n, p) for p in inc) and not any(fnmatch.fnmatchcase(n, p) for p in exc)
+                         for n in self.names])
 
     def gains(self, params: np.ndarray) -> ReflexGains:
         """(N, P) parameters -> ReflexGains with (N, M) and (N, M, M) arrays."""

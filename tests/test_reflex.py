@@ -351,3 +351,14 @@ def test_delay_is_model_sensor_delay(model):
         np.testing.assert_allclose(m2.sensor_delay[ids[1:]], 2.0 * model.sensor_delay[ids[1:]])
         assert m2.sensor_delay[ids[0]] == pytest.approx(0.02)
         assert np.all(m2.sensor_history[ids, 0] * DT >= m2.sensor_delay[ids])
+
+
+def test_select_with_exclusions():
+    import horse_mjcf
+
+    layout = ReflexLayout.from_model(horse_mjcf.load("17D50M"))
+    mask = layout.select(["*", "!*-*"])
+    names = np.array(layout.names)
+    assert not any("-" in n for n in names[mask])
+    assert all(("-" in n) for n in names[~mask])
+    assert layout.select(["init.*"]).sum() == len([n for n in names if n.startswith("init.")])
