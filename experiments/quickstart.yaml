@@ -1,6 +1,7 @@
 # The README's main job: a few minutes on 2 cores. Stage 1 of the staged practice:
-# stand (target speed 0) for 3 s with little effort; the cost falls as the horse stays up
-# longer (gait term) and wastes less energy.
+# stand for 3 s with little effort, starting from the static-optimisation activations
+# (experiments/results/stand_static/params.yaml, made by `reflexctl static`); the cost
+# falls as CMA-ES tunes the reflex gains so that the horse stays up longer.
 name: quickstart
 simulation:
   duration: 3.0
@@ -8,13 +9,15 @@ simulation:
   control_dt: 0.005
 controller:
   symmetric: true
+  init_file: results/stand_static/params.yaml
   optimize_initial_state: false
 measures:
   target_speed: 0.0
-  speed_tolerance: 0.25
-  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 1.0}
+  speed_tolerance: 0.1
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
 optimizer:
   population: 16
+  sigma0: 0.5
   max_generations: 40
   seed: 123
 output: ../runs
