@@ -276,7 +276,9 @@ def main(argv: list[str] | None = None) -> int:
     if a.json:
         keys = ("dt", "control_dt", "workers", "limit_sim_s_per_s", "closed_loop_sim_s_per_s", "ratio",
                 "limit_x_realtime", "closed_loop_x_realtime")
+        # one entry per configuration: as a list of records, and as one list per key
         print(json.dumps({"results": [{k: r[k] for k in keys} for r in rows],
+                          **{k: [r[k] for r in rows] for k in keys},
                           "duration": a.duration, "population": a.population, "seed": a.seed}))
     else:
         print(f"17D50M, {a.population} controllers, {a.duration:g} s simulated each, full duration "
