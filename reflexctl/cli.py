@@ -15,7 +15,7 @@ def _campaign(path: str | None):
 
     from .config import campaign_from_dict, load_campaign
 
-    m = horse_mjcf.load("17D50M")
+    m = horse_mjcf.load("19D50M")  # the superset: same muscles, plus the MTP joints
     muscles = [m.actuator(i).name for i in range(m.nu)]
     joints = [m.joint(j).name for j in range(m.njnt) if not m.joint(j).name.startswith("root_")]
     if path is None:
