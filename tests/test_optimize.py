@@ -81,3 +81,20 @@ def test_bad_parameter_file_exits_2(tmp_path, capsys):
     p.write_text("parameters: {glut_med.C0: abc}\n")
     assert cli.main(["evaluate", str(p)]) == 2
     assert "p.yaml" in capsys.readouterr().err
+
+
+def test_sweep_continues_from_previous_best(tmp_path):
+    from reflexctl.optimize import run_campaign
+
+    c = campaign_from_dict({"name": "sw", "simulation": {"duration": 0.2},
+                            "optimizer": {"population": 4, "max_generations": 1},
+                            "sweep": {"field": "measures.target_speed", "values": [0.0, 0.5]},
+                            "seeds": [3, 4], "workers": 1}, base_dir=tmp_path)
+    dirs = run_campaign(c, out=tmp_path, progress=False)
+    assert [d.name for d in dirs] == ["sw_target_speed-0.0_seed-3", "sw_target_speed-0.5_seed-3",
+                                      "sw_target_speed-0.0_seed-4", "sw_target_speed-0.5_seed-4"]
+    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(dirs[0] / "best.yaml")
+    assert second["measures"]["target_speed"] == 0.5
+    third = yaml.safe_load((dirs[2] / "campaign.yaml").read_text())
+    assert third["controller"]["init_file"] is None  # each seed starts its own sequence
