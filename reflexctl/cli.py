@@ -48,7 +48,9 @@ def evaluate_file(params_path: str, campaign_path: str | None, duration: float |
     if duration is not None:
         c = c.with_value("simulation.duration", duration)
     layout = layout_from_campaign(c)
-    x, missing, unused = layout.from_dict(read_parameter_file(params_path))
+    values = read_parameter_file(params_path)
+    layout.check_bounds(values, params_path)
+    x, missing, unused = layout.from_dict(values)
     settings = settings_from_campaign(c)
     with Evaluator(settings, layout, workers=1) as ev:
         res = ev.evaluate(x[None], record=record)

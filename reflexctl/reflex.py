@@ -241,6 +241,15 @@ class ReflexLayout:
                 vec[self._index[n]] = float(v)
         return vec, missing, unused
 
+    def check_bounds(self, values: dict, file: str | Path) -> None:
+        """Raise ParameterFileError for the first value outside its parameter's bounds."""
+        for name, v in values.items():
+            if name in self._index:
+                p = self.params[self._index[name]]
+                if not p.lower <= v <= p.upper:
+                    raise ParameterFileError(file, f"parameters.{name}",
+                                             f"{v!r} outside its bounds [{p.lower}, {p.upper}]")
+
     def write_file(self, path: str | Path, vector: np.ndarray, extra: dict | None = None) -> Path:
         """YAML parameter file (name -> value, under 'parameters'), written atomically."""
         path = Path(path)

@@ -98,3 +98,11 @@ def test_sweep_continues_from_previous_best(tmp_path):
     assert second["measures"]["target_speed"] == 0.5
     third = yaml.safe_load((dirs[2] / "campaign.yaml").read_text())
     assert third["controller"]["init_file"] is None  # each seed starts its own sequence
+
+
+def test_parameter_outside_bounds_exits_2(tmp_path, capsys):
+    p = tmp_path / "p.yaml"
+    p.write_text("parameters: {glut_med.KL: -1.0}\n")  # monosynaptic length gains are excitatory
+    assert cli.main(["evaluate", str(p)]) == 2
+    err = capsys.readouterr().err
+    assert "p.yaml" in err and "glut_med.KL" in err and "bounds" in err
