@@ -72,7 +72,8 @@ def evaluate_file(params_path: str, campaign_path: str | None, duration: float |
 
 
 def cmd_evaluate(a) -> int:
-    metrics, _, _ = evaluate_file(a.params, a.campaign, a.duration)
+    params, campaign = _params_of(a.params)
+    metrics, _, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
     if a.json:
         print(json.dumps(metrics, allow_nan=False, default=lambda v: None))
     else:
@@ -153,7 +154,7 @@ def parser() -> argparse.ArgumentParser:
     o.add_argument("--generations", type=int, help="max generations (overrides the campaign's)")
     o.add_argument("--quiet", action="store_true", help="no progress line")
     e = sub.add_parser("evaluate", help="measures of one parameter file")
-    e.add_argument("params")
+    e.add_argument("params", help="parameter file, or a run folder (its best.yaml and campaign.yaml)")
     e.add_argument("--campaign")
     e.add_argument("--duration", type=float)
     e.add_argument("--json", action="store_true")
