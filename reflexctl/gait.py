@@ -106,14 +106,18 @@ def circ_dist(a: float, b: float) -> float:
     return float(min(d, 1.0 - d))
 
 
+def _finite(values: ArrayLike) -> np.ndarray:
+    p = np.asarray(values, dtype=float)
+    return p[np.isfinite(p)]
+
+
 def circular_mean(phases: ArrayLike) -> float:
     """Circular mean of phases (cycles), in [0, 1); NaN for no finite phase.
 
     Args:
         phases: phases in cycles, shape (n,); NaNs are ignored.
     """
-    p = np.asarray(phases, dtype=float)
-    p = p[np.isfinite(p)]
+    p = _finite(phases)
     if p.size == 0:
         return math.nan
     z = np.exp(2j * np.pi * p).mean()
@@ -128,8 +132,7 @@ def circular_sd(phases: ArrayLike) -> float:
     Args:
         phases: phases in cycles, shape (n,); NaNs are ignored.
     """
-    p = np.asarray(phases, dtype=float)
-    p = p[np.isfinite(p)]
+    p = _finite(phases)
     if p.size == 0:
         return math.nan
     r = min(abs(np.exp(2j * np.pi * p).mean()), 1.0)  # rounding can push R above 1
