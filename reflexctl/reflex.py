@@ -356,9 +356,9 @@ class SensorMap:
         object.__setattr__(self, "_neg_inv_f0", -1.0 / self.f0)
         object.__setattr__(self, "_inv_l0", 1.0 / self.l0)
 
-    def normalise(self, length: np.ndarray, force: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Undelayed actuator_length / actuator_force (N, M) -> (F, L) normalised."""
-        return -force / self.f0, self.range0 + (length - self.lr0) / self.l0
+    def fibre_length(self, length: np.ndarray) -> np.ndarray:
+        """Undelayed actuator_length (N, M) m -> normalised fibre length (N, M)."""
+        return (length - self.lr0) * self._inv_l0 + self.range0
 
 
 @dataclass(frozen=True)

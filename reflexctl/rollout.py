@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import mujoco
 import mujoco.batch
@@ -139,6 +139,10 @@ class _Worker:
         self.hoof_body = np.array([m.body(b).id for b in ("l_hind_hoof", "l_fore_hoof", "r_fore_hoof", "r_hind_hoof")])
         self.delayed = [i for i in range(m.nsensor) if m.sensor_history[i, 0] > 0]
         self.pitch_adr = m.jnt_qposadr[m.joint("root_pitch").id]
+        self.root_x_dof = m.jnt_dofadr[m.joint("root_x").id]
+        # qpos address of each initial-state joint offset (-1: joint absent in this variant)
+        self.offset_qadr = np.array([m.jnt_qposadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
+                                     else -1 for j in layout.init_joints], dtype=int)
         self.scratch = mujoco.MjData(m)
 
     # -------------------------------------------------------------- initial states
@@ -160,11 +164,9 @@ class _Worker:
         init = self.layout.initial_state(params_row[None])
         mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
         d.qpos[self.pitch_adr] += init.pitch[0]
-        for k, j in enumerate(init.joint_names):
-            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)
-            if jid >= 0:
-                d.qpos[m.jnt_qposadr[jid]] += init.joint_offsets[0, k]
-        d.qvel[m.jnt_dofadr[m.joint("root_x").id]] = init.forward_speed[0]
+        present = self.offset_qadr >= 0
+        d.qpos[self.offset_qadr[present]] += init.joint_offsets[0, present]
+        d.qvel[self.root_x_dof] = init.forward_speed[0]
         if act0 is not None:
             d.act[:] = act0
         mujoco.mj_forward(m, d)
@@ -197,9 +199,9 @@ class _Worker:
         gains = self.layout.gains(params)
         sparse = SparseGains.from_dense(gains, self.layout.pathway_mask())
         batch = mujoco.batch.Batch(m, n, nthread=1)
-        f = {k: batch.bind(k) for k in ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata",
-                                        "actuator_length", "actuator_velocity", "actuator_force",
-                                        "subtree_com", "xpos")}
+        fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
+                  "actuator_velocity", "actuator_force", "subtree_com") + (("xpos",) if record else ())
+        f = {k: batch.bind(k) for k in fields}  # every bound output is copied after each step call
         for i in range(n):
             st = self.initial_state(params[i], _row(gains, i))
             for k, v in st.items():
@@ -215,7 +217,7 @@ class _Worker:
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
-        t_expected = 0.0
+        t_now = 0.0
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
             u = excitation(sparse, F, L)
@@ -224,27 +226,26 @@ class _Worker:
             if ctrl_hist is not None:
                 ctrl_hist[:, step] = u
             batch.step(nstep=s.control_steps)
-            t_expected += s.control_steps * s.dt
+            t_now += s.control_steps * s.dt
             if (step + 1) % every and step + 1 < s.n_control:
                 continue
             qpos, qvel = f["qpos"], f["qvel"]
             force = -f["actuator_force"]
-            Fn, Ln = self.sensors.normalise(f["actuator_length"], f["actuator_force"])
+            Ln = self.sensors.fibre_length(f["actuator_length"])
             passive = muscle_passive_force(Ln, self.f0)
             power = self.power(u, f["act"], Ln, f["actuator_velocity"], force, np.maximum(force - passive, 0.0))
             tau = joint_limit_torque(qpos[:, self.limit_qadr], self.limit_lo, self.limit_hi)
             com = f["subtree_com"][:, 0, :]
             ok = (np.isfinite(qpos).all(1) & (np.abs(qvel) < BLOWUP_VELOCITY).all(1)
-                  & (np.abs(f["time"] - t_expected) < 0.5 * s.dt)
                   & (com[:, 2] >= s.min_com_height * com0[:, 2]) & (np.abs(qpos[:, self.pitch_adr]) <= s.max_pitch))
             newly_dead = alive & ~ok
-            died_at[newly_dead] = t_expected
+            died_at[newly_dead] = t_now
             alive &= ok
             acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
                        np.where(alive[:, None], tau, 0.0), u)
             last_com = np.where(alive[:, None], com, last_com)
             if rec is not None:
-                rec.add(step, t_expected, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
+                rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
             if stop_when_all_dead and not alive.any():
                 ctrl_hist = ctrl_hist[:, : step + 1] if ctrl_hist is not None else None
                 break
@@ -362,6 +363,3 @@ class Evaluator:
     def __exit__(self, *exc):
         self.close()
 
-
-def with_settings(settings: SimulationSettings, **changes) -> SimulationSettings:
-    return replace(settings, **changes)

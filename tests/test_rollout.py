@@ -149,3 +149,18 @@ def test_open_loop_replay_reproduces_closed_loop(layout, params):
     early = w.run(params[:2])
     for k in early["terms"]:
         assert np.array_equal(early["terms"][k], out["terms"][k]), k
+
+
+def test_passive_force_matches_mujoco():
+    import horse_mjcf
+    from horse_mjcf.muscle_params import model_l0_f0
+    from reflexctl.rollout import muscle_passive_force
+
+    m = horse_mjcf.load("17D50M")
+    l0, f0 = model_l0_f0(m)
+    for i in (0, 7, 24):
+        lr, r0 = m.actuator_lengthrange[i], m.actuator_gainprm[i, 0]
+        for ln in (0.6, 1.0, 1.1, 1.3, 1.45, 1.7):
+            length = lr[0] + (ln - r0) * l0[i]
+            ref = -mujoco.mju_muscleBias(length, lr, m.actuator_acc0[i], m.actuator_biasprm[i, :9])
+            assert muscle_passive_force(np.array(ln), f0[i]) == pytest.approx(ref, rel=1e-9, abs=1e-9)
