@@ -243,30 +243,24 @@ def _as_int(value: Any, *, nullable: bool) -> int:
     return int(value)
 
 
-def _number(*, nullable: bool = False, **bounds: float) -> Check:
-    """A float (ints accepted) within bounds given as gt/ge/lt/le."""
+def _bounded(convert: Callable[..., Any]) -> Callable[..., Check]:
+    """Check factory: ``convert`` the value (or accept null), then apply gt/ge/lt/le bounds."""
 
-    def check(value: Any, key: str, problems: _Problems) -> float | None:
-        if value is None and nullable:
-            return None
-        x = _as_float(value, nullable=nullable)
-        _check_bounds(x, bounds)
-        return x
+    def factory(*, nullable: bool = False, **bounds: float) -> Check:
+        def check(value: Any, key: str, problems: _Problems) -> Any:
+            if value is None and nullable:
+                return None
+            x = convert(value, nullable=nullable)
+            _check_bounds(x, bounds)
+            return x
 
-    return check
+        return check
+
+    return factory
 
 
-def _integer(*, nullable: bool = False, **bounds: float) -> Check:
-    """An int (bools and floats refused) within bounds given as gt/ge/lt/le."""
-
-    def check(value: Any, key: str, problems: _Problems) -> int | None:
-        if value is None and nullable:
-            return None
-        n = _as_int(value, nullable=nullable)
-        _check_bounds(n, bounds)
-        return n
-
-    return check
+_number = _bounded(_as_float)  # a float (ints accepted) within bounds
+_integer = _bounded(_as_int)  # an int (bools and floats refused) within bounds
 
 
 def _boolean(value: Any, key: str, problems: _Problems) -> bool:

@@ -261,60 +261,28 @@ def muscle_power_terms(
     )
 
 
-def muscle_power(
-    params: EnergeticsParams,
-    excitation: ArrayLike,
-    activation: ArrayLike,
-    fibre_length_norm: ArrayLike,
-    fibre_velocity: ArrayLike,
-    force_total: ArrayLike,
-    force_active: ArrayLike,
-) -> np.ndarray:
+def muscle_power(params: EnergeticsParams, *signals: ArrayLike) -> np.ndarray:
     """Per-muscle metabolic power A + M + S + W, floored at min_muscle_rate * mass.
 
-    Arguments as for :func:`muscle_power_terms`.
+    signals: excitation, activation, fibre_length_norm, fibre_velocity, force_total,
+    force_active, as for :func:`muscle_power_terms`.
 
     Returns:
         Metabolic power per muscle, W, shape (N, M).
     """
-    terms = muscle_power_terms(
-        params,
-        excitation,
-        activation,
-        fibre_length_norm,
-        fibre_velocity,
-        force_total,
-        force_active,
-    )
+    terms = muscle_power_terms(params, *signals)
     return np.maximum(terms.total(), params.min_muscle_rate * params.mass)
 
 
-def metabolic_power(
-    params: EnergeticsParams,
-    excitation: ArrayLike,
-    activation: ArrayLike,
-    fibre_length_norm: ArrayLike,
-    fibre_velocity: ArrayLike,
-    force_total: ArrayLike,
-    force_active: ArrayLike,
-) -> np.ndarray:
+def metabolic_power(params: EnergeticsParams, *signals: ArrayLike) -> np.ndarray:
     """Whole-body metabolic power: basal_rate * body_mass + sum of muscle powers.
 
-    Arguments as for :func:`muscle_power_terms`.
+    signals: as for :func:`muscle_power_terms`.
 
     Returns:
         Metabolic power, W, shape (N,).
     """
-    per_muscle = muscle_power(
-        params,
-        excitation,
-        activation,
-        fibre_length_norm,
-        fibre_velocity,
-        force_total,
-        force_active,
-    )
-    return params.basal_rate * params.body_mass + per_muscle.sum(axis=-1)
+    return params.basal_rate * params.body_mass + muscle_power(params, *signals).sum(axis=-1)
 
 
 class BatchMetabolicPower:

@@ -106,36 +106,27 @@ def circ_dist(a: float, b: float) -> float:
     return float(min(d, 1.0 - d))
 
 
-def _finite(values: ArrayLike) -> np.ndarray:
-    p = np.asarray(values, dtype=float)
-    return p[np.isfinite(p)]
+def _mean_resultant(phases: ArrayLike) -> complex | None:
+    """Mean of exp(2 pi i phase) over the finite phases (cycles); None when there are none."""
+    p = np.asarray(phases, dtype=float)
+    p = p[np.isfinite(p)]
+    return complex(np.exp(2j * np.pi * p).mean()) if p.size else None
 
 
 def circular_mean(phases: ArrayLike) -> float:
-    """Circular mean of phases (cycles), in [0, 1); NaN for no finite phase.
-
-    Args:
-        phases: phases in cycles, shape (n,); NaNs are ignored.
-    """
-    p = _finite(phases)
-    if p.size == 0:
-        return math.nan
-    z = np.exp(2j * np.pi * p).mean()
-    if abs(z) < 1e-12:  # uniformly spread: no defined mean direction
+    """Circular mean of phases (cycles, shape (n,), NaNs ignored), in [0, 1); NaN if undefined."""
+    z = _mean_resultant(phases)
+    if z is None or abs(z) < 1e-12:  # empty, or uniformly spread: no mean direction
         return math.nan
     return float((np.angle(z) / (2 * np.pi)) % 1.0)
 
 
 def circular_sd(phases: ArrayLike) -> float:
-    """Circular standard deviation sqrt(-2 ln R) of phases, in cycles; NaN if empty.
-
-    Args:
-        phases: phases in cycles, shape (n,); NaNs are ignored.
-    """
-    p = _finite(phases)
-    if p.size == 0:
+    """Circular standard deviation sqrt(-2 ln R) of phases (cycles, NaNs ignored); NaN if empty."""
+    z = _mean_resultant(phases)
+    if z is None:
         return math.nan
-    r = min(abs(np.exp(2j * np.pi * p).mean()), 1.0)  # rounding can push R above 1
+    r = min(abs(z), 1.0)  # rounding can push R above 1
     return float(np.sqrt(-2.0 * np.log(max(r, 1e-300))) / (2 * np.pi))
 
 
