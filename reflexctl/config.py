@@ -437,11 +437,16 @@ class InitialState:
     """Start of every rollout, relative to the model's 'stand' keyframe.
 
     forward_speed in m/s, pitch in rad, joint_offsets: joint name -> rad.
+    ground_contact: after the offsets, move the trunk vertically so the lowest hoof
+    sphere just touches the floor (no start in the air or deep in the ground, whatever
+    the offsets; SCONE's initial-height adjustment). Off by default, as the keyframe
+    height was used for the stage-1 results.
     """
 
     forward_speed: float = _leaf(0.0, _number())
     pitch: float = _leaf(0.0, _number())
     joint_offsets: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
+    ground_contact: bool = _leaf(False, _boolean)
 
 
 @dataclass(frozen=True)

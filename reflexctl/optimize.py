@@ -45,7 +45,8 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         max_pitch=c.simulation.termination.max_pitch, delay_scale=c.controller.delay_scale,
         delay_overrides=dict(c.controller.delay_overrides), v_min=v_min, v_max=v_max,
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
-        slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate)
+        slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
+        ground_contact=c.simulation.initial_state.ground_contact)
 
 
 def layout_from_campaign(c: Campaign) -> ReflexLayout:

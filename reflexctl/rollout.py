@@ -61,6 +61,7 @@ class SimulationSettings:
     basal_rate: float = 1.51  # W/kg
     limit_torque_threshold: float = 0.0  # N m
     measure_dt: float = 0.005  # s: measures and termination sampled this often (>= control_dt)
+    ground_contact: bool = False  # shift the trunk so the lowest hoof sphere touches the floor at t = 0
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -143,6 +144,9 @@ class _Worker:
         # qpos address of each initial-state joint offset (-1: joint absent in this variant)
         self.offset_qadr = np.array([m.jnt_qposadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
                                      else -1 for j in layout.init_joints], dtype=int)
+        self.root_z_adr = m.jnt_qposadr[m.joint("root_z").id]
+        self.hoof_geoms = np.array([g for g in range(m.ngeom) if m.geom_bodyid[g] in set(self.hoof_body.tolist())
+                                    and m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE])
         self.scratch = mujoco.MjData(m)
 
     # -------------------------------------------------------------- initial states
@@ -167,6 +171,10 @@ class _Worker:
         present = self.offset_qadr >= 0
         d.qpos[self.offset_qadr[present]] += init.joint_offsets[0, present]
         d.qvel[self.root_x_dof] = init.forward_speed[0]
+        if self.s.ground_contact:
+            mujoco.mj_kinematics(m, d)
+            gap = (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
+            d.qpos[self.root_z_adr] -= gap
         if act0 is not None:
             d.act[:] = act0
         mujoco.mj_forward(m, d)

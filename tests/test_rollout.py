@@ -164,3 +164,24 @@ def test_passive_force_matches_mujoco():
             length = lr[0] + (ln - r0) * l0[i]
             ref = -mujoco.mju_muscleBias(length, lr, m.actuator_acc0[i], m.actuator_biasprm[i, :9])
             assert muscle_passive_force(np.array(ln), f0[i]) == pytest.approx(ref, rel=1e-9, abs=1e-9)
+
+
+# ------------------------------------------------------------------------------ initial state
+def test_ground_contact_sets_the_lowest_hoof_on_the_floor():
+    """With offsets that lift every hoof, ground_contact puts the lowest sphere at z = 0;
+    without it the keyframe height is kept and the horse starts in the air."""
+    m = build_model(SETTINGS)
+    offsets = {"l_hip": -0.3, "r_hip": -0.3, "l_sct": -0.3, "r_sct": -0.3, "r_elbow": -0.5, "r_wrist": 0.8}
+    lay = ReflexLayout.from_model(m, joint_offsets=offsets)
+    gaps = {}
+    for on in (False, True):
+        w = _Worker(SimulationSettings(duration=0.5, ground_contact=on), lay)
+        st = w.initial_state(lay.mean())
+        d = mujoco.MjData(w.model)
+        d.qpos[:] = st["qpos"]
+        mujoco.mj_kinematics(w.model, d)
+        bottom = d.geom_xpos[w.hoof_geoms, 2] - w.model.geom_size[w.hoof_geoms, 0]
+        gaps[on] = bottom.min()
+        assert len(w.hoof_geoms) == 20
+    assert abs(gaps[True]) < 1e-9
+    assert gaps[False] > 1e-3
