@@ -338,7 +338,8 @@ def set_timestep(spec: mujoco.MjSpec, timestep: float, delay_scale: float = 1.0,
 
 @functools.lru_cache(maxsize=1)
 def tuned_length_ranges() -> dict:
-    """MTU length range (2,) m per muscle over its joints' tuning ranges (left side, 19D50M)."""
+    """MTU length range (2,) m per muscle over its joints' tuning ranges (left side, 19D50M);
+    for ``tuning: fascicle`` muscles, the range that makes L0 the anatomical fascicle length."""
     t = load_tables()
     base = _base_spec("19D50M", None)
     base.compile()
@@ -350,6 +351,14 @@ def tuned_length_ranges() -> dict:
         qadr = [m.jnt_qposadr[m.joint(f"l_{j}").id] for j in mus.crosses]
         grids = [np.linspace(*t.joints[j].tuning_rad, 9) for j in mus.crosses]
         tid = m.tendon(f"l_{name}").id
+        if mus.l0_from_fascicle:
+            # L0 = the anatomical fascicle length, optimal at stand: the range spans the
+            # tuning width (in L0) around the MTU length at stand
+            d.qpos[:] = 0.0
+            mujoco.mj_fwdPosition(m, d)
+            l0, (r0, r1), stand = mus.fascicle.value, mus.tuning_range, float(d.ten_length[tid])
+            out[name] = np.round(np.array([stand + (r0 - 1.0) * l0, stand + (r1 - 1.0) * l0]), 5)
+            continue
         lengths = []
         for combo in np.stack(np.meshgrid(*grids, indexing="ij"), -1).reshape(-1, len(grids)):
             d.qpos[:] = 0.0

@@ -112,7 +112,7 @@ class Muscle:
     members: str
     mass: Tagged  # kg
     fascicle: Tagged  # m
-    tuning: str  # proximal | distal
+    tuning: str  # proximal | distal | fascicle
     delay: Tagged  # s
     crosses: dict
     path: tuple
@@ -120,6 +120,11 @@ class Muscle:
     @property
     def tuning_range(self) -> tuple[float, float]:
         return (0.75, 1.25) if self.tuning == "proximal" else (0.5, 1.5)
+
+    @property
+    def l0_from_fascicle(self) -> bool:
+        """True: L0 is the anatomical fascicle length (optimum at stand), not fitted."""
+        return self.tuning == "fascicle"
 
 
 @dataclass(frozen=True)
@@ -188,8 +193,8 @@ def _muscles(data: dict, segments: dict, joints: dict) -> dict:
             if seg != "torso" and seg not in segments:
                 raise TableError(f, f"muscles.{name}.path[{i}]", f"unknown segment {seg!r}")
             path.append((seg, float(a), float(b)))
-        if row["tuning"] not in ("proximal", "distal"):
-            raise TableError(f, f"muscles.{name}.tuning", "must be proximal or distal")
+        if row["tuning"] not in ("proximal", "distal", "fascicle"):
+            raise TableError(f, f"muscles.{name}.tuning", "must be proximal, distal or fascicle")
         muscles[name] = Muscle(
             name, str(row["members"]), _tagged(row["mass"], f, f"muscles.{name}.mass"),
             _tagged(row["fascicle"], f, f"muscles.{name}.fascicle"), row["tuning"],

@@ -128,6 +128,8 @@ def test_fibre_length_within_range_over_tuning_ranges():
     for i in range(0, model.nu, 2):
         name = model.actuator(i).name
         mus = t.muscles[name[2:]]
+        if mus.l0_from_fascicle:
+            continue  # L0 not fitted to the ranges: see the next test
         lo = np.array([t.joints[j].tuning_rad[0] for j in mus.crosses])
         hi = np.array([t.joints[j].tuning_rad[1] for j in mus.crosses])
         adr = [model.jnt_qposadr[model.joint(f"{name[0]}_{j}").id] for j in mus.crosses]
@@ -139,6 +141,31 @@ def test_fibre_length_within_range_over_tuning_ranges():
             norm = model.actuator_gainprm[i, 0] + (d.actuator_length[i] - model.actuator_lengthrange[i, 0]) / l0[i]
             r0, r1 = mus.tuning_range
             assert r0 - 1e-9 <= norm <= r1 + 1e-9, (name, q, norm)
+
+
+def test_fascicle_tuned_gastrocnemius():
+    """gastroc: L0 = anatomical fascicle, optimal length at stand, F0 = m sigma / (rho L0);
+    it keeps producing force when stifle and hock flex together (reciprocal apparatus) but
+    goes slack when the stifle flexes alone."""
+    model = horse_mjcf.load("17D50M")
+    mus = load_tables().muscles["gastroc"]
+    assert mus.l0_from_fascicle
+    i = model.actuator("l_gastroc").id
+    l0, f0 = model_l0_f0(model)
+    assert math.isclose(l0[i], mus.fascicle.value, rel_tol=1e-3)
+    assert math.isclose(f0[i], float(peak_force(mus.mass.value, mus.fascicle.value)), rel_tol=1e-3)
+    d = mujoco.MjData(model)
+
+    def norm_length(knee_deg, ankle_deg):
+        d.qpos[:] = 0
+        d.qpos[model.joint("l_knee").qposadr] = np.deg2rad(knee_deg)
+        d.qpos[model.joint("l_ankle").qposadr] = np.deg2rad(ankle_deg)
+        mujoco.mj_fwdPosition(model, d)
+        return 0.5 + (d.actuator_length[i] - model.actuator_lengthrange[i, 0]) / l0[i]
+
+    assert math.isclose(norm_length(0, 0), 1.0, abs_tol=1e-3)
+    assert 0.5 < norm_length(30, -45) < 1.5  # flexed together
+    assert norm_length(30, 0) < 0.5  # stifle flexed alone: slack
 
 
 def test_joint_limit_stiffness_is_500():

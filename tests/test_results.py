@@ -7,9 +7,10 @@ from reflexctl.cli import evaluate_file
 RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
 
 
-def test_committed_standing_controller_stands_5_s():
-    run = RESULTS / "stand"
+def test_committed_standing_controller_stands_5_s_upright():
+    run = RESULTS / "stand_upright"
     metrics, rec, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=5.0)
     assert not metrics["fell"] and metrics["time_simulated"] == 5.0
     assert abs(metrics["mean_speed"]) < 0.1  # m/s: it stands, it does not creep away
-    assert rec.com[-1, 2] > 0.75 * rec.com[0, 2]  # the campaign's fall line (it crouches ~20 %)
+    assert rec.com[-1, 2] > 0.9 * rec.com[0, 2]  # the campaign's fall line: it does not crouch
+    assert metrics["terms"]["joint_limit"] < 10.0  # N m s/s: muscles hold it, not the limit springs

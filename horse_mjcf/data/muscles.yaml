@@ -4,7 +4,9 @@
 #   mass      kg, of the whole group
 #   fascicle  m, anatomical fascicle length of the heaviest member (reported beside the
 #             tuned L0; the model's L0 is fitted to the joint ranges, not taken from here)
-#   tuning    proximal -> range (0.75, 1.25) L0; distal -> (0.5, 1.5) L0 over the tuning ranges
+#   tuning    proximal -> range (0.75, 1.25) L0; distal -> (0.5, 1.5) L0 over the tuning ranges;
+#             fascicle -> range (0.5, 1.5) L0 with L0 = the anatomical fascicle length and the
+#             optimum at stand (not fitted; see gastroc)
 #   delay     s, sensor-to-motor reflex loop delay of this muscle's own sensors (horse_data 4:
 #             hip/SCT/shoulder 15-20 ms, stifle/elbow 25-30 ms, hock/carpus/digit 40-45 ms;
 #             assigned by the most distal joint the group crosses)
@@ -74,7 +76,12 @@ muscles:
     members: gastrocnemius medial + lateral heads
     mass: [1.625, D, "0.817 + 0.808 kg (payne2005h)"]
     fascicle: [0.052, D, "mass-weighted 48 / 56 mm (payne2005h)"]
-    tuning: distal
+    # Not fitted: the independent stifle x hock grid gave L0 0.266 m (5x the fascicles) and
+    # F0 1.7 kN, leaving the hock extensors 0.42 kN m at best (0.77 N m/kg) and every gait
+    # optimisation with a collapsed hock. In the horse the reciprocal apparatus makes stifle
+    # and hock flex together, which cancels most of this muscle's excursion, so the grid
+    # overstates it; L0 = fascicle gives F0 8.8 kN (issue 6 note).
+    tuning: fascicle
     delay: *distdelay
     crosses: {knee: [flex, 0.05], ankle: [extend, 0.09]}
     path: [[thigh, 0.55, -0.06], [crus, 0.50, -0.05], [metatarsus, -0.30, -0.10]]

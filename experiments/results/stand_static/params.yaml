@@ -2,28 +2,28 @@ parameters:
   glut_med.C0: 0.0
   glut_med.KL: 0.0
   glut_med.KF: 0.0
-  bf_vert.C0: 0.185563
+  bf_vert.C0: 0.208391
   bf_vert.KL: 0.0
   bf_vert.KF: 0.0
   hamstring.C0: 0.0
   hamstring.KL: 0.0
   hamstring.KF: 0.0
-  iliopsoas.C0: 0.048574
+  iliopsoas.C0: 0.064791
   iliopsoas.KL: 0.0
   iliopsoas.KF: 0.0
-  rect_fem.C0: 0.122753
+  rect_fem.C0: 0.149829
   rect_fem.KL: 0.0
   rect_fem.KF: 0.0
-  vasti.C0: 0.322073
+  vasti.C0: 0.381772
   vasti.KL: 0.0
   vasti.KF: 0.0
-  gastroc.C0: 0.284209
+  gastroc.C0: 0.084342
   gastroc.KL: 0.0
   gastroc.KF: 0.0
-  sdf_h.C0: 0.022891
+  sdf_h.C0: 0.0
   sdf_h.KL: 0.0
   sdf_h.KF: 0.0
-  ddf_h.C0: 0.36991
+  ddf_h.C0: 0.185659
   ddf_h.KL: 0.0
   ddf_h.KF: 0.0
   tib_cran.C0: 0.0
@@ -32,19 +32,19 @@ parameters:
   lde.C0: 0.0
   lde.KL: 0.0
   lde.KF: 0.0
-  rhomboid.C0: 0.138752
+  rhomboid.C0: 0.138732
   rhomboid.KL: 0.0
   rhomboid.KF: 0.0
   serr_cerv.C0: 0.0
   serr_cerv.KL: 0.0
   serr_cerv.KF: 0.0
-  serr_thor.C0: 0.249723
+  serr_thor.C0: 0.249687
   serr_thor.KL: 0.0
   serr_thor.KF: 0.0
-  brachioceph.C0: 0.339412
+  brachioceph.C0: 0.339351
   brachioceph.KL: 0.0
   brachioceph.KF: 0.0
-  pect_desc.C0: 0.273308
+  pect_desc.C0: 0.273261
   pect_desc.KL: 0.0
   pect_desc.KF: 0.0
   pect_asc.C0: 0.0
@@ -53,7 +53,7 @@ parameters:
   lat_dorsi.C0: 0.0
   lat_dorsi.KL: 0.0
   lat_dorsi.KF: 0.0
-  supraspin.C0: 0.800291
+  supraspin.C0: 0.800157
   supraspin.KL: 0.0
   supraspin.KF: 0.0
   delt_teres.C0: 0.0
@@ -62,10 +62,10 @@ parameters:
   biceps.C0: 0.0
   biceps.KL: 0.0
   biceps.KF: 0.0
-  triceps_long.C0: 0.180499
+  triceps_long.C0: 0.180417
   triceps_long.KL: 0.0
   triceps_long.KF: 0.0
-  triceps_short.C0: 0.726063
+  triceps_short.C0: 0.726273
   triceps_short.KL: 0.0
   triceps_short.KF: 0.0
   ecr.C0: 0.0

@@ -1,5 +1,5 @@
 variant: 17D50M
-model_sha256: c08568f8cdeae83fc21a246cc5e6af6d5cae4aad5c36790d60f8c5cef32a516f
+model_sha256: 7538c3745d610c51b2eaa1e41494f80f847761773a7b8d40a0b07dade3e0efcd
 seed: 123
 parameters: 267
 free_parameters: 267

@@ -1,0 +1,34 @@
+# Stage 2 of issue 6 (variant of walk_slow.yaml): the limbs start in diagonal pairs, LH
+# and RF protracted at touch-down, RH and LF retracted at the end of stance (a trot's
+# posture); everything else as walk_slow.yaml: the trunk is set down so that the lowest hoof touches
+# the floor (ground_contact) and pushed forward at 1.0 m/s (initial speed and joint
+# offsets are optimised too). Any forward speed in 0.3-1.6 m/s scores fully: in the gait
+# measure standing still scores the same as falling at once, so with a narrow band the
+# optimiser is paid only for speed and finds forward dives (earlier walk campaigns);
+# here a slow walk that survives beats a fast dive. 4 s rollouts, so that a hop that falls
+# after 2 s scores clearly worse than sustained stepping. Next stage: walk_1p25.yaml.
+name: trot_slow
+simulation:
+  duration: 4.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.0
+    ground_contact: true
+    joint_offsets: {l_hip: -0.25, r_hip: 0.25, l_sct: 0.15, r_sct: -0.15, l_shoulder: 0.1, r_shoulder: -0.1}
+controller:
+  symmetric: true
+  init_file: results/stand_upright/best.yaml
+  init_use: best
+  init_std_scale: 2.0
+  optimize_initial_state: true
+measures:
+  target_speed: 0.95
+  speed_tolerance: 0.65
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 400
+  seed: 29
+output: ../runs
