@@ -178,6 +178,7 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from .config import ConfigError, format_errors
+    from .optimize import ResumeError
     from .reflex import ParameterFileError
 
     argv = sys.argv[1:] if argv is None else argv
@@ -190,7 +191,7 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as err:
         print(format_errors(err), file=sys.stderr)
         return EXIT_INPUT
-    except (ParameterFileError, FileNotFoundError) as err:
+    except (ParameterFileError, FileNotFoundError, ResumeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:  # output piped into head & co.

@@ -158,7 +158,32 @@ class Optimization:
 
     def _load(self) -> dict | None:
         path = self.dir / "checkpoint.pkl"
-        return pickle.loads(path.read_bytes()) if path.exists() else None
+        if not path.exists():
+            return None
+        self._check_same_run()
+        return pickle.loads(path.read_bytes())
+
+    def _check_same_run(self) -> None:
+        """Refuse to resume a checkpoint made by another campaign or another model build."""
+        import yaml
+
+        def comparable(text: str) -> dict:
+            d = yaml.safe_load(text) or {}
+            d.get("optimizer", {}).pop("max_generations", None)  # may be raised to continue a run
+            return d
+
+        saved = self.dir / "campaign.yaml"
+        if saved.exists() and comparable(saved.read_text()) != comparable(self.c.to_yaml()):
+            raise ResumeError(f"{self.dir}: the checkpoint was made with a different campaign "
+                              f"(compare {saved}); use another output folder or delete this one")
+        meta = self.dir / "run.yaml"
+        if meta.exists():
+            old = (yaml.safe_load(meta.read_text()) or {}).get("model_sha256")
+            now = results.model_hash(horse_mjcf.model_path(self.c.model.variant))
+            if old is not None and old != now:
+                raise ResumeError(f"{self.dir}: run.yaml: model_sha256: the checkpoint was made with another "
+                                  f"build of {self.c.model.variant} ({old[:12]}..., now {now[:12]}...); "
+                                  "use another output folder or delete this one")
 
     def _write_best(self, st: dict) -> None:
         self.layout.write_file(self.dir / "best.yaml", st["best_x"], extra={
@@ -252,6 +277,10 @@ def _is_main_thread() -> bool:
     import threading
 
     return threading.current_thread() is threading.main_thread()
+
+
+class ResumeError(RuntimeError):
+    """A run folder's checkpoint does not belong to the campaign or model being run."""
 
 
 def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | None = None,

@@ -8,7 +8,7 @@ import yaml
 
 from reflexctl import cli
 from reflexctl.config import campaign_from_dict
-from reflexctl.optimize import Optimization
+from reflexctl.optimize import Optimization, ResumeError
 from reflexctl.results import read_history
 
 EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
@@ -106,3 +106,25 @@ def test_parameter_outside_bounds_exits_2(tmp_path, capsys):
     assert cli.main(["evaluate", str(p)]) == 2
     err = capsys.readouterr().err
     assert "p.yaml" in err and "glut_med.KL" in err and "bounds" in err
+
+
+def test_resume_refuses_another_campaign_or_model(tmp_path, capsys):
+    c = _campaign(tmp_path)
+    run = tmp_path / "run"
+    Optimization(c, run, progress=False).run(max_generations=1)
+    # more generations is a continuation, not another campaign
+    more = c.with_value("optimizer.max_generations", 2)
+    assert Optimization(more, run, progress=False).run()["generation"] == 2
+    other = c.with_value("simulation.duration", 0.3)
+    with pytest.raises(ResumeError, match="different campaign"):
+        Optimization(other, run, progress=False).run()
+    meta = yaml.safe_load((run / "run.yaml").read_text())
+    meta["model_sha256"] = "0" * 64
+    (run / "run.yaml").write_text(yaml.safe_dump(meta))
+    with pytest.raises(ResumeError, match="model_sha256"):
+        Optimization(c, run, progress=False).run()
+    before = (run / "history.csv").read_text()
+    (tmp_path / "c.yaml").write_text(other.to_yaml())
+    assert cli.main(["optimize", str(tmp_path / "c.yaml"), "--resume", str(run), "--quiet"]) == 2
+    assert "different campaign" in capsys.readouterr().err
+    assert (run / "history.csv").read_text() == before  # nothing written
