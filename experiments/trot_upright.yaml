@@ -1,13 +1,15 @@
-# Stage 2 of issue 6 (variant of walk_slow.yaml): the limbs start in diagonal pairs, LH
+# Stage 2 of issue 6 (variant of walk_upright.yaml): the limbs start in diagonal pairs, LH
 # and RF protracted at touch-down, RH and LF retracted at the end of stance (a trot's
-# posture); everything else as walk_slow.yaml: the trunk is set down so that the lowest hoof touches
+# posture), and an upright gait is asked for: a fall is declared at 85 % of the start COM
+# height (at 75 % crouched, limit-propped gaits appear) and joint-limit
+# torque costs 0.1 per N m s/s. Everything else as walk_upright.yaml: the trunk is set down so that the lowest hoof touches
 # the floor (ground_contact) and pushed forward at 1.0 m/s (initial speed and joint
 # offsets are optimised too). Any forward speed in 0.3-1.6 m/s scores fully: in the gait
 # measure standing still scores the same as falling at once, so with a narrow band the
 # optimiser is paid only for speed and finds forward dives (earlier walk campaigns);
 # here a slow walk that survives beats a fast dive. 4 s rollouts, so that a hop that falls
 # after 2 s scores clearly worse than sustained stepping. Next stage: walk_1p25.yaml.
-name: trot_slow
+name: trot_upright
 simulation:
   duration: 4.0
   dt: 0.001
@@ -16,6 +18,8 @@ simulation:
     forward_speed: 1.0
     ground_contact: true
     joint_offsets: {l_hip: -0.25, r_hip: 0.25, l_sct: 0.15, r_sct: -0.15, l_shoulder: 0.1, r_shoulder: -0.1}
+  termination:
+    min_com_height: 0.85
 controller:
   symmetric: true
   init_file: results/stand_upright/best.yaml
@@ -25,7 +29,7 @@ controller:
 measures:
   target_speed: 0.95
   speed_tolerance: 0.65
-  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0}
 optimizer:
   sigma0: 1.0
   max_generations: 4000

@@ -1,4 +1,6 @@
-# Stage 2 of issue 6: gait initiation from the upright standing controller.
+# Stage 2 of issue 6: gait initiation from the upright standing controller, upright gait:
+# a fall is declared at 85 % of the start COM height (at 75 % crouched, limit-propped gaits
+# appear) and joint-limit torque costs 0.1 per N m s/s.
 # The limbs start where a lateral-sequence walk puts them at left-hind touch-down: LH
 # protracted, LF in mid-swing (elbow and carpus flexed, hoof off the floor), RH in
 # mid-stance, RF early in stance; the trunk is set down so that the lowest hoof touches
@@ -8,7 +10,7 @@
 # optimiser is paid only for speed and finds forward dives (earlier walk campaigns);
 # here a slow walk that survives beats a fast dive. 4 s rollouts, so that a hop that falls
 # after 2 s scores clearly worse than sustained stepping. Next stage: walk_1p25.yaml.
-name: walk_slow
+name: walk_upright
 simulation:
   duration: 4.0
   dt: 0.001
@@ -18,6 +20,8 @@ simulation:
     ground_contact: true
     joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
                     r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
 controller:
   symmetric: true
   init_file: results/stand_upright/best.yaml
@@ -27,10 +31,10 @@ controller:
 measures:
   target_speed: 0.95
   speed_tolerance: 0.65
-  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0}
 optimizer:
   sigma0: 1.0
   max_generations: 4000
   progress_window: 400
-  seed: 17
+  seed: 31
 output: ../runs
