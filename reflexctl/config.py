@@ -535,9 +535,13 @@ class OptimizerConfig:
     sigma0: initial CMA-ES step in normalised parameter space, where one unit is each
     parameter's default spread (its std in the controller layout, or the init file's
     std scaled by ``controller.init_std_scale``): 1.0 starts with exactly those spreads.
+    diagonal: sep-CMA-ES (Ros & Hansen 2008; pycma ``CMA_diagonal``), a diagonal covariance
+    that adapts in O(n) rather than O(n^2) generations, for a few hundred free parameters
+    and short budgets; false (default) is full CMA-ES as in SCONE.
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
+    diagonal: bool = _leaf(False, _boolean)
     sigma0: float = _leaf(1.0, _number(gt=0.0))
     max_generations: int = _leaf(100, _integer(ge=1))
     min_progress: float = _leaf(1.0e-5, _number(ge=0.0))

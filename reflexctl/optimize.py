@@ -147,7 +147,7 @@ class Optimization:
         popsize = self.c.optimizer.population_size(int(free.sum()))
         opts = {"seed": self.c.optimizer.seed, "popsize": popsize, "bounds": [list(zlo), list(zhi)],
                 "verbose": -9, "maxiter": 10**9, "tolflatfitness": 10**9, "tolfun": 0, "tolfunhist": 0,
-                "tolx": 0, "tolstagnation": 10**9}
+                "tolx": 0, "tolstagnation": 10**9, "CMA_diagonal": bool(self.c.optimizer.diagonal)}
         es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), self.c.optimizer.sigma0, opts)
         return {"es": es, "rng": np.random.get_state(), "history": [], "best_cost": math.inf, "best_x": None,
                 "best_measures": None, "generation": 0, "evaluations": 0, "wall_s": 0.0, "stop": None}
@@ -194,7 +194,7 @@ class Optimization:
     def _std(self, st: dict) -> np.ndarray:
         s = self.start.s0.copy()
         es = st["es"]
-        s[self.start.free] = self.start.s0[self.start.free] * es.sigma * np.asarray(es.sigma_vec.scaling) * np.sqrt(np.diag(es.C))
+        s[self.start.free] = self.start.s0[self.start.free] * es.sigma * np.asarray(es.sigma_vec.scaling) * np.sqrt(es.sm.variances)
         return s
 
     # -------------------------------------------------------------- loop

@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -128,3 +129,15 @@ def test_resume_refuses_another_campaign_or_model(tmp_path, capsys):
     assert cli.main(["optimize", str(tmp_path / "c.yaml"), "--resume", str(run), "--quiet"]) == 2
     assert "different campaign" in capsys.readouterr().err
     assert (run / "history.csv").read_text() == before  # nothing written
+
+
+def test_diagonal_cma_runs_resumes_and_reports_its_spread(tmp_path):
+    c = _campaign(tmp_path, diagonal=True, max_generations=4)
+    one = Optimization(c, tmp_path / "one", progress=False).run()
+    Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
+    two = Optimization(c, tmp_path / "two", progress=False).run()
+    assert (one["best_x"] == two["best_x"]).all() and one["generation"] == 4
+    assert np.shape(one["es"].C) == ()  # no full covariance matrix kept
+    std = yaml.safe_load((tmp_path / "one" / "best.yaml").read_text())["std"]
+    spread = [v for v in std.values()]
+    assert all(v > 0 for v in spread) and len(set(spread)) > 1  # per-parameter, adapted
