@@ -8,7 +8,7 @@
 # measure standing still scores the same as falling at once, so with a narrow band the
 # optimiser is paid only for speed and finds forward dives (earlier walk campaigns);
 # here a slow walk that survives beats a fast dive. 4 s rollouts, so that a hop that falls
-# after 2 s scores clearly worse than sustained stepping. Next stage: walk_1p25.yaml.
+# after 2 s scores clearly worse than sustained stepping.
 name: trot_upright
 simulation:
   duration: 4.0
