@@ -348,8 +348,6 @@ def tuned_length_ranges() -> dict:
     d = mujoco.MjData(m)
     out = {}
     for name, mus in t.muscles.items():
-        qadr = [m.jnt_qposadr[m.joint(f"l_{j}").id] for j in mus.crosses]
-        grids = [np.linspace(*t.joints[j].tuning_rad, 9) for j in mus.crosses]
         tid = m.tendon(f"l_{name}").id
         if mus.l0_from_fascicle:
             # L0 = the anatomical fascicle length, optimal at stand: the range spans the
@@ -359,6 +357,8 @@ def tuned_length_ranges() -> dict:
             l0, (r0, r1), stand = mus.fascicle.value, mus.tuning_range, float(d.ten_length[tid])
             out[name] = np.round(np.array([stand + (r0 - 1.0) * l0, stand + (r1 - 1.0) * l0]), 5)
             continue
+        qadr = [m.jnt_qposadr[m.joint(f"l_{j}").id] for j in mus.crosses]
+        grids = [np.linspace(*t.joints[j].tuning_rad, 9) for j in mus.crosses]
         lengths = []
         for combo in np.stack(np.meshgrid(*grids, indexing="ij"), -1).reshape(-1, len(grids)):
             d.qpos[:] = 0.0

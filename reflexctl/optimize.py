@@ -28,6 +28,7 @@ from pathlib import Path
 
 import cma
 import numpy as np
+import yaml
 
 import horse_mjcf
 
@@ -165,8 +166,6 @@ class Optimization:
 
     def _check_same_run(self) -> None:
         """Refuse to resume a checkpoint made by another campaign or another model build."""
-        import yaml
-
         def comparable(text: str) -> dict:
             d = yaml.safe_load(text) or {}
             d.get("optimizer", {}).pop("max_generations", None)  # may be raised to continue a run
@@ -178,7 +177,7 @@ class Optimization:
                               f"(compare {saved}); use another output folder or delete this one")
         meta = self.dir / "run.yaml"
         if meta.exists():
-            old = (yaml.safe_load(meta.read_text()) or {}).get("model_sha256")
+            old = (results.read_yaml(meta) or {}).get("model_sha256")
             now = results.model_hash(horse_mjcf.model_path(self.c.model.variant))
             if old is not None and old != now:
                 raise ResumeError(f"{self.dir}: run.yaml: model_sha256: the checkpoint was made with another "
