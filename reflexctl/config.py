@@ -441,12 +441,19 @@ class InitialState:
     sphere just touches the floor (no start in the air or deep in the ground, whatever
     the offsets; SCONE's initial-height adjustment). Off by default, as the keyframe
     height was used for the stage-1 results.
+    stance_at_rest: every hoof that starts planted (lowest sphere within 1 cm of the floor,
+    after ground_contact) starts at rest: its limb's joint velocities are set to cancel the
+    trunk's forward speed at the contact point, as in mid-stance, instead of the whole horse
+    sliding at forward_speed. joint_velocities: joint name -> rad/s, added after that (and
+    the mean of the init.<joint>.vel parameters when the controller optimises them).
     """
 
     forward_speed: float = _leaf(0.0, _number())
     pitch: float = _leaf(0.0, _number())
     joint_offsets: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
     ground_contact: bool = _leaf(False, _boolean)
+    stance_at_rest: bool = _leaf(False, _boolean)
+    joint_velocities: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
 
 
 @dataclass(frozen=True)
@@ -483,7 +490,8 @@ class ControllerConfig:
     length_offset: none | free | rectified, the SCONE-style KL*(L - L0ref) option.
     delay_overrides: muscle name -> one-way delay in s. init_file: a parameter file
     (absolute once resolved); init_use picks its ``mean`` or ``best`` column as the
-    initial mean. free: glob patterns over parameter names to optimise (a pattern starting
+    initial mean. optimize_initial_velocities adds init.<joint>.vel (rad/s) per limb joint to
+    the initial-state parameters (needs optimize_initial_state). free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
     """
@@ -500,6 +508,7 @@ class ControllerConfig:
     init_std_scale: float = _leaf(1.0, _number(gt=0.0))
     free: tuple[str, ...] = _leaf(("*",), _patterns, sweep=False)
     optimize_initial_state: bool = _leaf(True, _boolean)
+    optimize_initial_velocities: bool = _leaf(False, _boolean)
 
 
 @dataclass(frozen=True)
@@ -867,6 +876,11 @@ def _validate(
         )
         return None, problems.errors
     values, _ = _parse_fields(Campaign, raw, "", problems)
+    ctrl = values.get("controller")
+    if (isinstance(ctrl, ControllerConfig) and ctrl.optimize_initial_velocities
+            and not ctrl.optimize_initial_state):
+        problems.add("controller.optimize_initial_velocities",
+                     "needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

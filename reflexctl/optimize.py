@@ -47,7 +47,9 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         delay_overrides=dict(c.controller.delay_overrides), v_min=v_min, v_max=v_max,
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
         slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
-        ground_contact=c.simulation.initial_state.ground_contact)
+        ground_contact=c.simulation.initial_state.ground_contact,
+        stance_at_rest=c.simulation.initial_state.stance_at_rest,
+        joint_velocities=dict(c.simulation.initial_state.joint_velocities))
 
 
 def layout_from_campaign(c: Campaign) -> ReflexLayout:
@@ -57,7 +59,9 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    length_offset=c.controller.length_offset,
                                    optimize_initial_state=c.controller.optimize_initial_state,
                                    forward_speed=init.forward_speed, pitch=init.pitch,
-                                   joint_offsets=dict(init.joint_offsets))
+                                   joint_offsets=dict(init.joint_offsets),
+                                   optimize_initial_velocities=c.controller.optimize_initial_velocities,
+                                   joint_velocities=dict(init.joint_velocities))
 
 
 @dataclass

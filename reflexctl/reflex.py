@@ -20,7 +20,9 @@ Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
 ``symmetric=True`` (default) left and right share one parameter and names drop the
 ``l_``/``r_`` prefix; otherwise names keep it. Initial-state parameters (``init.*``):
 forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per
-joint and side, so that left and right can start in different phases).
+joint and side, so that left and right can start in different phases), optionally initial
+joint angular velocities (``init.<joint>.vel``, rad/s, added to whatever the rollout's
+initial-state rules give that joint).
 
 Shapes: N = population, P = parameters, M = muscles.
 """
@@ -73,12 +75,14 @@ class ReflexGains:
 
 @dataclass
 class InitialState:
-    """Per-simulation initial-state offsets: speed (N,) m/s, pitch (N,) rad, joints (N, J) rad."""
+    """Per-simulation initial-state offsets: speed (N,) m/s, pitch (N,) rad, joints (N, J) rad,
+    joint velocities (N, J) rad/s (zeros unless the layout optimises them)."""
 
     forward_speed: np.ndarray
     pitch: np.ndarray
     joint_offsets: np.ndarray
     joint_names: tuple
+    joint_velocities: np.ndarray | None = None
 
 
 @dataclass
@@ -91,6 +95,7 @@ class ReflexLayout:
     symmetric: bool = True
     length_offset: str = "none"
     init_joints: tuple = ()
+    init_velocities: bool = False
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -99,22 +104,26 @@ class ReflexLayout:
     def from_model(cls, model: mujoco.MjModel, *, symmetric: bool = True, antagonistic: bool = True,
                    length_offset: str = "none", optimize_initial_state: bool = True,
                    forward_speed: float = 0.0, pitch: float = 0.0,
-                   joint_offsets: dict | None = None) -> "ReflexLayout":
+                   joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
+                   joint_velocities: dict | None = None) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
         pathways = antagonistic_pairs(model) if antagonistic else ()
         limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
+        if optimize_initial_velocities and not optimize_initial_state:
+            raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         layout = cls(muscles, pathways, (), symmetric, length_offset,
-                     limb_joints if optimize_initial_state else ())
-        layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {}))
+                     limb_joints if optimize_initial_state else (), optimize_initial_velocities)
+        layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
+                                                  joint_velocities or {}))
         layout._finish()
         return layout
 
     def _pname(self, muscle: str) -> str:
         return muscle[2:] if self.symmetric else muscle
 
-    def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict):
+    def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict, velocities: dict):
         seen = set()
 
         def add(name, mean, std, lo, hi):
@@ -142,6 +151,10 @@ class ReflexLayout:
             for j in self.init_joints:
                 off = float(offsets.get(j, 0.0))
                 add(f"init.{j}", off, 0.15, off - 0.5, off + 0.5)  # rad: room for limbs in different phases
+            if self.init_velocities:
+                for j in self.init_joints:
+                    vel = float(velocities.get(j, 0.0))
+                    add(f"init.{j}.vel", vel, 0.5, vel - 5.0, vel + 5.0)  # rad/s
         return specs
 
     def _finish(self) -> None:
@@ -225,7 +238,9 @@ class ReflexLayout:
             return x[:, self._index[name]] if name in self._index else np.full(n, default)
 
         joints = np.stack([col(f"init.{j}") for j in self.init_joints], axis=1) if self.init_joints else np.zeros((n, 0))
-        return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints)
+        vels = (np.stack([col(f"init.{j}.vel") for j in self.init_joints], axis=1) if self.init_joints
+                else np.zeros((n, 0)))
+        return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints, vels)
 
     # ------------------------------------------------------------------ files
     def to_dict(self, vector: np.ndarray) -> dict:

@@ -62,6 +62,9 @@ class SimulationSettings:
     limit_torque_threshold: float = 0.0  # N m
     measure_dt: float = 0.005  # s: measures and termination sampled this often (>= control_dt)
     ground_contact: bool = False  # shift the trunk so the lowest hoof sphere touches the floor at t = 0
+    stance_at_rest: bool = False  # planted hooves start at rest: stance-limb joint velocities cancel the trunk's
+    planted_height: float = 0.01  # m: a hoof whose lowest sphere is this close to the floor counts as planted
+    joint_velocities: dict = field(default_factory=dict)  # joint -> rad/s at t = 0 (when the layout has no init.*.vel)
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -147,7 +150,48 @@ class _Worker:
         self.root_z_adr = m.jnt_qposadr[m.joint("root_z").id]
         self.hoof_geoms = np.array([g for g in range(m.ngeom) if m.geom_bodyid[g] in set(self.hoof_body.tolist())
                                     and m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE])
+        self.hoof_geoms_of = [np.array([g for g in self.hoof_geoms if m.geom_bodyid[g] == b]) for b in self.hoof_body]
+        self.limb_dofs = [self._chain_dofs(b) for b in self.hoof_body]
+        # qvel address of each initial-state joint (-1: absent), for init.<joint>.vel
+        self.offset_dadr = np.array([m.jnt_dofadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
+                                     else -1 for j in layout.init_joints], dtype=int)
         self.scratch = mujoco.MjData(m)
+
+    def _chain_dofs(self, body: int) -> np.ndarray:
+        """qvel addresses of the limb joints between the trunk and ``body`` (root joints excluded)."""
+        m, dofs = self.model, []
+        while body > 0:
+            for j in range(m.body_jntadr[body], m.body_jntadr[body] + m.body_jntnum[body]):
+                if not m.joint(j).name.startswith("root_"):
+                    dofs.append(m.jnt_dofadr[j])
+            body = m.body_parentid[body]
+        return np.array(sorted(dofs), dtype=int)
+
+    def planted_limbs(self, d: mujoco.MjData) -> np.ndarray:
+        """(4,) bool, LH LF RF RH: the hoof's lowest sphere within planted_height of the floor (kinematics done)."""
+        m = self.model
+        return np.array([(d.geom_xpos[g, 2] - m.geom_size[g, 0]).min() < self.s.planted_height for g in self.hoof_geoms_of])
+
+    def _stance_velocities(self, d: mujoco.MjData) -> None:
+        """Set each planted limb's joint velocities so that its hoof's lowest contact point has
+        zero horizontal and vertical velocity and the hoof does not rotate (3 equations;
+        least-norm solution over the limb's 3-4 joints), given the trunk's velocity in d.qvel."""
+        m = self.model
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+        for limb, planted in enumerate(self.planted_limbs(d)):
+            if not planted:
+                continue
+            g = self.hoof_geoms_of[limb]
+            low = g[np.argmin(d.geom_xpos[g, 2])]
+            point = d.geom_xpos[low] - np.array([0.0, 0.0, m.geom_size[low, 0]])
+            mujoco.mj_jac(m, d, jacp, jacr, point, self.hoof_body[limb])
+            rows = np.stack([jacp[0], jacp[2], jacr[1]])
+            dofs = self.limb_dofs[limb]
+            others = np.setdiff1d(np.arange(m.nv), dofs)
+            rhs = -rows[:, others] @ d.qvel[others]
+            d.qvel[dofs] = np.linalg.lstsq(rows[:, dofs], rhs, rcond=None)[0]
 
     # -------------------------------------------------------------- initial states
     def initial_state(self, params_row: np.ndarray, gains=None) -> dict:
@@ -175,6 +219,14 @@ class _Worker:
             mujoco.mj_kinematics(m, d)
             gap = (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
             d.qpos[self.root_z_adr] -= gap
+        if self.s.stance_at_rest:
+            self._stance_velocities(d)
+        if self.layout.init_velocities:
+            has = self.offset_dadr >= 0
+            d.qvel[self.offset_dadr[has]] += init.joint_velocities[0, has]
+        else:
+            for j, v in self.s.joint_velocities.items():
+                d.qvel[m.jnt_dofadr[m.joint(j).id]] += v
         if act0 is not None:
             d.act[:] = act0
         mujoco.mj_forward(m, d)

@@ -372,3 +372,17 @@ def test_with_value_replaces_and_validates(tmp_path):
     (tmp_path / "best.par").write_text("x 1 1 0.1\n")
     continued = c.with_value("controller.init_file", "best.par")
     assert continued.controller.init_file == tmp_path / "best.par"
+
+
+def test_initial_velocities_need_the_initial_state_parameters():
+    errors = errors_of({"name": "x", "controller": {"optimize_initial_state": False,
+                                                   "optimize_initial_velocities": True}})
+    assert "optimize_initial_state: true" in errors["controller.optimize_initial_velocities"]
+    c = campaign_from_dict({"name": "x", "controller": {"optimize_initial_velocities": True},
+                            "simulation": {"initial_state": {"stance_at_rest": True,
+                                                             "joint_velocities": {"hip_l": 1.5}}}},
+                           joints=JOINTS)
+    assert c.simulation.initial_state.stance_at_rest and c.simulation.initial_state.joint_velocities == {"hip_l": 1.5}
+    errors = errors_of({"name": "x", "simulation": {"initial_state": {"joint_velocities": {"hip": 1.0}}}},
+                       joints=JOINTS)
+    assert errors["simulation.initial_state.joint_velocities.hip"].startswith("unknown joint 'hip'")

@@ -185,3 +185,69 @@ def test_ground_contact_sets_the_lowest_hoof_on_the_floor():
         assert len(w.hoof_geoms) == 20
     assert abs(gaps[True]) < 1e-9
     assert gaps[False] > 1e-3
+
+
+def _started(worker, layout, vec):
+    st = worker.initial_state(vec)
+    d = mujoco.MjData(worker.model)
+    d.qpos[:], d.qvel[:] = st["qpos"], st["qvel"]
+    mujoco.mj_forward(worker.model, d)
+    return st, d
+
+
+def _hoof_velocity(worker, d, limb):
+    """(vx, vz, wy) of the hoof's lowest contact point, world frame."""
+    m = worker.model
+    g = worker.hoof_geoms_of[limb]
+    low = g[np.argmin(d.geom_xpos[g, 2])]
+    point = d.geom_xpos[low] - np.array([0.0, 0.0, m.geom_size[low, 0]])
+    jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    mujoco.mj_jac(m, d, jacp, jacr, point, worker.hoof_body[limb])
+    return np.array([jacp[0] @ d.qvel, jacp[2] @ d.qvel, jacr[1] @ d.qvel])
+
+
+@pytest.mark.parametrize("variant", ["17D50M", "19D50M"])
+def test_stance_at_rest_starts_planted_hooves_at_rest(variant):
+    """With a push of 1.4 m/s, planted hooves (here the right pair, the left pair lifted) get
+    joint velocities that keep their contact point still and the hoof unrotated; the lifted
+    hooves move with the trunk; without the option every hoof slides at 1.4 m/s."""
+    offsets = {"l_hip": -0.3, "l_knee": 0.2, "l_elbow": -0.5, "l_wrist": 0.8}
+    m = build_model(SimulationSettings(variant=variant))
+    lay = ReflexLayout.from_model(m, joint_offsets=offsets, forward_speed=1.4)
+    for on in (False, True):
+        w = _Worker(SimulationSettings(variant=variant, duration=0.5, ground_contact=True, stance_at_rest=on), lay)
+        st, d = _started(w, lay, lay.mean())
+        planted = w.planted_limbs(d)
+        assert planted.tolist() == [False, False, True, True]  # LH LF RF RH
+        assert st["qvel"][w.root_x_dof] == pytest.approx(1.4)
+        for limb in range(4):
+            v = _hoof_velocity(w, d, limb)
+            if on and planted[limb]:
+                assert np.abs(v).max() < 1e-9, (limb, v)
+            else:
+                assert v[0] == pytest.approx(1.4, abs=1e-9)
+                assert np.abs(v[1:]).max() < 1e-9
+
+
+def test_initial_joint_velocities_are_parameters():
+    """init.<joint>.vel (rad/s) is added to that joint's initial velocity; others stay 0."""
+    m = build_model(SETTINGS)
+    lay = ReflexLayout.from_model(m, optimize_initial_velocities=True, joint_velocities={"l_hip": -1.0})
+    assert "init.l_hip.vel" in lay.names and "init.r_ankle.vel" in lay.names
+    assert lay.mean()[lay.index("init.l_hip.vel")] == -1.0
+    vec = lay.mean()
+    vec[lay.index("init.r_shoulder.vel")] = 2.5
+    w = _Worker(SimulationSettings(duration=0.5), lay)
+    qvel = w.initial_state(vec)["qvel"]
+    expect = np.zeros(m.nv)
+    expect[m.jnt_dofadr[m.joint("l_hip").id]] = -1.0
+    expect[m.jnt_dofadr[m.joint("r_shoulder").id]] = 2.5
+    assert np.array_equal(qvel, expect)
+    # without the parameters, fixed settings.joint_velocities apply instead
+    plain = ReflexLayout.from_model(m)
+    assert not any(n.endswith(".vel") for n in plain.names)
+    w = _Worker(SimulationSettings(duration=0.5, joint_velocities={"r_knee": 0.7}), plain)
+    qvel = w.initial_state(plain.mean())["qvel"]
+    assert qvel[m.jnt_dofadr[m.joint("r_knee").id]] == 0.7 and np.count_nonzero(qvel) == 1
+    with pytest.raises(ValueError, match="needs optimize_initial_state"):
+        ReflexLayout.from_model(m, optimize_initial_state=False, optimize_initial_velocities=True)

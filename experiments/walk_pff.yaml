@@ -1,0 +1,35 @@
+# Stage 2 of issue 6, a different basin: positive force feedback (KF = 1) in the main
+# anti-gravity extensors, standing excitation kept (tools/force_feedback_seed.py from
+# results/stand_upright/best.yaml writes results/walk_pff_seed.yaml); planted hooves start at
+# rest and initial joint velocities are optimised, as in walk_rest.yaml.
+name: walk_pff
+simulation:
+  duration: 4.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.4
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+controller:
+  symmetric: true
+  init_file: results/walk_pff_seed.yaml
+  init_use: mean
+  init_std_scale: 3.0
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 1.25
+  speed_tolerance: 0.35
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0}
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 400
+  seed: 61
+  diagonal: true   # sep-CMA-ES
+output: ../runs

@@ -1,0 +1,55 @@
+"""Diagnostic tools under tools/ that write files (not the rendering ones: test_render.py)."""
+
+import importlib.util
+import os
+import subprocess
+import sys
+
+import numpy as np
+import yaml
+
+from reflexctl.cli import _campaign
+from reflexctl.optimize import layout_from_campaign, settings_from_campaign
+from reflexctl.reflex import excitation, read_parameter_file
+from reflexctl.rollout import _Worker
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXPERIMENTS = os.path.join(ROOT, "experiments")
+
+
+def _tool(name: str):
+    spec = importlib.util.spec_from_file_location(name, os.path.join(ROOT, "tools", f"{name}.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_force_feedback_seed_keeps_the_standing_excitation(tmp_path):
+    """KF is set as asked and C0 moves so that the base's standing excitation u* (a fixed point
+    u* = C0 + KF F(u*) + KL L in 'stand') is a fixed point of the seed too."""
+    base = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
+    campaign = os.path.join(EXPERIMENTS, "stand_upright.yaml")
+    out = tmp_path / "seed.yaml"
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "force_feedback_seed.py"), base,
+                           "--campaign", campaign, "--kf", "0.8", "--muscles", "vasti", "triceps_short",
+                           "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    c = _campaign(campaign)
+    layout = layout_from_campaign(c)
+    worker = _Worker(settings_from_campaign(c), layout)
+    before, _, _ = layout.from_dict(read_parameter_file(base))
+    after, _, _ = layout.from_dict(read_parameter_file(out))
+    for m in ("vasti", "triceps_short"):
+        assert after[layout.index(f"{m}.KF")] == 0.8
+        assert after[layout.index(f"{m}.C0")] < before[layout.index(f"{m}.C0")]
+    changed = np.flatnonzero(after != before)
+    assert sorted(layout.names[i] for i in changed) == sorted(
+        f"{m}.{k}" for m in ("vasti", "triceps_short") for k in ("C0", "KF"))
+    u_star, F, L, change = _tool("force_feedback_seed").standing_fixed_point(worker, layout, before)
+    assert change < 1e-9
+    assert u_star.max() > 0.3  # a real standing excitation, not all zero
+    vasti = [i for i in range(worker.model.nu) if worker.model.actuator(i).name.endswith("_vasti")]
+    assert F[vasti].min() > 0.1
+    u_seed = excitation(layout.gains(after[None]), F[None], L[None])[0]
+    assert np.abs(u_seed - u_star).max() < 1e-9
+    assert yaml.safe_load(out.read_text())["std"]["vasti.KF"] == 0.3
