@@ -72,7 +72,7 @@ DEFAULT_VARIANTS: tuple[str, ...] = ("17D50M", "19D50M")
 LENGTH_OFFSET_MODES = ("none", "free", "rectified")
 INIT_USE_MODES = ("mean", "best")
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
-    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0}
+    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -515,8 +515,10 @@ class ControllerConfig:
 class MeasuresConfig:
     """Cost terms: speed target (m/s), weights, effort model settings.
 
-    weights always holds all of gait, mcot, joint_limit, effort; given keys replace the
-    defaults one by one. basal_rate in W/kg.
+    weights always holds all of gait, mcot, joint_limit, effort, stepping; given keys replace
+    the defaults one by one. basal_rate in W/kg. stepping (weight 0 by default) is a shaping
+    term for gait initiation: 1 - mean over limbs of min(1, steps / (step_rate x duration)),
+    a step being a swing of at least min_swing s that lands at least min_advance m ahead.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -527,6 +529,9 @@ class MeasuresConfig:
     effort_exponent: int = _leaf(2, _choice((2, 3)))
     slow_twitch: float = _leaf(0.5, _number(ge=0.0, le=1.0))
     basal_rate: float = _leaf(1.51, _number(ge=0.0))
+    step_rate: float = _leaf(0.8, _number(gt=0.0))  # steps per limb per s for full credit
+    min_swing: float = _leaf(0.15, _number(ge=0.0))  # s
+    min_advance: float = _leaf(0.2, _number())  # m
 
     @property
     def speed_range(self) -> tuple[float, float]:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort")
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping")
 
 
 def cost_of_transport(
@@ -124,6 +124,56 @@ def _check_weights(weights: dict[str, float]) -> None:
         )
 
 
+def stepping_term(steps: ArrayLike, target_steps: float) -> np.ndarray:
+    """Shaping term for gait initiation, dimensionless in [0, 1]: 0 when every limb took at
+    least ``target_steps`` steps, 1 when none did.
+
+    stepping = 1 - mean over limbs of min(1, steps / target_steps).
+
+    Args:
+        steps: steps per limb, shape (N, 4) (see :class:`StepCounter`).
+        target_steps: steps per limb that earn full credit, > 0.
+    """
+    if target_steps <= 0:
+        raise ValueError("target_steps must be > 0")
+    steps = np.asarray(steps, dtype=float)
+    return 1.0 - np.minimum(1.0, steps / target_steps).mean(axis=1)
+
+
+class StepCounter:
+    """Counts steps per limb during a rollout, vectorised over N simulations x L limbs.
+
+    A step is a swing (vertical GRF at or below ``threshold`` N) that lasts at least
+    ``min_swing`` s and ends in a touchdown with the hoof at least ``min_advance`` m ahead
+    (forward x) of where it lifted off. So a hoof held up, shuffled in place, or dragged
+    back does not count; a limb that starts in the air starts its swing at the first sample.
+    Only live simulations are updated.
+    """
+
+    def __init__(self, n: int, limbs: int, threshold: float, min_swing: float = 0.15,
+                 min_advance: float = 0.2) -> None:
+        if threshold < 0 or min_swing < 0:
+            raise ValueError("threshold and min_swing must be >= 0")
+        self.threshold, self.min_swing, self.min_advance = float(threshold), float(min_swing), float(min_advance)
+        self.in_swing = np.zeros((n, limbs), dtype=bool)
+        self.swing_start = np.zeros((n, limbs))
+        self.lift_x = np.zeros((n, limbs))
+        self.steps = np.zeros((n, limbs), dtype=int)
+
+    def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike, hoof_x: ArrayLike) -> None:
+        """One sample at time t (s): alive (N,) bool, grf_z (N, L) N, hoof_x (N, L) m."""
+        alive = np.asarray(alive, dtype=bool)[:, None]
+        contact = np.asarray(grf_z, dtype=float) > self.threshold
+        x = np.asarray(hoof_x, dtype=float)
+        lift = alive & ~self.in_swing & ~contact
+        land = alive & self.in_swing & contact
+        good = land & (t - self.swing_start >= self.min_swing) & (x - self.lift_x >= self.min_advance)
+        self.steps += good
+        self.in_swing = (self.in_swing | lift) & ~land
+        self.swing_start = np.where(lift, t, self.swing_start)
+        self.lift_x = np.where(lift, x, self.lift_x)
+
+
 class MeasureAccumulator:
     """Integrates per-step measures inside a rollout loop, vectorised over N.
 
@@ -222,6 +272,7 @@ class MeasureAccumulator:
         body_mass: ArrayLike,
         weights: dict[str, float],
         effort_exponent: int = 2,
+        stepping: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
 
@@ -229,8 +280,10 @@ class MeasureAccumulator:
             com_x_start, com_x_end: forward COM position at start / termination, m, (N,).
             duration: intended simulation duration, s.
             body_mass: body mass, kg, scalar or (N,).
-            weights: weight per term, keys among "mcot", "gait", "joint_limit", "effort".
+            weights: weight per term, keys among "mcot", "gait", "joint_limit", "effort",
+                "stepping" (the last needs ``stepping``).
             effort_exponent: 2 or 3, selects the sum u^2 or u^3 effort integral.
+            stepping: the :func:`stepping_term` per simulation, (N,), or None.
 
         Returns:
             dict with
@@ -240,6 +293,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
+                "stepping": as given (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -262,6 +316,10 @@ class MeasureAccumulator:
             "joint_limit": self.joint_limit_integral / duration,
             "effort": effort_integral / duration,
         }
+        if stepping is not None:
+            terms["stepping"] = self._batch("stepping", stepping, 1).astype(float)
+        elif float(weights.get("stepping", 0.0)) != 0.0:
+            raise ValueError("a stepping weight needs the stepping term")
         out = {k: v.copy() for k, v in terms.items()}
         out["distance"] = distance
         out["mean_speed"] = np.divide(
@@ -272,6 +330,6 @@ class MeasureAccumulator:
         )
         out["time_simulated"] = self.time_alive.copy()
         out["cost"] = sum(
-            (float(w) * terms[k] for k, w in weights.items()), start=np.zeros(self.n)
+            (float(w) * terms[k] for k, w in weights.items() if k in terms), start=np.zeros(self.n)
         )
         return out

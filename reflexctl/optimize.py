@@ -33,7 +33,7 @@ import yaml
 import horse_mjcf
 
 from . import results
-from .config import Campaign
+from .config import Campaign, ConfigError, campaign_from_dict
 from .reflex import ReflexLayout, read_parameter_file
 from .rollout import Evaluator, SimulationSettings
 
@@ -47,6 +47,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         delay_overrides=dict(c.controller.delay_overrides), v_min=v_min, v_max=v_max,
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
         slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
+        step_rate=c.measures.step_rate, min_swing=c.measures.min_swing, min_advance=c.measures.min_advance,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities))
@@ -170,13 +171,19 @@ class Optimization:
 
     def _check_same_run(self) -> None:
         """Refuse to resume a checkpoint made by another campaign or another model build."""
-        def comparable(text: str) -> dict:
+        def comparable(text: str, reparse: bool = False) -> dict:
             d = yaml.safe_load(text) or {}
+            if reparse:
+                # fields added to the schema since the checkpoint was made take their defaults
+                try:
+                    d = yaml.safe_load(campaign_from_dict(d, base_dir=self.dir).to_yaml())
+                except ConfigError:
+                    pass  # compared as written, so it differs
             d.get("optimizer", {}).pop("max_generations", None)  # may be raised to continue a run
             return d
 
         saved = self.dir / "campaign.yaml"
-        if saved.exists() and comparable(saved.read_text()) != comparable(self.c.to_yaml()):
+        if saved.exists() and comparable(saved.read_text(), reparse=True) != comparable(self.c.to_yaml()):
             raise ResumeError(f"{self.dir}: the checkpoint was made with a different campaign "
                               f"(compare {saved}); use another output folder or delete this one")
         meta = self.dir / "run.yaml"

@@ -33,7 +33,7 @@ import horse_mjcf
 from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import MeasureAccumulator, joint_limit_torque
+from .measures import MeasureAccumulator, StepCounter, joint_limit_torque, stepping_term
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
@@ -65,6 +65,10 @@ class SimulationSettings:
     stance_at_rest: bool = False  # planted hooves start at rest: stance-limb joint velocities cancel the trunk's
     planted_height: float = 0.01  # m: a hoof whose lowest sphere is this close to the floor counts as planted
     joint_velocities: dict = field(default_factory=dict)  # joint -> rad/s at t = 0 (when the layout has no init.*.vel)
+    step_rate: float = 0.8  # steps per limb per s that earn the full stepping credit
+    min_swing: float = 0.15  # s: shortest swing that counts as a step
+    min_advance: float = 0.2  # m: a step lands at least this far ahead of its lift-off
+    contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -260,7 +264,7 @@ class _Worker:
         sparse = SparseGains.from_dense(gains, self.layout.pathway_mask())
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
-                  "actuator_velocity", "actuator_force", "subtree_com") + (("xpos",) if record else ())
+                  "actuator_velocity", "actuator_force", "subtree_com", "xpos")
         f = {k: batch.bind(k) for k in fields}  # every bound output is copied after each step call
         for i in range(n):
             st = self.initial_state(params[i], _row(gains, i))
@@ -274,6 +278,9 @@ class _Worker:
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
         every = s.measure_every(record)
         acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
+        weight = self.energetics.body_mass * float(-m.opt.gravity[2])
+        steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * weight, s.min_swing, s.min_advance)
+        grf_z_adr = self.grf_adr + 2
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -303,6 +310,7 @@ class _Worker:
             alive &= ok
             acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
                        np.where(alive[:, None], tau, 0.0), u)
+            steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             last_com = np.where(alive[:, None], com, last_com)
             if rec is not None:
                 rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
@@ -310,7 +318,8 @@ class _Worker:
                 ctrl_hist = ctrl_hist[:, : step + 1] if ctrl_hist is not None else None
                 break
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
-                         effort_exponent=s.effort_exponent)
+                         effort_exponent=s.effort_exponent,
+                         stepping=stepping_term(steps.steps, s.step_rate * s.duration))
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": np.where(alive, s.duration, died_at)}
         if rec is not None:

@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 
 from reflexctl.measures import (
+    StepCounter,
+    stepping_term,
     MeasureAccumulator,
     cost_of_transport,
     gait_score,
@@ -107,3 +109,51 @@ def test_accumulator_bad_shape_raises():
     acc = MeasureAccumulator(3, 0.01, 1.0, 2.0)
     with pytest.raises(ValueError, match="metabolic_power"):
         acc.update(np.ones(3, bool), np.ones(2), np.ones(3), np.zeros((3, 1)), np.zeros((3, 1)))
+
+
+def _trace(counter, alive, times, fz, x):
+    for t, f, xx in zip(times, fz, x):
+        counter.update(alive, t, f, xx)
+
+
+def test_step_counter_counts_real_steps_only():
+    """Four limbs, 5 ms samples over 1 s: (0) one 0.3 s swing landing 0.4 m ahead -> 1 step;
+    (1) the same swing but only 0.1 s long -> 0; (2) a 0.3 s swing landing in place -> 0;
+    (3) lifted at 0.2 s and never put down -> 0. A dead simulation counts nothing."""
+    times = np.arange(0.005, 1.0001, 0.005)
+    T = len(times)
+    fz = np.full((T, 4), 1000.0)
+    x = np.zeros((T, 4))
+    swing = (times >= 0.3) & (times < 0.6)
+    fz[swing, 0] = 0.0
+    x[times >= 0.6, 0] = 0.4
+    short = (times >= 0.3) & (times < 0.4)
+    fz[short, 1] = 0.0
+    x[times >= 0.4, 1] = 0.4
+    fz[swing, 2] = 0.0
+    fz[times >= 0.2, 3] = 0.0
+    c = StepCounter(2, 4, threshold=100.0, min_swing=0.15, min_advance=0.2)
+    for t, f, xx in zip(times, fz, x):
+        c.update(np.array([True, False]), t, np.stack([f, f]), np.stack([xx, xx]))
+    assert c.steps.tolist() == [[1, 0, 0, 0], [0, 0, 0, 0]]
+    # two full swings in a row on limb 0
+    c = StepCounter(1, 1, threshold=100.0)
+    fz2 = np.where((times % 0.5) < 0.2, 0.0, 1000.0)
+    x2 = np.floor(times / 0.5) * 0.6 + np.where((times % 0.5) < 0.2, 0.0, 0.6)
+    _trace(c, np.array([True]), times, fz2[:, None, None], x2[:, None, None])
+    assert c.steps.tolist() == [[2]]
+
+
+def test_stepping_term():
+    steps = np.array([[2, 2, 2, 2], [0, 0, 0, 0], [1, 2, 4, 0]])
+    assert stepping_term(steps, 2.0).tolist() == [0.0, 1.0, pytest.approx(1 - (0.5 + 1 + 1 + 0) / 4)]
+    with pytest.raises(ValueError):
+        stepping_term(steps, 0.0)
+
+
+def test_stepping_weight_needs_the_term():
+    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
+    with pytest.raises(ValueError, match="stepping"):
+        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0})
+    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0}, stepping=np.array([0.5]))
+    assert out["stepping"][0] == 0.5 and out["cost"][0] == pytest.approx(out["gait"][0] + 2.5)
