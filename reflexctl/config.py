@@ -491,7 +491,10 @@ class ControllerConfig:
     delay_overrides: muscle name -> one-way delay in s. init_file: a parameter file
     (absolute once resolved); init_use picks its ``mean`` or ``best`` column as the
     initial mean. optimize_initial_velocities adds init.<joint>.vel (rad/s) per limb joint to
-    the initial-state parameters (needs optimize_initial_state). free: glob patterns over parameter names to optimise (a pattern starting
+    the initial-state parameters (needs optimize_initial_state). gait_state: true switches
+    each muscle between stance and swing monosynaptic parameters (``<muscle>.swing.*``) by its
+    limb's ground contact; that is NOT the study's constant-gain controller (default false).
+    free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
     """
@@ -509,6 +512,7 @@ class ControllerConfig:
     free: tuple[str, ...] = _leaf(("*",), _patterns, sweep=False)
     optimize_initial_state: bool = _leaf(True, _boolean)
     optimize_initial_velocities: bool = _leaf(False, _boolean)
+    gait_state: bool = _leaf(False, _boolean)
 
 
 @dataclass(frozen=True)

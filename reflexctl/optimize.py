@@ -62,7 +62,8 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    forward_speed=init.forward_speed, pitch=init.pitch,
                                    joint_offsets=dict(init.joint_offsets),
                                    optimize_initial_velocities=c.controller.optimize_initial_velocities,
-                                   joint_velocities=dict(init.joint_velocities))
+                                   joint_velocities=dict(init.joint_velocities),
+                                   gait_state=c.controller.gait_state)
 
 
 @dataclass
@@ -86,9 +87,20 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
             if isinstance(first, dict):
                 column = c.controller.init_use
         values = read_parameter_file(path, column=column)
+        stds = ({k: float(v) for k, v in doc["std"].items()} if isinstance(doc, dict) and isinstance(doc.get("std"), dict)
+                else {})
+        if layout.gait_state:
+            # a pure controller continued as a gait-state one starts with swing = stance
+            copied = [n for n in layout.names if ".swing." in n and n not in values and n.replace(".swing.", ".") in values]
+            for n in copied:
+                values[n] = values[n.replace(".swing.", ".")]
+                if n.replace(".swing.", ".") in stds:
+                    stds[n] = stds[n.replace(".swing.", ".")]
+            if copied:
+                notes.append(f"{path}: {len(copied)} swing-phase parameters start at their stance values")
         x0, missing, unused = layout.from_dict(values, base=x0)
-        if isinstance(doc, dict) and isinstance(doc.get("std"), dict):
-            s0, _, _ = layout.from_dict({k: float(v) for k, v in doc["std"].items()}, base=s0)
+        if stds:
+            s0, _, _ = layout.from_dict(stds, base=s0)
         s0 = s0 * c.controller.init_std_scale
         if missing:
             notes.append(f"{path}: {len(missing)} parameters not in the file take their defaults: "

@@ -15,6 +15,13 @@ native delayed sensors (d_j = the sensed muscle's delay). Pathways:
 Optional length offset (``length_offset``): "free" uses KL (L - L0ref), "rectified" uses
 KL max(0, L - L0ref) with one L0ref per length pathway, as SCONE's MuscleReflex allows.
 
+Gait-state option (``gait_state=True``, NOT the study's controller): every muscle has a second
+set of monosynaptic parameters, ``<muscle>.swing.C0`` / ``.swing.KL`` / ``.swing.KF``, used
+while its limb is unloaded (vertical GRF at or below a contact threshold); the plain names
+act in stance; antagonistic pathways are the same in both phases. This is the stance/swing
+switching of SCONE's GaitStateController, simplified to two states, offered to reach a gait
+and bootstrap the pure form from it.
+
 Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
 ``<target>-<source>.KL`` / ``.KF`` (and ``.L0`` with a length offset). With
 ``symmetric=True`` (default) left and right share one parameter and names drop the
@@ -96,6 +103,8 @@ class ReflexLayout:
     length_offset: str = "none"
     init_joints: tuple = ()
     init_velocities: bool = False
+    gait_state: bool = False
+    muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -105,7 +114,7 @@ class ReflexLayout:
                    length_offset: str = "none", optimize_initial_state: bool = True,
                    forward_speed: float = 0.0, pitch: float = 0.0,
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
-                   joint_velocities: dict | None = None) -> "ReflexLayout":
+                   joint_velocities: dict | None = None, gait_state: bool = False) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -114,7 +123,8 @@ class ReflexLayout:
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         layout = cls(muscles, pathways, (), symmetric, length_offset,
-                     limb_joints if optimize_initial_state else (), optimize_initial_velocities)
+                     limb_joints if optimize_initial_state else (), optimize_initial_velocities, gait_state,
+                     muscle_limbs(model))
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -139,6 +149,12 @@ class ReflexLayout:
             add(f"{p}.KF", 0.0, 0.1, -5.0, 5.0)
             if self.length_offset != "none":
                 add(f"{p}.L0", 1.0, 0.05, 0.5, 1.5)
+        if self.gait_state:
+            for m in self.muscle_names:
+                p = self._pname(m)
+                add(f"{p}.swing.C0", 0.05, 0.05, 0.0, 1.0)
+                add(f"{p}.swing.KL", 0.1, 0.1, 0.0, 5.0)
+                add(f"{p}.swing.KF", 0.0, 0.1, -5.0, 5.0)
         for t, s in self.pathways:
             name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
             add(f"{name}.KL", -0.01, 0.05, -5.0, 0.0)
@@ -172,13 +188,24 @@ class ReflexLayout:
             name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
             for kind in ("KL", "KF") + (("L0",) if self.length_offset != "none" else ()):
                 idx[(kind, t, s)] = self._index[f"{name}.{kind}"]
-        self._slots = {}
+        swing = dict(idx)
+        if self.gait_state:
+            for i, m in enumerate(self.muscle_names):
+                for kind in ("C0", "KL", "KF"):
+                    swing[(kind, i, i)] = self._index[f"{self._pname(m)}.swing.{kind}"]
+        self._slots = self._slot_arrays(idx)
+        self._slots_swing = self._slot_arrays(swing)
+        self._M = M
+
+    @staticmethod
+    def _slot_arrays(idx: dict) -> dict:
+        slots = {}
         for kind in ("C0", "KL", "KF", "L0"):
             keys = [k for k in idx if k[0] == kind]
             if keys:
-                self._slots[kind] = (np.array([k[1] for k in keys]), np.array([k[2] for k in keys]),
-                                     np.array([idx[k] for k in keys]))
-        self._M = M
+                slots[kind] = (np.array([k[1] for k in keys]), np.array([k[2] for k in keys]),
+                               np.array([idx[k] for k in keys]))
+        return slots
 
     # ------------------------------------------------------------------ vectors
     @property
@@ -211,21 +238,28 @@ class ReflexLayout:
         return np.array([any(fnmatch.fnmatchcase(n, p) for p in inc) and not any(fnmatch.fnmatchcase(n, p) for p in exc)
                          for n in self.names])
 
-    def gains(self, params: np.ndarray) -> ReflexGains:
-        """(N, P) parameters -> ReflexGains with (N, M) and (N, M, M) arrays."""
+    def gains(self, params: np.ndarray, phase: str = "stance") -> ReflexGains:
+        """(N, P) parameters -> ReflexGains with (N, M) and (N, M, M) arrays.
+
+        phase "swing" takes the ``.swing.`` monosynaptic parameters of a gait-state layout
+        (the same gains as "stance" otherwise).
+        """
         x = np.atleast_2d(np.asarray(params, dtype=float))
         if x.shape[1] != self.size:
             raise ValueError(f"expected (N, {self.size}) parameters, got {x.shape}")
+        if phase not in ("stance", "swing"):
+            raise ValueError(f"phase must be 'stance' or 'swing', got {phase!r}")
+        slots = self._slots if phase == "stance" else self._slots_swing
         n, M = x.shape[0], self._M
-        t, s, k = self._slots["C0"]
+        t, s, k = slots["C0"]
         c0 = np.zeros((n, M))
         c0[:, t] = x[:, k]
         mats = {}
         for kind in ("KL", "KF", "L0"):
-            if kind not in self._slots:
+            if kind not in slots:
                 continue
             a = np.zeros((n, M, M)) if kind != "L0" else np.ones((n, M, M))
-            t, s, k = self._slots[kind]
+            t, s, k = slots[kind]
             a[:, t, s] = x[:, k]
             mats[kind] = a
         return ReflexGains(c0, mats["KF"], mats["KL"], mats.get("L0"), self.length_offset == "rectified")
@@ -318,6 +352,28 @@ def read_parameter_file(path: str | Path, column: str = "value") -> dict:
             raise ParameterFileError(path, f"parameters.{name}", f"expected a finite number, got {v!r}")
         out[str(name)] = float(v)
     return out
+
+
+LIMB_ORDER = ("LH", "LF", "RF", "RH")
+_FORE_JOINTS = ("sct", "shoulder", "elbow", "wrist", "mcp")
+
+
+def muscle_limbs(model: mujoco.MjModel, min_arm: float = 1e-3) -> tuple:
+    """(M,) index into LIMB_ORDER of the limb each muscle acts on (from the joints it crosses at 'stand')."""
+    arms = moment_arms(model, stand_data(model))
+    out = []
+    for i in range(model.nu):
+        joints = {model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_")
+                  and abs(arms[i, model.jnt_dofadr[j]]) > min_arm}
+        if not joints:
+            raise ValueError(f"muscle {model.actuator(i).name!r} crosses no limb joint")
+        sides = {j[0] for j in joints}
+        fore = {j.split("_", 1)[1] in _FORE_JOINTS for j in joints}
+        if len(sides) != 1 or len(fore) != 1:
+            raise ValueError(f"muscle {model.actuator(i).name!r} crosses joints of several limbs: {sorted(joints)}")
+        side, is_fore = sides.pop(), fore.pop()
+        out.append(LIMB_ORDER.index(side.upper() + ("F" if is_fore else "H")))
+    return tuple(out)
 
 
 def antagonistic_pairs(model: mujoco.MjModel, min_arm: float = 1e-3) -> tuple:

@@ -262,6 +262,10 @@ class _Worker:
         n = params.shape[0]
         gains = self.layout.gains(params)
         sparse = SparseGains.from_dense(gains, self.layout.pathway_mask())
+        # gait-state layouts: swing-phase gains for the muscles of limbs without ground contact
+        swing = (SparseGains.from_dense(self.layout.gains(params, "swing"), self.layout.pathway_mask())
+                 if self.layout.gait_state else None)
+        muscle_limb = np.array(self.layout.muscle_limb, dtype=int)
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
                   "actuator_velocity", "actuator_force", "subtree_com", "xpos")
@@ -281,6 +285,7 @@ class _Worker:
         weight = self.energetics.body_mass * float(-m.opt.gravity[2])
         steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * weight, s.min_swing, s.min_advance)
         grf_z_adr = self.grf_adr + 2
+        contact_n = s.contact_threshold_bw * weight
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -288,6 +293,9 @@ class _Worker:
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
             u = excitation(sparse, F, L)
+            if swing is not None:
+                stance = f["sensordata"][:, grf_z_adr] > contact_n  # (n, 4), undelayed contact
+                u = np.where(stance[:, muscle_limb], u, excitation(swing, F, L))
             u[~alive] = 0.0
             f["ctrl"][:] = u
             if ctrl_hist is not None:

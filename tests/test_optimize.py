@@ -141,3 +141,22 @@ def test_diagonal_cma_runs_resumes_and_reports_its_spread(tmp_path):
     std = yaml.safe_load((tmp_path / "one" / "best.yaml").read_text())["std"]
     spread = [v for v in std.values()]
     assert all(v > 0 for v in spread) and len(set(spread)) > 1  # per-parameter, adapted
+
+
+def test_gait_state_campaign_starts_swing_from_the_stance_values(tmp_path):
+    """Continuing a pure parameter file as a gait-state controller: every .swing. parameter
+    starts at (and with the spread of) its stance counterpart."""
+    import yaml
+
+    from reflexctl.config import campaign_from_dict
+    from reflexctl.optimize import layout_from_campaign, start_point
+
+    init = tmp_path / "pure.yaml"
+    init.write_text(yaml.safe_dump({"parameters": {"vasti.C0": 0.4, "vasti.KF": 0.7},
+                                    "std": {"vasti.C0": 0.02, "vasti.KF": 0.03}}))
+    c = campaign_from_dict({"name": "gs", "controller": {"gait_state": True, "init_file": str(init)}})
+    layout = layout_from_campaign(c)
+    sp = start_point(c, layout)
+    assert sp.x0[layout.index("vasti.swing.C0")] == 0.4 and sp.x0[layout.index("vasti.swing.KF")] == 0.7
+    assert sp.s0[layout.index("vasti.swing.KF")] == 0.03
+    assert any("swing-phase" in n for n in sp.notes)

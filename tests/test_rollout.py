@@ -251,3 +251,67 @@ def test_initial_joint_velocities_are_parameters():
     assert qvel[m.jnt_dofadr[m.joint("r_knee").id]] == 0.7 and np.count_nonzero(qvel) == 1
     with pytest.raises(ValueError, match="needs optimize_initial_state"):
         ReflexLayout.from_model(m, optimize_initial_state=False, optimize_initial_velocities=True)
+
+
+# ------------------------------------------------------------------------------ gait-state option
+def test_muscle_limbs():
+    from reflexctl.reflex import LIMB_ORDER, muscle_limbs
+
+    m = build_model(SETTINGS)
+    limbs = muscle_limbs(m)
+    names = [m.actuator(i).name for i in range(m.nu)]
+    for name, limb in zip(names, limbs):
+        assert LIMB_ORDER[limb][0] == name[0].upper()
+    hind = {n[2:] for n, k in zip(names, limbs) if LIMB_ORDER[k] == "LH"}
+    assert {"glut_med", "vasti", "gastroc", "ddf_h"} <= hind and len(hind) == 11
+    assert {"triceps_long", "serr_thor", "carpal_flex"} <= {n[2:] for n, k in zip(names, limbs) if LIMB_ORDER[k] == "RF"}
+
+
+def test_gait_state_with_equal_phases_is_the_pure_controller():
+    """Swing parameters equal to the stance ones give bit-identical rollouts to the pure
+    layout; the pure layout has no .swing. parameters."""
+    m = build_model(SETTINGS)
+    pure = ReflexLayout.from_model(m, forward_speed=1.0)
+    gs = ReflexLayout.from_model(m, forward_speed=1.0, gait_state=True)
+    assert not any(".swing." in n for n in pure.names)
+    assert len(gs.names) == len(pure.names) + 3 * 25
+    x = np.random.default_rng(3).normal(pure.mean(), pure.std())
+    x = pure.clip(x)
+    values = pure.to_dict(x)
+    y = gs.from_dict(values)[0]
+    for n in gs.names:
+        if ".swing." in n:
+            y[gs.index(n)] = values[n.replace(".swing.", ".")]
+    s = SimulationSettings(duration=0.4, ground_contact=True)
+    a = _Worker(s, pure).run(x[None], return_ctrl=True)
+    b = _Worker(s, gs).run(y[None], return_ctrl=True)
+    assert np.array_equal(a["ctrl"], b["ctrl"]) and np.array_equal(a["cost"], b["cost"])
+
+
+def test_gait_state_uses_swing_gains_for_limbs_in_the_air():
+    """A muscle whose stance C0 is 0 and swing C0 is 1 (every KL, KF 0) is fully excited
+    exactly at the control steps where its limb's vertical GRF (read after the previous
+    step) is at or below 2 % body weight; left limbs start lifted, so both phases occur."""
+    m = build_model(SETTINGS)
+    offsets = {"l_hip": -0.3, "l_knee": 0.2, "l_elbow": -0.5, "l_wrist": 0.8}
+    lay = ReflexLayout.from_model(m, joint_offsets=offsets, gait_state=True)
+    x = lay.mean()
+    for n in lay.names:
+        if n.endswith(".KL") or n.endswith(".KF"):
+            x[lay.index(n)] = 0.0
+    for muscle in ("iliopsoas", "biceps"):
+        x[lay.index(f"{muscle}.C0")] = 0.0
+        x[lay.index(f"{muscle}.swing.C0")] = 1.0
+    w = _Worker(SimulationSettings(duration=0.3, ground_contact=True), lay)
+    out = w.run(x[None], record=True)
+    rec = out["recordings"][0]
+    names = [m.actuator(i).name for i in range(m.nu)]
+    threshold = 0.02 * rec.body_mass * 9.81
+    seen = set()
+    for muscle, limbs in (("iliopsoas", {"l": 0, "r": 3}), ("biceps", {"l": 1, "r": 2})):
+        for side, limb in limbs.items():
+            u = rec.excitation[1:, names.index(f"{side}_{muscle}")]
+            swing = rec.grf[:-1, limb, 2] <= threshold
+            assert np.array_equal(u, np.where(swing, 1.0, 0.0)), (muscle, side)
+            seen.update(swing.tolist())
+    assert seen == {True, False}
