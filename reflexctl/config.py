@@ -446,6 +446,9 @@ class InitialState:
     trunk's forward speed at the contact point, as in mid-stance, instead of the whole horse
     sliding at forward_speed. joint_velocities: joint name -> rad/s, added after that (and
     the mean of the init.<joint>.vel parameters when the controller optimises them).
+    state_file: a state YAML (qpos and qvel by joint name, tools/save_state.py) to start from
+    instead of 'stand' at rest; forward_speed, pitch and joint_offsets are then added to it
+    (so set them to 0 to start exactly there).
     """
 
     forward_speed: float = _leaf(0.0, _number())
@@ -453,6 +456,7 @@ class InitialState:
     joint_offsets: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
     ground_contact: bool = _leaf(False, _boolean)
     stance_at_rest: bool = _leaf(False, _boolean)
+    state_file: Path | None = _leaf(None, _path(must_exist=True, nullable=True))
     joint_velocities: dict[str, float] = _map_field(_NameMap("joint", lambda c: c.joints, _number()))
 
 

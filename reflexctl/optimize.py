@@ -34,12 +34,17 @@ import horse_mjcf
 
 from . import results
 from .config import Campaign, ConfigError, campaign_from_dict
-from .reflex import ReflexLayout, read_parameter_file
+from .reflex import ReflexLayout, read_parameter_file, read_state_file
 from .rollout import Evaluator, SimulationSettings
 
 
 def settings_from_campaign(c: Campaign) -> SimulationSettings:
+    """Rollout settings of a campaign; reads (and checks) its state file, if any."""
     v_min, v_max = c.measures.speed_range
+    qpos = qvel = None
+    if c.simulation.initial_state.state_file is not None:
+        qpos, qvel = read_state_file(c.simulation.initial_state.state_file, horse_mjcf.load(c.model.variant))
+        qpos, qvel = tuple(qpos), tuple(qvel)
     return SimulationSettings(
         variant=c.model.variant, duration=c.simulation.duration, dt=c.simulation.dt,
         control_dt=c.simulation.control_dt, min_com_height=c.simulation.termination.min_com_height,
@@ -50,7 +55,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         step_rate=c.measures.step_rate, min_swing=c.measures.min_swing, min_advance=c.measures.min_advance,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
-        joint_velocities=dict(c.simulation.initial_state.joint_velocities))
+        joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)
 
 
 def layout_from_campaign(c: Campaign) -> ReflexLayout:

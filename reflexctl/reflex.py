@@ -326,6 +326,41 @@ class ReflexLayout:
         return np.clip(params, lo, hi)
 
 
+def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    """(qpos (nq,), qvel (nv,)) from a state YAML: ``qpos`` and ``qvel`` mappings joint name ->
+    rad or m (rad/s, m/s), every 1-DoF joint of the model named in both (tools/save_state.py
+    writes them). Raises ParameterFileError naming the file, the field and the reason."""
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ParameterFileError(path, "<file>", "file not found") from None
+    except yaml.YAMLError as err:
+        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+    if not isinstance(doc, dict):
+        raise ParameterFileError(path, "<file>", "expected a mapping with 'qpos' and 'qvel'")
+    joints = [model.joint(j).name for j in range(model.njnt)]
+    out = []
+    for key, adr in (("qpos", model.jnt_qposadr), ("qvel", model.jnt_dofadr)):
+        section = doc.get(key)
+        if not isinstance(section, dict):
+            raise ParameterFileError(path, key, "expected a mapping of joint name -> number")
+        missing = [j for j in joints if j not in section]
+        if missing:
+            raise ParameterFileError(path, key, f"missing joints of this model: {', '.join(missing)}")
+        unknown = [j for j in section if j not in joints]
+        if unknown:
+            raise ParameterFileError(path, f"{key}.{unknown[0]}", "not a joint of this model")
+        vec = np.zeros(model.nq if key == "qpos" else model.nv)
+        for j, name in enumerate(joints):
+            v = section[name]
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+                raise ParameterFileError(path, f"{key}.{name}", f"expected a finite number, got {v!r}")
+            vec[adr[j]] = float(v)
+        out.append(vec)
+    return out[0], out[1]
+
+
 def read_parameter_file(path: str | Path, column: str = "value") -> dict:
     """name -> float from a parameter YAML: a flat mapping, or one under 'parameters'.
 

@@ -69,6 +69,8 @@ class SimulationSettings:
     min_swing: float = 0.15  # s: shortest swing that counts as a step
     min_advance: float = 0.2  # m: a step lands at least this far ahead of its lift-off
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
+    state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
+    state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -215,10 +217,15 @@ class _Worker:
         m, d = self.model, self.scratch
         init = self.layout.initial_state(params_row[None])
         mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
+        if self.s.state_qpos is not None:
+            d.qpos[:], d.qvel[:] = self.s.state_qpos, self.s.state_qvel
         d.qpos[self.pitch_adr] += init.pitch[0]
         present = self.offset_qadr >= 0
         d.qpos[self.offset_qadr[present]] += init.joint_offsets[0, present]
-        d.qvel[self.root_x_dof] = init.forward_speed[0]
+        if self.s.state_qpos is not None:
+            d.qvel[self.root_x_dof] += init.forward_speed[0]
+        else:
+            d.qvel[self.root_x_dof] = init.forward_speed[0]
         if self.s.ground_contact:
             mujoco.mj_kinematics(m, d)
             gap = (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()

@@ -160,3 +160,20 @@ def test_gait_state_campaign_starts_swing_from_the_stance_values(tmp_path):
     assert sp.x0[layout.index("vasti.swing.C0")] == 0.4 and sp.x0[layout.index("vasti.swing.KF")] == 0.7
     assert sp.s0[layout.index("vasti.swing.KF")] == 0.03
     assert any("swing-phase" in n for n in sp.notes)
+
+
+@pytest.mark.parametrize("state, field, reason", [
+    ({"qpos": {"root_x": 0.0}, "qvel": {}}, "qpos", "missing joints"),
+    ("not: [a mapping", "<yaml>", ""),
+    (None, "<file>", "expected a mapping"),
+])
+def test_bad_state_file_exits_2_and_writes_nothing(tmp_path, capsys, state, field, reason):
+    sf = tmp_path / "state.yaml"
+    sf.write_text(state if isinstance(state, str) else yaml.safe_dump(state))
+    path = tmp_path / "c.yaml"
+    path.write_text(yaml.safe_dump({"name": "x", "simulation": {"initial_state": {"state_file": "state.yaml"}},
+                                    "output": str(tmp_path / "out")}))
+    assert cli.main(["optimize", str(path), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "state.yaml" in err and field in err and reason in err
+    assert not (tmp_path / "out").exists()

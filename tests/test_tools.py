@@ -53,3 +53,36 @@ def test_force_feedback_seed_keeps_the_standing_excitation(tmp_path):
     u_seed = excitation(layout.gains(after[None]), F[None], L[None])[0]
     assert np.abs(u_seed - u_star).max() < 1e-9
     assert yaml.safe_load(out.read_text())["std"]["vasti.KF"] == 0.3
+
+
+def test_saved_state_starts_a_campaign_where_the_rollout_was(tmp_path):
+    """tools/save_state.py writes the state at t; a campaign with that state file (and zero
+    init.* deltas) starts in exactly that posture and velocity, root_x moved to 0."""
+    import mujoco
+
+    from reflexctl.config import campaign_from_dict
+    from reflexctl.cli import evaluate_file
+
+    run = os.path.join(EXPERIMENTS, "results", "stand_upright")
+    out = tmp_path / "state.yaml"
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"), run, "--time", "0.5",
+                           "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    _, rec, _ = evaluate_file(os.path.join(run, "best.yaml"), os.path.join(run, "campaign.yaml"), 0.6)
+    i = int(np.argmin(np.abs(rec.time - 0.5)))
+    c = campaign_from_dict({"name": "from_state", "simulation": {"initial_state": {"state_file": str(out)}},
+                            "controller": {"optimize_initial_state": False}})
+    layout = layout_from_campaign(c)
+    worker = _Worker(settings_from_campaign(c), layout)
+    st = worker.initial_state(layout.mean())
+    m = worker.model
+    x_adr = m.jnt_qposadr[m.joint("root_x").id]
+    expect = rec.qpos[i].copy()
+    expect[x_adr] = 0.0
+    assert np.allclose(st["qpos"], expect, atol=1e-12) and np.allclose(st["qvel"], rec.qvel[i], atol=1e-12)
+    assert np.abs(rec.qvel[i]).max() > 1e-4  # a real (moving) state, not 'stand' at rest
+    # a fall before the requested time writes nothing
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"),
+                           os.path.join(EXPERIMENTS, "results", "walk_wide"), "--time", "3.5",
+                           "--out", str(tmp_path / "late.yaml")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "falls" in proc.stderr and not (tmp_path / "late.yaml").exists()
