@@ -86,3 +86,30 @@ def test_saved_state_starts_a_campaign_where_the_rollout_was(tmp_path):
                            os.path.join(EXPERIMENTS, "results", "walk_wide"), "--time", "3.5",
                            "--out", str(tmp_path / "late.yaml")], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "falls" in proc.stderr and not (tmp_path / "late.yaml").exists()
+
+
+def test_swing_seed(tmp_path):
+    """Swing = stance except the switched-off extensors (0) and the driven muscles (their C0);
+    refuses a campaign without gait_state and writes nothing then."""
+    base = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
+    gs = tmp_path / "gs.yaml"
+    gs.write_text("name: gs\ncontroller: {gait_state: true}\n")
+    out = tmp_path / "seed.yaml"
+    tool = [sys.executable, os.path.join(ROOT, "tools", "swing_seed.py"), base]
+    proc = subprocess.run(tool + ["--campaign", str(gs), "--off", "vasti", "--drive", "iliopsoas=0.4", "--out", str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    seed = read_parameter_file(out)
+    stance = read_parameter_file(base)
+    assert [seed[f"vasti.swing.{k}"] for k in ("C0", "KL", "KF")] == [0.0, 0.0, 0.0]
+    assert seed["iliopsoas.swing.C0"] == 0.4 and seed["iliopsoas.swing.KF"] == stance["iliopsoas.KF"]
+    for name, v in seed.items():
+        if ".swing." not in name:
+            assert v == stance[name]
+        elif not name.startswith(("vasti.", "iliopsoas.swing.C0")):
+            assert v == stance[name.replace(".swing.", ".")], name
+    plain = tmp_path / "plain.yaml"
+    plain.write_text("name: plain\n")
+    proc = subprocess.run(tool + ["--campaign", str(plain), "--out", str(tmp_path / "no.yaml")],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "gait_state" in proc.stderr and not (tmp_path / "no.yaml").exists()
