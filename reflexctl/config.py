@@ -526,7 +526,9 @@ class MeasuresConfig:
     weights always holds all of gait, mcot, joint_limit, effort, stepping; given keys replace
     the defaults one by one. basal_rate in W/kg. stepping (weight 0 by default) is a shaping
     term for gait initiation: 1 - mean over limbs of min(1, steps / (step_rate x duration)),
-    a step being a swing of at least min_swing s that lands at least min_advance m ahead.
+    a step being a swing of at least min_swing s that lands at least min_advance m ahead
+    and (step_needs_support) starts while the other limb of its girdle is loaded, so that
+    left and right alternate; hopping both together earns nothing.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -540,6 +542,7 @@ class MeasuresConfig:
     step_rate: float = _leaf(0.8, _number(gt=0.0))  # steps per limb per s for full credit
     min_swing: float = _leaf(0.15, _number(ge=0.0))  # s
     min_advance: float = _leaf(0.2, _number())  # m
+    step_needs_support: bool = _leaf(True, _boolean)  # the other limb of the girdle loaded at lift-off
 
     @property
     def speed_range(self) -> tuple[float, float]:

@@ -147,11 +147,14 @@ class StepCounter:
     ``min_swing`` s and ends in a touchdown with the hoof at least ``min_advance`` m ahead
     (forward x) of where it lifted off. So a hoof held up, shuffled in place, or dragged
     back does not count; a limb that starts in the air starts its swing at the first sample.
-    Only live simulations are updated.
+    With ``partner`` ((L,) index of each limb's contralateral limb of the same girdle), a
+    swing counts only if the partner was in contact at its lift-off: left and right then
+    have to alternate (walk, trot, pace, gallop), while hopping both limbs of a girdle
+    together (pronk, bound) earns nothing. Only live simulations are updated.
     """
 
     def __init__(self, n: int, limbs: int, threshold: float, min_swing: float = 0.15,
-                 min_advance: float = 0.2) -> None:
+                 min_advance: float = 0.2, partner: ArrayLike | None = None) -> None:
         if threshold < 0 or min_swing < 0:
             raise ValueError("threshold and min_swing must be >= 0")
         self.threshold, self.min_swing, self.min_advance = float(threshold), float(min_swing), float(min_advance)
@@ -159,6 +162,10 @@ class StepCounter:
         self.swing_start = np.zeros((n, limbs))
         self.lift_x = np.zeros((n, limbs))
         self.steps = np.zeros((n, limbs), dtype=int)
+        self.partner = None if partner is None else np.asarray(partner, dtype=int)
+        if self.partner is not None and self.partner.shape != (limbs,):
+            raise ValueError(f"partner must have shape ({limbs},)")
+        self.supported = np.ones((n, limbs), dtype=bool)
 
     def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike, hoof_x: ArrayLike) -> None:
         """One sample at time t (s): alive (N,) bool, grf_z (N, L) N, hoof_x (N, L) m."""
@@ -167,8 +174,11 @@ class StepCounter:
         x = np.asarray(hoof_x, dtype=float)
         lift = alive & ~self.in_swing & ~contact
         land = alive & self.in_swing & contact
-        good = land & (t - self.swing_start >= self.min_swing) & (x - self.lift_x >= self.min_advance)
+        good = (land & self.supported & (t - self.swing_start >= self.min_swing)
+                & (x - self.lift_x >= self.min_advance))
         self.steps += good
+        if self.partner is not None:
+            self.supported = np.where(lift, contact[:, self.partner], self.supported)
         self.in_swing = (self.in_swing | lift) & ~land
         self.swing_start = np.where(lift, t, self.swing_start)
         self.lift_x = np.where(lift, x, self.lift_x)

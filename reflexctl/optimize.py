@@ -53,6 +53,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
         slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
         step_rate=c.measures.step_rate, min_swing=c.measures.min_swing, min_advance=c.measures.min_advance,
+        step_needs_support=c.measures.step_needs_support,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)

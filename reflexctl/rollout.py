@@ -68,6 +68,7 @@ class SimulationSettings:
     step_rate: float = 0.8  # steps per limb per s that earn the full stepping credit
     min_swing: float = 0.15  # s: shortest swing that counts as a step
     min_advance: float = 0.2  # m: a step lands at least this far ahead of its lift-off
+    step_needs_support: bool = True  # a step counts only if the other limb of its girdle was loaded at lift-off
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
@@ -290,7 +291,8 @@ class _Worker:
         every = s.measure_every(record)
         acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
         weight = self.energetics.body_mass * float(-m.opt.gravity[2])
-        steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * weight, s.min_swing, s.min_advance)
+        steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * weight, s.min_swing, s.min_advance,
+                            partner=(3, 2, 1, 0) if s.step_needs_support else None)  # LH-RH, LF-RF
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * weight
         alive = np.ones(n, dtype=bool)

@@ -157,3 +157,25 @@ def test_stepping_weight_needs_the_term():
         acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0})
     out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0}, stepping=np.array([0.5]))
     assert out["stepping"][0] == 0.5 and out["cost"][0] == pytest.approx(out["gait"][0] + 2.5)
+
+
+def test_step_counter_with_partners_needs_alternation():
+    """Two limbs of a girdle: swinging together (pronk) counts nothing with partners, two
+    steps each without; alternating (each lifts while the other stands) counts every step."""
+    times = np.arange(0.005, 2.0001, 0.005)
+    phase = times % 1.0
+    together = np.where(phase < 0.3, 0.0, 1000.0)
+    x_step = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
+    fz = np.stack([together, together], axis=1)[:, None, :]
+    x = np.stack([x_step, x_step], axis=1)[:, None, :]
+    free, paired = StepCounter(1, 2, 100.0), StepCounter(1, 2, 100.0, partner=[1, 0])
+    _trace(free, np.array([True]), times, fz, x)
+    _trace(paired, np.array([True]), times, fz, x)
+    assert free.steps.tolist() == [[2, 2]] and paired.steps.tolist() == [[0, 0]]
+    a = np.where(phase < 0.3, 0.0, 1000.0)
+    b = np.where((phase >= 0.5) & (phase < 0.8), 0.0, 1000.0)
+    xa = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
+    xb = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.8, 0.0, 0.5)
+    alt = StepCounter(1, 2, 100.0, partner=[1, 0])
+    _trace(alt, np.array([True]), times, np.stack([a, b], axis=1)[:, None, :], np.stack([xa, xb], axis=1)[:, None, :])
+    assert alt.steps.tolist() == [[2, 2]]

@@ -1,0 +1,65 @@
+"""Copy a run's small result files into experiments/results/<name>/ (to commit them).
+
+    python tools/publish_result.py RUN_DIR NAME [--report] [--duration S]
+
+Copies best.yaml, history.csv and run.yaml, and writes campaign.yaml with its paths
+(controller.init_file, simulation.initial_state.state_file, output) made relative to the new
+folder, so `reflexctl evaluate / replay / report experiments/results/<name>` work from any
+checkout. --report also runs `reflexctl report` there (metrics.json, report/). The checkpoint
+and recordings are not copied.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
+
+
+def _relative(value, src: Path, dst: Path):
+    if value is None:
+        return None
+    path = Path(value)
+    path = path if path.is_absolute() else (src / path)
+    return os.path.relpath(path.resolve(), dst.resolve())
+
+
+def main() -> int:
+    p = argparse.ArgumentParser()
+    p.add_argument("run_dir")
+    p.add_argument("name")
+    p.add_argument("--report", action="store_true")
+    p.add_argument("--duration", type=float)
+    a = p.parse_args()
+    src = Path(a.run_dir)
+    missing = [f for f in ("best.yaml", "history.csv", "run.yaml", "campaign.yaml") if not (src / f).is_file()]
+    if missing:
+        print(f"{src}: missing {', '.join(missing)}", file=sys.stderr)
+        return 2
+    dst = RESULTS / a.name
+    dst.mkdir(parents=True, exist_ok=True)
+    for f in ("best.yaml", "history.csv", "run.yaml"):
+        shutil.copyfile(src / f, dst / f)
+    doc = yaml.safe_load((src / "campaign.yaml").read_text(encoding="utf-8"))
+    ctrl = doc.get("controller", {})
+    ctrl["init_file"] = _relative(ctrl.get("init_file"), src, dst)
+    init = doc.get("simulation", {}).get("initial_state", {})
+    if "state_file" in init:
+        init["state_file"] = _relative(init.get("state_file"), src, dst)
+    doc["output"] = _relative(doc.get("output"), src, dst)
+    (dst / "campaign.yaml").write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
+    print(f"wrote {dst}")
+    if a.report:
+        cmd = [sys.executable, "-m", "reflexctl.cli", "report", str(dst)] + (["--duration", str(a.duration)] if a.duration else [])
+        return subprocess.call(cmd)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
