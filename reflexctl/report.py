@@ -32,7 +32,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from .gait import LIMBS, N_PROFILE, GaitReport, footfall_bars, froude
+from .gait import LIMBS, N_PROFILE, GaitReport, footfall_bars, froude, stance_mask
 from .recording import Recording
 
 HIP_HEIGHT = 1.11  # m
@@ -51,6 +51,7 @@ LIMB_COLORS = {"LH": "tab:blue", "LF": "tab:orange", "RF": "tab:green", "RH": "t
 
 FIGURES = {
     "convergence": "convergence.png",
+    "contacts": "contacts.png",
     "footfalls": "footfalls.png",
     "grf": "grf.png",
     "joint_angles": "joint_angles.png",
@@ -210,6 +211,36 @@ def plot_footfalls(report: GaitReport, n_cycles: int = 2, average: bool = False)
     ax.set_xlabel("% of LH gait cycle")
     duty = ", ".join(f"{lb} {_fmt(report.duty_factor.get(lb), '.2f')}" for lb in LIMBS)
     ax.set_title(f"Footfalls: {report.gait} (duty factor {duty})", fontsize="medium")
+    return fig
+
+
+def plot_contacts(recording: Recording, threshold_bw: float = 0.02) -> Figure:
+    """Ground contact per limb against time (s) over the whole rollout, with the vertical GRF
+    (BW) underneath: readable for any rollout, also irregular ones without strides.
+
+    Stance = vertical GRF above threshold_bw body weights (debounced, gait.stance_mask).
+    """
+    fz = recording.grf[:, :, 2]
+    weight = recording.body_mass * 9.81
+    t = recording.time
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
+    mask = stance_mask(fz, weight, dt, threshold_bw)
+    fig = new_figure(7.0, 4.2)
+    ax_bar, ax_grf = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [1.0, 1.2]})
+    for row, limb in enumerate(LIMBS):
+        on = mask[:, row].astype(int)
+        edges = np.flatnonzero(np.diff(np.r_[0, on, 0]))
+        spans = [(t[a], (t[b - 1] - t[a]) + dt) for a, b in zip(edges[::2], edges[1::2])]
+        ax_bar.broken_barh(spans, (row - 0.35, 0.7), color=LIMB_COLORS[limb])
+        ax_grf.plot(t, fz[:, row] / weight, color=LIMB_COLORS[limb], lw=1.0, label=limb)
+    ax_bar.set_yticks(range(len(LIMBS)), LIMBS)
+    ax_bar.set_ylim(len(LIMBS) - 0.5, -0.5)
+    ax_bar.set_title("Ground contact per limb", fontsize="medium")
+    ax_grf.set_ylabel("vertical GRF (BW)")
+    ax_grf.set_xlabel("time (s)")
+    ax_grf.legend(ncol=4, fontsize="small", loc="upper right")
+    ax_grf.grid(True, alpha=0.3)
+    ax_grf.set_xlim(float(t[0]) - dt, float(t[-1]))
     return fig
 
 
@@ -595,6 +626,7 @@ def _figure_jobs(recording: Recording | None, report: GaitReport | None,
         jobs["convergence"] = lambda: plot_convergence(read_history(history_path))
     else:
         jobs["convergence"] = f"no history file at {history_path}"
+    jobs["contacts"] = (lambda: plot_contacts(recording)) if recording is not None else "no recording"
     jobs["footfalls"] = (lambda: plot_footfalls(report)) if has_strides else no_gait
     jobs["grf"] = (lambda: plot_grf(report)) if has_strides else no_gait
     if recording is None:
@@ -609,6 +641,7 @@ def _figure_jobs(recording: Recording | None, report: GaitReport | None,
 
 _TITLES = {
     "convergence": "Convergence",
+    "contacts": "Ground contact over time",
     "footfalls": "Footfall diagram",
     "grf": "Ground reaction forces",
     "joint_angles": "Joint angles",

@@ -224,3 +224,19 @@ def test_save_figure_leaves_no_temp_files(tmp_path, walk):
     out = rp.save_figure(rp.plot_footfalls(walk), tmp_path / "f.png")
     assert_png(out)
     assert [p.name for p in tmp_path.iterdir()] == ["f.png"]
+
+
+def test_plot_contacts_draws_one_bar_per_stance(recording):
+    """Contact timeline: per limb as many bars as stance runs in the vertical GRF, each
+    starting at a touchdown; works without strides (it only needs the recording)."""
+    from reflexctl.gait import stance_mask
+
+    fig = rp.plot_contacts(recording)
+    ax_bar = fig.axes[0]
+    weight = recording.body_mass * 9.81
+    mask = stance_mask(recording.grf[:, :, 2], weight, 0.002)
+    for row, collection in enumerate(ax_bar.collections):
+        runs = np.flatnonzero(np.diff(np.r_[0, mask[:, row].astype(int), 0]))[::2]
+        starts = sorted(p.vertices[:, 0].min() for p in collection.get_paths())
+        assert len(starts) == len(runs) > 5
+        assert np.allclose(starts, recording.time[runs])
