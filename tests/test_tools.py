@@ -113,3 +113,29 @@ def test_swing_seed(tmp_path):
     proc = subprocess.run(tool + ["--campaign", str(plain), "--out", str(tmp_path / "no.yaml")],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "gait_state" in proc.stderr and not (tmp_path / "no.yaml").exists()
+
+
+def test_published_result_evaluates_from_its_own_folder(tmp_path):
+    """publish_result copies best/history/run and rewrites the campaign's paths relative to
+    the new folder: `reflexctl evaluate <folder>` then finds the campaign's init file."""
+    from reflexctl import cli
+
+    run_out = tmp_path / "runs"
+    camp = yaml.safe_load(open(os.path.join(EXPERIMENTS, "smoke.yaml")))
+    (tmp_path / "seeds").mkdir()
+    (tmp_path / "seeds" / "init.yaml").write_text(
+        open(os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")).read())
+    camp["controller"] = {"init_file": "seeds/init.yaml", "init_use": "best"}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(camp))
+    assert cli.main(["optimize", str(tmp_path / "c.yaml"), "--out", str(run_out), "--quiet",
+                     "--generations", "1", "--workers", "1"]) == 0
+    run = next(run_out.iterdir())
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "publish_result.py"), str(run), "pub",
+                           "--into", str(tmp_path / "results")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    pub = tmp_path / "results" / "pub"
+    assert sorted(p.name for p in pub.iterdir()) == ["best.yaml", "campaign.yaml", "history.csv", "run.yaml"]
+    doc = yaml.safe_load((pub / "campaign.yaml").read_text())
+    assert doc["controller"]["init_file"] == "../../seeds/init.yaml"
+    assert not os.path.isabs(doc["output"])
+    assert cli.main(["evaluate", str(pub), "--duration", "0.1"]) == 0

@@ -1,6 +1,6 @@
 """Copy a run's small result files into experiments/results/<name>/ (to commit them).
 
-    python tools/publish_result.py RUN_DIR NAME [--report] [--duration S]
+    python tools/publish_result.py RUN_DIR NAME [--report] [--duration S] [--into DIR]
 
 Copies best.yaml, history.csv and run.yaml, and writes campaign.yaml with its paths
 (controller.init_file, simulation.initial_state.state_file, output) made relative to the new
@@ -36,13 +36,14 @@ def main() -> int:
     p.add_argument("name")
     p.add_argument("--report", action="store_true")
     p.add_argument("--duration", type=float)
+    p.add_argument("--into", default=str(RESULTS), help="results folder (default experiments/results)")
     a = p.parse_args()
     src = Path(a.run_dir)
     missing = [f for f in ("best.yaml", "history.csv", "run.yaml", "campaign.yaml") if not (src / f).is_file()]
     if missing:
         print(f"{src}: missing {', '.join(missing)}", file=sys.stderr)
         return 2
-    dst = RESULTS / a.name
+    dst = Path(a.into) / a.name
     dst.mkdir(parents=True, exist_ok=True)
     for f in ("best.yaml", "history.csv", "run.yaml"):
         shutil.copyfile(src / f, dst / f)
