@@ -326,17 +326,22 @@ class ReflexLayout:
         return np.clip(params, lo, hi)
 
 
+def _load_yaml(path: Path):
+    """The YAML document of path; ParameterFileError if missing or not YAML."""
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ParameterFileError(path, "<file>", "file not found") from None
+    except yaml.YAMLError as err:
+        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+
+
 def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     """(qpos (nq,), qvel (nv,)) from a state YAML: ``qpos`` and ``qvel`` mappings joint name ->
     rad or m (rad/s, m/s), every 1-DoF joint of the model named in both (tools/save_state.py
     writes them). Raises ParameterFileError naming the file, the field and the reason."""
     path = Path(path)
-    try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ParameterFileError(path, "<file>", "file not found") from None
-    except yaml.YAMLError as err:
-        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+    doc = _load_yaml(path)
     if not isinstance(doc, dict):
         raise ParameterFileError(path, "<file>", "expected a mapping with 'qpos' and 'qvel'")
     joints = [model.joint(j).name for j in range(model.njnt)]
@@ -367,12 +372,7 @@ def read_parameter_file(path: str | Path, column: str = "value") -> dict:
     Entries may be numbers or mappings with 'value' / 'mean' / 'std' (column picks one).
     """
     path = Path(path)
-    try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ParameterFileError(path, "<file>", "file not found") from None
-    except yaml.YAMLError as err:
-        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+    doc = _load_yaml(path)
     if isinstance(doc, dict) and "parameters" in doc:
         doc = doc["parameters"]
     if not isinstance(doc, dict) or not doc:
