@@ -4,6 +4,9 @@ Per muscle: mass, anatomical fascicle length, tuned L0, F0, MTU length range, re
 and the joints crossed with the sign of each moment arm at 'stand' (+ = the table's action).
 Summary: mass, heights, degrees of freedom and the fore/hind support split of the horse
 standing passively propped (limb joints welded at 'stand', settled for 1 s on the floor).
+Support capacity: per limb joint, the largest vertical load (body weights) that limb alone
+could carry in the 'stand' posture with every muscle on that side of the joint fully
+active (isometric, force-length at 'stand'), joint limits not counted.
 """
 
 from __future__ import annotations
@@ -72,6 +75,54 @@ def muscle_table(variant: str) -> str:
     return "\n".join(rows)
 
 
+HOOF_BODY = {"LH": "l_hind_hoof", "LF": "l_fore_hoof", "RF": "r_fore_hoof", "RH": "r_hind_hoof"}
+
+
+def support_capacity(model: mujoco.MjModel, limb: str) -> dict:
+    """Per limb joint of ``limb``: (N m per body weight of vertical GRF, muscle capacity in N m
+    in the direction needed, body weights the muscles could carry) in 'stand'.
+
+    The GRF acts at the centre of the hoof's sole (contact spheres' centre, one radius down);
+    generalised force per newton from the Jacobian; capacity = sum over the muscles with the
+    needed moment-arm sign of arm x active isometric force at full activation.
+    """
+    d = stand_data(model)
+    arms = moment_arms(model, d)
+    fmax = np.array([-mujoco.mju_muscleGain(d.actuator_length[i], 0.0, model.actuator_lengthrange[i],
+                                            model.actuator_acc0[i], model.actuator_gainprm[i, :9])
+                     for i in range(model.nu)])
+    body = model.body(HOOF_BODY[limb]).id
+    geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == body and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE]
+    point = d.geom_xpos[geoms].mean(axis=0) - np.array([0.0, 0.0, model.geom_size[geoms[0], 0]])
+    jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+    mujoco.mj_jac(model, d, jacp, jacr, point, body)
+    weight = model.body_subtreemass[0] * float(-model.opt.gravity[2])
+    out = {}
+    b = body
+    while b > 0:
+        for j in range(model.body_jntadr[b], model.body_jntadr[b] + model.body_jntnum[b]):
+            name = model.joint(j).name
+            if name.startswith("root_"):
+                continue
+            dof = model.jnt_dofadr[j]
+            need = -jacp[2, dof] * weight  # muscle torque that balances 1 BW pushing up at the hoof
+            tau = arms[:, dof] * fmax
+            cap = tau[tau > 0].sum() if need > 0 else -tau[tau < 0].sum()
+            out[name] = (float(need), float(cap), float(cap / abs(need)) if need else float("inf"))
+        b = model.body_parentid[b]
+    return dict(reversed(list(out.items())))
+
+
+def support_table(variant: str) -> str:
+    m = load(variant)
+    lines = ["single-limb support capacity at 'stand' (muscles fully active, joint limits not counted):",
+             f"{'limb':4s} {'joint':12s} {'N m/BW':>8s} {'capacity N m':>13s} {'max BW':>7s}"]
+    for limb in ("LH", "LF"):
+        for joint, (need, cap, bw) in support_capacity(m, limb).items():
+            lines.append(f"{limb:4s} {joint:12s} {need:8.0f} {cap:13.0f} {bw:7.2f}")
+    return "\n".join(lines)
+
+
 def summary(variant: str) -> str:
     m = load(variant)
     d = stand_data(m)
@@ -101,6 +152,8 @@ def main(argv: list[str] | None = None) -> int:
     print(muscle_table(variant))
     print()
     print(summary(variant))
+    print()
+    print(support_table(variant))
     return 0
 
 

@@ -212,3 +212,26 @@ def test_passive_sag_is_stable():
     assert deepest > -0.02
     assert not any(w.number for w in d.warning)
     assert d.subtree_com[0][2] < 1.0  # it really sags: no muscle holds it up
+
+
+def test_support_capacity_lever_arms_and_values():
+    """Torque per body weight at each limb joint = horizontal distance from the joint axis to
+    the sole point x body weight (a vertical force in the sagittal plane); capacities are
+    positive."""
+    import numpy as np
+
+    from horse_mjcf import load
+    from horse_mjcf.info import HOOF_BODY, stand_data, support_capacity
+
+    m = load("17D50M")
+    d = stand_data(m)
+    weight = m.body_subtreemass[0] * 9.81
+    for limb in ("LH", "LF"):
+        cap = support_capacity(m, limb)
+        body = m.body(HOOF_BODY[limb]).id
+        geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] == body and m.geom_type[g] == 2]
+        sole_x = d.geom_xpos[geoms, 0].mean()
+        for joint, (need, capacity, bw) in cap.items():
+            axis_x = d.xanchor[m.joint(joint).id, 0]
+            assert abs(abs(need) - abs(sole_x - axis_x) * weight) < 1e-6 * weight, joint
+            assert capacity > 0 and bw > 0
