@@ -177,3 +177,21 @@ def test_bad_state_file_exits_2_and_writes_nothing(tmp_path, capsys, state, fiel
     err = capsys.readouterr().err
     assert "state.yaml" in err and field in err and reason in err
     assert not (tmp_path / "out").exists()
+
+
+def test_resume_accepts_a_checkpoint_from_before_a_new_schema_field(tmp_path):
+    """A run folder whose campaign.yaml lacks a field added to the schema later (here
+    measures.step_needs_support, and the stepping weight) resumes; one with a changed value
+    of that field does not."""
+    c = _campaign(tmp_path)
+    run = tmp_path / "run"
+    Optimization(c, run, progress=False).run(max_generations=1)
+    saved = yaml.safe_load((run / "campaign.yaml").read_text())
+    del saved["measures"]["step_needs_support"]
+    del saved["measures"]["weights"]["stepping"]
+    (run / "campaign.yaml").write_text(yaml.safe_dump(saved))
+    assert Optimization(c, run, progress=False).run(max_generations=2)["generation"] == 2
+    saved["measures"]["step_needs_support"] = False
+    (run / "campaign.yaml").write_text(yaml.safe_dump(saved))
+    with pytest.raises(ResumeError, match="different campaign"):
+        Optimization(c, run, progress=False).run(max_generations=3)
