@@ -10,7 +10,7 @@ from pathlib import Path
 
 import mujoco
 
-from .variants import LIMB_ORDER, MODELS_DIR, VARIANTS, check_variant
+from .variants import HOOF_BODY, LIMB_ORDER, MODELS_DIR, VARIANTS, check_variant
 
 __all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep"]
 

@@ -19,7 +19,7 @@ import numpy as np
 from . import load, spec
 from .muscle_params import model_l0_f0
 from .tables import load_tables
-from .variants import LIMB_ORDER, VARIANTS, check_variant
+from .variants import HOOF_BODY, LIMB_ORDER, VARIANTS, check_variant
 
 
 def moment_arms(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
@@ -73,9 +73,6 @@ def muscle_table(variant: str) -> str:
                     f"{lr[0]:9.3f}-{lr[1]:.3f} {1000 * m.sensor_delay[m.sensor(name + '_len_delayed').id]:8.1f}  " + "; ".join(cross))
     rows.append("(* = mass estimated [E] in muscles.yaml)")
     return "\n".join(rows)
-
-
-HOOF_BODY = {"LH": "l_hind_hoof", "LF": "l_fore_hoof", "RF": "r_fore_hoof", "RH": "r_hind_hoof"}
 
 
 def support_capacity(model: mujoco.MjModel, limb: str) -> dict:

@@ -44,6 +44,7 @@ import mujoco
 import numpy as np
 import yaml
 
+from horse_mjcf import LIMB_ORDER
 from horse_mjcf.info import moment_arms, stand_data
 from horse_mjcf.muscle_params import model_l0_f0
 
@@ -389,7 +390,6 @@ def read_parameter_file(path: str | Path, column: str = "value") -> dict:
     return out
 
 
-LIMB_ORDER = ("LH", "LF", "RF", "RH")
 _FORE_JOINTS = ("sct", "shoulder", "elbow", "wrist", "mcp")
 
 

@@ -147,7 +147,7 @@ class _Worker:
         self.limit_lo = np.array([m.tendon_lengthspring[t.id][0] for t in limit])
         self.limit_hi = np.array([m.tendon_lengthspring[t.id][1] for t in limit])
         self.grf_adr = np.array([m.sensor_adr[m.sensor(f"{limb}_grf").id] for limb in LIMBS])
-        self.hoof_body = np.array([m.body(b).id for b in ("l_hind_hoof", "l_fore_hoof", "r_fore_hoof", "r_hind_hoof")])
+        self.hoof_body = np.array([m.body(horse_mjcf.HOOF_BODY[limb]).id for limb in LIMBS])
         self.delayed = [i for i in range(m.nsensor) if m.sensor_history[i, 0] > 0]
         self.pitch_adr = m.jnt_qposadr[m.joint("root_pitch").id]
         self.root_x_dof = m.jnt_dofadr[m.joint("root_x").id]

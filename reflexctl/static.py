@@ -15,9 +15,10 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from horse_mjcf import HOOF_BODY
 from horse_mjcf.info import moment_arms, stand_data
 
-HOOVES = (("LH", "l_hind_hoof"), ("LF", "l_fore_hoof"), ("RF", "r_fore_hoof"), ("RH", "r_hind_hoof"))
+HOOVES = tuple(HOOF_BODY.items())  # (limb, hoof body) in LIMB_ORDER
 
 
 def standing_loads(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:

@@ -71,17 +71,17 @@ def main() -> int:
     values = read_parameter_file(a.base)
     vec, _, _ = layout.from_dict(values)
     worker = _Worker(settings_from_campaign(c), layout)
-    u_star, F, _, err = standing_fixed_point(worker, layout, vec)
+    _, F, _, err = standing_fixed_point(worker, layout, vec)
     if err > 1e-6:
         print(f"warning: the base's standing excitation did not converge (change {err:.2g})", file=sys.stderr)
-    names = worker.model.actuator
+    left = {worker.model.actuator(i).name: i for i in range(worker.model.nu)}
     for muscle in a.muscles:
         kf_name, c0_name = f"{muscle}.KF", f"{muscle}.C0"
         if kf_name not in layout.names:
             print(f"{muscle}: not a symmetric muscle name of this layout", file=sys.stderr)
             return 2
         # the left muscle's force (symmetric layouts share the parameter; sides differ only by the posture)
-        f_stand = float(F[[i for i in range(worker.model.nu) if names(i).name == f"l_{muscle}"][0]])
+        f_stand = float(F[left[f"l_{muscle}"]])
         kf_old = vec[layout.index(kf_name)]
         c0 = vec[layout.index(c0_name)] - (a.kf - kf_old) * f_stand
         vec[layout.index(kf_name)] = a.kf
