@@ -6,7 +6,8 @@ Summary: mass, heights, degrees of freedom and the fore/hind support split of th
 standing passively propped (limb joints welded at 'stand', settled for 1 s on the floor).
 Support capacity: per limb joint, the largest vertical load (body weights) that limb alone
 could carry in the 'stand' posture with every muscle on that side of the joint fully
-active (isometric, force-length at 'stand'), joint limits not counted.
+active (isometric, force-length at 'stand'), joint limits not counted; and the coupled
+capacity, where one activation pattern must balance all the limb's joints at once.
 """
 
 from __future__ import annotations
@@ -75,14 +76,10 @@ def muscle_table(variant: str) -> str:
     return "\n".join(rows)
 
 
-def support_capacity(model: mujoco.MjModel, limb: str) -> dict:
-    """Per limb joint of ``limb``: (N m per body weight of vertical GRF, muscle capacity in N m
-    in the direction needed, body weights the muscles could carry) in 'stand'.
-
-    The GRF acts at the centre of the hoof's sole (contact spheres' centre, one radius down);
-    generalised force per newton from the Jacobian; capacity = sum over the muscles with the
-    needed moment-arm sign of arm x active isometric force at full activation.
-    """
+def _limb_support_setup(model: mujoco.MjModel, limb: str):
+    """'stand' data, moment arms (M, nv), active isometric force at full activation (M,) N,
+    the limb's joints [(name, dof)] from hoof to trunk, and the generalised force per body
+    weight of vertical GRF at the sole point (nv,) N m."""
     d = stand_data(model)
     arms = moment_arms(model, d)
     fmax = np.array([-mujoco.mju_muscleGain(d.actuator_length[i], 0.0, model.actuator_lengthrange[i],
@@ -94,20 +91,57 @@ def support_capacity(model: mujoco.MjModel, limb: str) -> dict:
     jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
     mujoco.mj_jac(model, d, jacp, jacr, point, body)
     weight = model.body_subtreemass[0] * float(-model.opt.gravity[2])
-    out = {}
+    joints = []
     b = body
     while b > 0:
         for j in range(model.body_jntadr[b], model.body_jntadr[b] + model.body_jntnum[b]):
-            name = model.joint(j).name
-            if name.startswith("root_"):
-                continue
-            dof = model.jnt_dofadr[j]
-            need = -jacp[2, dof] * weight  # muscle torque that balances 1 BW pushing up at the hoof
-            tau = arms[:, dof] * fmax
-            cap = tau[tau > 0].sum() if need > 0 else -tau[tau < 0].sum()
-            out[name] = (float(need), float(cap), float(cap / abs(need)) if need else float("inf"))
+            if not model.joint(j).name.startswith("root_"):
+                joints.append((model.joint(j).name, int(model.jnt_dofadr[j])))
         b = model.body_parentid[b]
-    return dict(reversed(list(out.items())))
+    need = -jacp[2] * weight  # muscle torque that balances 1 BW pushing up at the hoof
+    return arms, fmax, joints[::-1], need
+
+
+def support_capacity(model: mujoco.MjModel, limb: str) -> dict:
+    """Per limb joint of ``limb``: (N m per body weight of vertical GRF, muscle capacity in N m
+    in the direction needed, body weights the muscles could carry) in 'stand'.
+
+    The GRF acts at the centre of the hoof's sole (contact spheres' centre, one radius down);
+    generalised force per newton from the Jacobian; capacity = sum over the muscles with the
+    needed moment-arm sign of arm x active isometric force at full activation. Each joint is
+    taken alone: a biarticular muscle counts at every joint where it helps, even where it
+    hinders the next joint; :func:`coupled_support_capacity` removes that optimism.
+    """
+    arms, fmax, joints, need_all = _limb_support_setup(model, limb)
+    out = {}
+    for name, dof in joints:
+        need = float(need_all[dof])
+        tau = arms[:, dof] * fmax
+        cap = tau[tau > 0].sum() if need > 0 else -tau[tau < 0].sum()
+        out[name] = (need, float(cap), float(cap / abs(need)) if need else float("inf"))
+    return out
+
+
+def coupled_support_capacity(model: mujoco.MjModel, limb: str, free: tuple[str, ...] = ()) -> tuple[float, dict]:
+    """Largest vertical load (body weights) ``limb`` alone can carry in 'stand' with ONE set of
+    activations a in [0, 1] that balances the moments at all its joints at once (isometric,
+    force-length at 'stand', passive forces and joint limits not counted), and those
+    activations {muscle: a} (> 0.01 only). Joints named in ``free`` (e.g. a carpus held by its
+    extension limit) are left out of the balance. A linear programme (scipy)."""
+    from scipy.optimize import linprog
+
+    arms, fmax, joints, need = _limb_support_setup(model, limb)
+    dofs = [dof for name, dof in joints if name not in free]
+    muscles = [i for i in range(model.nu) if np.any(np.abs(arms[i, dofs]) > 1e-9)]
+    # unknowns: activations of the limb's muscles, then W; sum_i arm_i F_i a_i = need * W
+    a_eq = np.array([[arms[i, dof] * fmax[i] for i in muscles] + [-need[dof]] for dof in dofs])
+    cost = np.zeros(len(muscles) + 1)
+    cost[-1] = -1.0
+    res = linprog(cost, A_eq=a_eq, b_eq=np.zeros(len(dofs)), bounds=[(0.0, 1.0)] * len(muscles) + [(0.0, None)])
+    if not res.success:
+        raise RuntimeError(f"support LP for {limb} failed: {res.message}")
+    active = {model.actuator(i).name: float(a) for i, a in zip(muscles, res.x[:-1]) if a > 0.01}
+    return float(res.x[-1]), active
 
 
 def support_table(variant: str) -> str:
@@ -117,6 +151,11 @@ def support_table(variant: str) -> str:
     for limb in ("LH", "LF"):
         for joint, (need, cap, bw) in support_capacity(m, limb).items():
             lines.append(f"{limb:4s} {joint:12s} {need:8.0f} {cap:13.0f} {bw:7.2f}")
+    lines.append("coupled (one activation pattern balancing every joint of the limb at once; the carpus is")
+    lines.append("held by its extension limit in stance and left out):")
+    for limb, free in (("LH", ()), ("LF", ("l_wrist",))):
+        bw, active = coupled_support_capacity(m, limb, free)
+        lines.append(f"{limb:4s} max {bw:.2f} BW with " + ", ".join(f"{k} {v:.2f}" for k, v in active.items()))
     return "\n".join(lines)
 
 

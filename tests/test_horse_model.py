@@ -214,6 +214,55 @@ def test_passive_sag_is_stable():
     assert d.subtree_com[0][2] < 1.0  # it really sags: no muscle holds it up
 
 
+def test_fascicle_tuned_biceps_is_a_shoulder_stay():
+    """biceps: L0 = anatomical fascicle (31 mm), optimal at stand, F0 = m sigma / (rho L0) >
+    the supraspinatus's F0 (watson2007); stretched past L0 when the shoulder flexes with the
+    elbow straight (the stay pulls), slack when the elbow flexes with the shoulder extended."""
+    model = horse_mjcf.load("17D50M")
+    t = load_tables()
+    mus = t.muscles["biceps"]
+    assert mus.l0_from_fascicle
+    i = model.actuator("l_biceps").id
+    l0, f0 = model_l0_f0(model)
+    assert math.isclose(l0[i], mus.fascicle.value, rel_tol=1e-3)
+    assert math.isclose(f0[i], float(peak_force(mus.mass.value, mus.fascicle.value)), rel_tol=1e-3)
+    assert f0[i] > f0[model.actuator("l_supraspin").id]
+    d = mujoco.MjData(model)
+    shoulder, elbow = t.joints["shoulder"].directions, t.joints["elbow"].directions
+
+    def norm_length(shoulder_flex_deg, elbow_flex_deg):
+        d.qpos[:] = 0
+        d.qpos[model.joint("l_shoulder").qposadr] = np.deg2rad(shoulder_flex_deg * shoulder["flex"])
+        d.qpos[model.joint("l_elbow").qposadr] = np.deg2rad(elbow_flex_deg * elbow["flex"])
+        mujoco.mj_fwdPosition(model, d)
+        return 0.5 + (d.actuator_length[i] - model.actuator_lengthrange[i, 0]) / l0[i]
+
+    assert math.isclose(norm_length(0, 0), 1.0, abs_tol=1e-3)
+    assert norm_length(10, 0) > 1.1  # shoulder flexed, elbow straight: stretched
+    assert norm_length(-10, 30) < 0.5  # shoulder extended, elbow flexed: slack
+
+
+def test_coupled_support_capacity_is_bounded_by_each_joint():
+    """One activation pattern for all joints cannot carry more than any joint alone allows;
+    its activations are in [0, 1] and balance the needed moments at every joint."""
+    from horse_mjcf.info import _limb_support_setup, coupled_support_capacity, support_capacity
+
+    m = horse_mjcf.load("17D50M")
+    for limb, free in (("LH", ()), ("LF", ("l_wrist",))):
+        bw, active = coupled_support_capacity(m, limb, free)
+        single = support_capacity(m, limb)
+        assert 0 < bw <= min(v[2] for k, v in single.items() if k not in free) + 1e-9
+        assert all(0 < a <= 1 + 1e-9 for a in active.values())
+        arms, fmax, joints, need = _limb_support_setup(m, limb)
+        a = np.zeros(m.nu)
+        for name, val in active.items():
+            a[m.actuator(name).id] = val
+        for name, dof in joints:
+            if name not in free:
+                dropped = 0.01 * np.abs(arms[:, dof] * fmax).sum()  # activations <= 0.01 are not listed
+                assert abs(arms[:, dof] @ (a * fmax) - need[dof] * bw) <= dropped, name
+
+
 def test_support_capacity_lever_arms_and_values():
     """Torque per body weight at each limb joint = horizontal distance from the joint axis to
     the sole point x body weight (a vertical force in the sagittal plane); capacities are

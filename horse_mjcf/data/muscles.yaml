@@ -194,7 +194,14 @@ muscles:
     members: "biceps brachii (heaviest) + brachialis"
     mass: [1.149, E, "biceps lateral 0.257 + medial 0.392 kg (mid-ranges, watson2007) + brachialis ~0.5 kg [E]"]
     fascicle: [0.031, D, "medial head mid-range 22-40 mm (watson2007)"]
-    tuning: proximal
+    # Not fitted (issue 6, session 4): the independent shoulder x elbow grid gave L0 0.170 m
+    # (5.5x the fascicles) and F0 1.9 kN, less than the supraspinatus (4.6 kN), although the
+    # biceps has the larger isometric capacity of the two (watson2007) and with its internal
+    # tendon is the horse's passive shoulder stay. The single-limb shoulder capacity was
+    # 0.81 BW. L0 = fascicle gives F0 10.5 kN (1.44 BW); the MTU goes slack when the elbow
+    # flexes with the shoulder extended and pulls passively (a stay) when the shoulder
+    # flexes with the elbow straight, as the horse's biceps tendon does.
+    tuning: fascicle
     delay: *middelay
     crosses: {shoulder: [extend, 0.06], elbow: [flex, 0.05]}
     path: [[scapula, 0.90, 0.07], [humerus, 0.50, 0.07], [forearm, 0.15, 0.04]]

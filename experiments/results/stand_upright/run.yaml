@@ -1,5 +1,5 @@
 variant: 17D50M
-model_sha256: 7538c3745d610c51b2eaa1e41494f80f847761773a7b8d40a0b07dade3e0efcd
+model_sha256: 4b6c64ca446ccda0443c4f280d454374a50f3e901479431cefe2820abad136f7
 seed: 123
 parameters: 267
 free_parameters: 267

@@ -1,0 +1,34 @@
+# Issue 6, session 4: as walk_fix_ww.yaml (push-off walk, biceps as a shoulder stay,
+# stepping weight 50) but started from the re-optimised upright stand of this model
+# (results/stand_upright/best.yaml) instead of an old-model walking controller.
+name: walk_fix_st
+simulation:
+  duration: 4.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.4
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+controller:
+  symmetric: true
+  init_file: results/stand_upright/best.yaml
+  init_use: best
+  init_std_scale: 2.0
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 1.25
+  speed_tolerance: 0.35
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0}
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 300
+  seed: 211
+  diagonal: true   # sep-CMA-ES
+output: ../runs
