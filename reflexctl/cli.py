@@ -58,7 +58,7 @@ def evaluate_file(params_path: str, campaign_path: str | None, duration: float |
     row = res.row(0)
     metrics = {"fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
                "mean_speed": row["mean_speed"], "mcot": row["mcot"], "cost": row["cost"],
-               "terms": {k: row[k] for k in ("gait", "mcot", "joint_limit", "effort", "stepping", "distance")},
+               "terms": {k: row[k] for k in ("gait", "mcot", "joint_limit", "effort", "stepping", "alternation", "distance")},
                "missing_parameters": len(missing), "unused_parameters": len(unused)}
     report = None
     rec = res.recordings[0] if record and res.recordings else None

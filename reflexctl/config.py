@@ -72,7 +72,7 @@ DEFAULT_VARIANTS: tuple[str, ...] = ("17D50M", "19D50M")
 LENGTH_OFFSET_MODES = ("none", "free", "rectified")
 INIT_USE_MODES = ("mean", "best")
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
-    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0}
+    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -528,7 +528,11 @@ class MeasuresConfig:
     term for gait initiation: 1 - mean over limbs of min(1, steps / (step_rate x duration)),
     a step being a swing of at least min_swing s that lands at least min_advance m ahead
     and (step_needs_support) starts while the other limb of its girdle is loaded, so that
-    left and right alternate; hopping both together earns nothing.
+    left and right alternate; hopping both together earns nothing. alternation (weight 0 by
+    default) is a denser shaping term for the same thing: 1 - mean over girdles of
+    min(1, min(time LH alone, time RH alone) / (alternation_fraction x duration)) (fore
+    likewise), "alone" meaning the only loaded limb of its girdle; in phase (bound, pronk) or
+    one limb held up throughout scores 1, a walk or trot 0.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -543,6 +547,7 @@ class MeasuresConfig:
     min_swing: float = _leaf(0.15, _number(ge=0.0))  # s
     min_advance: float = _leaf(0.2, _number())  # m
     step_needs_support: bool = _leaf(True, _boolean)  # the other limb of the girdle loaded at lift-off
+    alternation_fraction: float = _leaf(0.3, _number(gt=0.0, le=1.0))  # per limb, of duration
 
     @property
     def speed_range(self) -> tuple[float, float]:

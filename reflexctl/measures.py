@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping")
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation")
 
 
 def cost_of_transport(
@@ -138,6 +138,50 @@ def stepping_term(steps: ArrayLike, target_steps: float) -> np.ndarray:
         raise ValueError("target_steps must be > 0")
     steps = np.asarray(steps, dtype=float)
     return 1.0 - np.minimum(1.0, steps / target_steps).mean(axis=1)
+
+
+def alternation_term(alone: ArrayLike, duration: float, single_fraction: float) -> np.ndarray:
+    """Shaping term for left-right alternation, dimensionless in [0, 1]: 0 when in each girdle
+    both limbs carried it alone for at least ``single_fraction`` x ``duration``, 1 when no
+    girdle ever had one limb alone on the ground or always the same one.
+
+    alternation = 1 - mean over girdles of min(1, min(alone_L, alone_R) / (single_fraction x duration)).
+
+    A walk (duty factor ~0.6) leaves each limb alone in its girdle ~40 % of the time, a trot or
+    pace similar; a bound or pronk (left and right in phase) and a limb held up for the whole
+    run score 1.
+
+    Args:
+        alone: time each limb was the only loaded limb of its girdle, s, shape (N, 4) in
+            LIMB_ORDER (LH, LF, RF, RH; girdles LH-RH and LF-RF).
+        duration: intended simulation duration, s (> 0).
+        single_fraction: fraction of duration per limb for full credit, in (0, 1].
+    """
+    if duration <= 0 or not 0 < single_fraction <= 1:
+        raise ValueError("duration must be > 0 and single_fraction in (0, 1]")
+    a = np.asarray(alone, dtype=float)
+    per_girdle = np.stack([np.minimum(a[:, 0], a[:, 3]), np.minimum(a[:, 1], a[:, 2])], axis=1)
+    return 1.0 - np.minimum(1.0, per_girdle / (single_fraction * duration)).mean(axis=1)
+
+
+class AlternationMeter:
+    """Accumulates, per simulation and limb, the time that limb alone carried its girdle
+    (its vertical GRF above ``threshold`` N, its contralateral partner's not); shape (N, 4),
+    limbs in LIMB_ORDER. Only live simulations are updated."""
+
+    PARTNER = (3, 2, 1, 0)  # LH-RH, LF-RF
+
+    def __init__(self, n: int, threshold: float) -> None:
+        if threshold < 0:
+            raise ValueError("threshold must be >= 0")
+        self.threshold = float(threshold)
+        self.alone = np.zeros((n, 4))
+
+    def update(self, alive: ArrayLike, dt: float, grf_z: ArrayLike) -> None:
+        """One sample covering dt s: alive (N,) bool, grf_z (N, 4) N."""
+        contact = np.asarray(grf_z, dtype=float) > self.threshold
+        only = contact & ~contact[:, self.PARTNER] & np.asarray(alive, dtype=bool)[:, None]
+        self.alone += np.where(only, float(dt), 0.0)
 
 
 class StepCounter:
@@ -283,6 +327,7 @@ class MeasureAccumulator:
         weights: dict[str, float],
         effort_exponent: int = 2,
         stepping: ArrayLike | None = None,
+        alternation: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
 
@@ -294,6 +339,7 @@ class MeasureAccumulator:
                 "stepping" (the last needs ``stepping``).
             effort_exponent: 2 or 3, selects the sum u^2 or u^3 effort integral.
             stepping: the :func:`stepping_term` per simulation, (N,), or None.
+            alternation: the :func:`alternation_term` per simulation, (N,), or None.
 
         Returns:
             dict with
@@ -303,7 +349,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping": as given (only when given);
+                "stepping", "alternation": as given (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -330,6 +376,10 @@ class MeasureAccumulator:
             terms["stepping"] = self._batch("stepping", stepping, 1).astype(float)
         elif float(weights.get("stepping", 0.0)) != 0.0:
             raise ValueError("a stepping weight needs the stepping term")
+        if alternation is not None:
+            terms["alternation"] = self._batch("alternation", alternation, 1).astype(float)
+        elif float(weights.get("alternation", 0.0)) != 0.0:
+            raise ValueError("an alternation weight needs the alternation term")
         out = {k: v.copy() for k, v in terms.items()}
         out["distance"] = distance
         out["mean_speed"] = np.divide(

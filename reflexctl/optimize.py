@@ -53,7 +53,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
         slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
         step_rate=c.measures.step_rate, min_swing=c.measures.min_swing, min_advance=c.measures.min_advance,
-        step_needs_support=c.measures.step_needs_support,
+        step_needs_support=c.measures.step_needs_support, alternation_fraction=c.measures.alternation_fraction,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)
@@ -262,7 +262,7 @@ class Optimization:
                     st["history"].append({
                         "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
                         "median": float(np.median(costs)), "sigma": float(es.sigma),
-                        **{f"best_{t}": b[t] for t in ("mcot", "gait", "joint_limit", "effort", "stepping", "mean_speed",
+                        **{f"best_{t}": b[t] for t in ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "mean_speed",
                                                           "time_simulated")},
                         "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) / dt, 3)})
                     st["stop"] = self._stop_reason(st, costs)

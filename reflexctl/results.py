@@ -20,7 +20,7 @@ from pathlib import Path
 import yaml
 
 HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "sigma", "best_mcot", "best_gait",
-                   "best_joint_limit", "best_effort", "best_stepping", "best_mean_speed", "best_time_simulated",
+                   "best_joint_limit", "best_effort", "best_stepping", "best_alternation", "best_mean_speed", "best_time_simulated",
                    "wall_s", "evals_per_s")
 
 

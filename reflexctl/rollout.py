@@ -33,7 +33,8 @@ import horse_mjcf
 from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import MeasureAccumulator, StepCounter, joint_limit_torque, stepping_term
+from .measures import (AlternationMeter, MeasureAccumulator, StepCounter, alternation_term, joint_limit_torque,
+                       stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
@@ -69,6 +70,7 @@ class SimulationSettings:
     min_swing: float = 0.15  # s: shortest swing that counts as a step
     min_advance: float = 0.2  # m: a step lands at least this far ahead of its lift-off
     step_needs_support: bool = True  # a step counts only if the other limb of its girdle was loaded at lift-off
+    alternation_fraction: float = 0.3  # time alone in its girdle per limb (fraction of duration) for full credit
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
@@ -295,6 +297,7 @@ class _Worker:
                             partner=(3, 2, 1, 0) if s.step_needs_support else None)  # LH-RH, LF-RF
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * weight
+        alone = AlternationMeter(n, contact_n)
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -328,6 +331,7 @@ class _Worker:
             acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
                        np.where(alive[:, None], tau, 0.0), u)
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
+            alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
             last_com = np.where(alive[:, None], com, last_com)
             if rec is not None:
                 rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
@@ -336,7 +340,8 @@ class _Worker:
                 break
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
                          effort_exponent=s.effort_exponent,
-                         stepping=stepping_term(steps.steps, s.step_rate * s.duration))
+                         stepping=stepping_term(steps.steps, s.step_rate * s.duration),
+                         alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction))
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": np.where(alive, s.duration, died_at)}
         if rec is not None:

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 
 from reflexctl.measures import (
+    AlternationMeter,
     StepCounter,
+    alternation_term,
     stepping_term,
     MeasureAccumulator,
     cost_of_transport,
@@ -179,3 +181,45 @@ def test_step_counter_with_partners_needs_alternation():
     alt = StepCounter(1, 2, 100.0, partner=[1, 0])
     _trace(alt, np.array([True]), times, np.stack([a, b], axis=1)[:, None, :], np.stack([xa, xb], axis=1)[:, None, :])
     assert alt.steps.tolist() == [[2, 2]]
+
+
+def _walk_contacts(times, duty, offsets):
+    """(T, 4) vertical GRF (N) of limbs in LIMB_ORDER loaded for `duty` of each 1 s cycle,
+    starting at the given phase offsets."""
+    return np.stack([np.where(((times - o) % 1.0) < duty, 1000.0, 0.0) for o in offsets], axis=1)
+
+
+def test_alternation_meter_and_term_tell_walk_from_bound_and_held_limb():
+    """Measured on synthetic contact traces (4 s at 5 ms): a walk (duty 0.6, LH 0, LF 0.25,
+    RF 0.75, RH 0.5) leaves each limb alone in its girdle 40 % of the time and scores 0; a
+    bound (left and right in phase) and a stand with one forelimb held up score 1 in the
+    girdles concerned; dead simulations stop accumulating."""
+    dt, times = 0.005, np.arange(0.0, 4.0, 0.005)
+    traces = {
+        "walk": _walk_contacts(times, 0.6, (0.0, 0.25, 0.75, 0.5)),
+        "bound": _walk_contacts(times, 0.6, (0.0, 0.5, 0.5, 0.0)),
+        "held": np.stack([np.full_like(times, 1000.0), np.zeros_like(times), np.full_like(times, 1000.0),
+                          np.full_like(times, 1000.0)], axis=1),
+    }
+    meter = AlternationMeter(4, threshold=100.0)
+    for i, t in enumerate(times):
+        grf = np.stack([traces["walk"][i], traces["bound"][i], traces["held"][i], traces["walk"][i]])
+        meter.update(np.array([True, True, True, t < 2.0]), dt, grf)
+    assert meter.alone[0] == pytest.approx(np.full(4, 0.4 * 4.0), abs=2 * dt)
+    assert meter.alone[1].tolist() == [0.0, 0.0, 0.0, 0.0]
+    assert meter.alone[2].tolist() == [0.0, 0.0, pytest.approx(4.0), 0.0]  # RF alone, always the same one
+    assert meter.alone[3] == pytest.approx(np.full(4, 0.4 * 2.0), abs=2 * dt)  # dead after 2 s
+    term = alternation_term(meter.alone, 4.0, 0.3)
+    assert term[0] == 0.0 and term[1] == 1.0 and term[2] == 1.0
+    assert term[3] == pytest.approx(1.0 - 0.8 / 1.2, abs=0.01)
+    with pytest.raises(ValueError):
+        alternation_term(meter.alone, 4.0, 0.0)
+
+
+def test_alternation_weight_needs_the_term():
+    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
+    with pytest.raises(ValueError, match="alternation"):
+        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "alternation": 5.0})
+    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "alternation": 5.0},
+                     alternation=np.array([0.2]))
+    assert out["alternation"][0] == 0.2 and out["cost"][0] == pytest.approx(out["gait"][0] + 1.0)

@@ -15,3 +15,4 @@ def test_committed_standing_controller_stands_5_s_upright():
     assert rec.com[-1, 2] > 0.9 * rec.com[0, 2]  # the campaign's fall line: it does not crouch
     assert metrics["terms"]["joint_limit"] < 10.0  # N m s/s: muscles hold it, not the limit springs
     assert metrics["terms"]["stepping"] == 1.0  # standing: no limb takes a step
+    assert metrics["terms"]["alternation"] == 1.0  # all four hooves down: no limb alone in its girdle
