@@ -106,6 +106,7 @@ class ReflexLayout:
     init_velocities: bool = False
     gait_state: bool = False
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
+    fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -123,9 +124,14 @@ class ReflexLayout:
         limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
+        # without optimize_initial_state the campaign's speed, pitch and joint offsets still
+        # set the start: they are held fixed instead of becoming init.* parameters
+        fixed = {} if optimize_initial_state else {
+            "init.forward_speed": float(forward_speed), "init.pitch": float(pitch),
+            **{f"init.{j}": float(v) for j, v in (joint_offsets or {}).items()}}
         layout = cls(muscles, pathways, (), symmetric, length_offset,
-                     limb_joints if optimize_initial_state else (), optimize_initial_velocities, gait_state,
-                     muscle_limbs(model))
+                     limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
+                     optimize_initial_velocities, gait_state, muscle_limbs(model), fixed)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -269,8 +275,8 @@ class ReflexLayout:
         x = np.atleast_2d(np.asarray(params, dtype=float))
         n = x.shape[0]
 
-        def col(name, default=0.0):
-            return x[:, self._index[name]] if name in self._index else np.full(n, default)
+        def col(name):
+            return x[:, self._index[name]] if name in self._index else np.full(n, self.fixed_init.get(name, 0.0))
 
         joints = np.stack([col(f"init.{j}") for j in self.init_joints], axis=1) if self.init_joints else np.zeros((n, 0))
         vels = (np.stack([col(f"init.{j}.vel") for j in self.init_joints], axis=1) if self.init_joints

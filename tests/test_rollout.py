@@ -253,6 +253,25 @@ def test_initial_joint_velocities_are_parameters():
         ReflexLayout.from_model(m, optimize_initial_state=False, optimize_initial_velocities=True)
 
 
+def test_fixed_initial_state_applies_without_optimize_initial_state():
+    """With optimize_initial_state off, the campaign's forward speed, pitch and joint offsets
+    still set the start (held fixed, no init.* parameters); before session 4 they were
+    silently dropped and every such rollout started from 'stand' at rest."""
+    m = build_model(SETTINGS)
+    fixed = ReflexLayout.from_model(m, optimize_initial_state=False, forward_speed=0.8, pitch=0.05,
+                                    joint_offsets={"l_elbow": -0.3})
+    assert not any(n.startswith("init.") for n in fixed.names)
+    optimised = ReflexLayout.from_model(m, forward_speed=0.8, pitch=0.05, joint_offsets={"l_elbow": -0.3})
+    a = _Worker(SimulationSettings(duration=0.5), fixed).initial_state(fixed.mean())
+    b = _Worker(SimulationSettings(duration=0.5), optimised).initial_state(optimised.mean())
+    assert np.array_equal(a["qpos"], b["qpos"]) and np.array_equal(a["qvel"], b["qvel"])
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
+    elbow = m.jnt_qposadr[m.joint("l_elbow").id]
+    assert a["qpos"][elbow] == pytest.approx(d.qpos[elbow] - 0.3)
+    assert a["qvel"][m.jnt_dofadr[m.joint("root_x").id]] == pytest.approx(0.8)
+
+
 # ------------------------------------------------------------------------------ gait-state option
 def test_muscle_limbs():
     from reflexctl.reflex import LIMB_ORDER, muscle_limbs
