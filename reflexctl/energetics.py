@@ -23,6 +23,8 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .measures import row_sum
+
 MaintenanceSource = Literal["activation", "excitation"]
 
 # Bhargava 2004 heat-rate coefficients, W per kg of muscle.
@@ -309,4 +311,4 @@ class BatchMetabolicPower:
         total = (self._act_s * np.sin(hu) + self._act_f * (1.0 - np.cos(hu))
                  + g * (self._mnt_s * np.sin(hx) + self._mnt_f * (1.0 - np.cos(hx)))
                  + (_SHORTENING_COEF * np.abs(f) + np.abs(f_act)) * short)
-        return self._basal + np.maximum(total, self._floor).sum(axis=1)
+        return self._basal + row_sum(np.maximum(total, self._floor))

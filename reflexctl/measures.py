@@ -116,6 +116,19 @@ def joint_limit_torque(
     return -stiffness * (q - np.clip(q, lower, upper))
 
 
+def row_sum(a: ArrayLike) -> np.ndarray:
+    """Sum over axis 1 of an (N, K) array in a fixed left-to-right order, (N,).
+
+    numpy's ``sum(axis=1)`` may pick a different summation order for different N (pairwise
+    for one row, column by column for several), so a simulation's measures would depend on
+    the batch it ran in by the last bit; this keeps them bit-identical."""
+    a = np.asarray(a, dtype=float)
+    out = np.zeros(a.shape[0])
+    for k in range(a.shape[1]):
+        out += a[:, k]
+    return out
+
+
 def _check_weights(weights: dict[str, float]) -> None:
     unknown = set(weights) - set(WEIGHT_KEYS)
     if unknown:
@@ -305,14 +318,14 @@ class MeasureAccumulator:
         tau = self._batch("joint_limit_torque", joint_limit_torque, 2).astype(float)
         u = np.clip(self._batch("excitation", excitation, 2).astype(float), 0.0, 1.0)
 
-        excess = np.maximum(0.0, np.abs(tau) - self.limit_torque_threshold).sum(axis=1)
+        excess = row_sum(np.maximum(0.0, np.abs(tau) - self.limit_torque_threshold))
         increments = (
             (self.energy, power),
             (self.time_alive, np.ones(self.n)),
             (self.speed_score_integral, speed_score(vx, self.v_min, self.v_max)),
             (self.joint_limit_integral, excess),
-            (self.effort2_integral, (u**2).sum(axis=1)),
-            (self.effort3_integral, (u**3).sum(axis=1)),
+            (self.effort2_integral, row_sum(u**2)),
+            (self.effort3_integral, row_sum(u**3)),
         )
         for total, rate in increments:
             # np.where rather than multiplying by the mask: NaN * 0 would poison totals.

@@ -263,6 +263,24 @@ def test_coupled_support_capacity_is_bounded_by_each_joint():
                 assert abs(arms[:, dof] @ (a * fmax) - need[dof] * bw) <= dropped, name
 
 
+def test_forelimb_biarticular_pair_can_extend_shoulder_and_elbow_together():
+    """Lombard pairing: the biceps (shoulder extensor, elbow flexor) and the triceps long head
+    (shoulder flexor, elbow extensor) can only extend both joints together if the biceps's
+    shoulder/elbow moment-arm ratio exceeds the long head's. Without it one forelimb held at
+    most 0.49 BW (session 4); with it the coupled capacity covers a walk's peak forelimb load
+    (~0.6 BW)."""
+    from horse_mjcf.info import coupled_support_capacity
+
+    m = horse_mjcf.load("17D50M")
+    arms = moment_arms(m, stand_data(m))
+    dof = {j: m.jnt_dofadr[m.joint(f"l_{j}").id] for j in ("shoulder", "elbow")}
+    ratio = {mu: abs(arms[m.actuator(f"l_{mu}").id, dof["shoulder"]] / arms[m.actuator(f"l_{mu}").id, dof["elbow"]])
+             for mu in ("biceps", "triceps_long")}
+    assert ratio["biceps"] > ratio["triceps_long"], ratio
+    bw, active = coupled_support_capacity(m, "LF", ("l_wrist",))
+    assert bw >= 0.6 and "l_biceps" in active and "l_triceps_long" in active
+
+
 def test_support_capacity_lever_arms_and_values():
     """Torque per body weight at each limb joint = horizontal distance from the joint axis to
     the sole point x body weight (a vertical force in the sagittal plane); capacities are

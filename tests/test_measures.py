@@ -7,6 +7,7 @@ from reflexctl.measures import (
     AlternationMeter,
     StepCounter,
     alternation_term,
+    row_sum,
     stepping_term,
     MeasureAccumulator,
     cost_of_transport,
@@ -223,3 +224,14 @@ def test_alternation_weight_needs_the_term():
     out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "alternation": 5.0},
                      alternation=np.array([0.2]))
     assert out["alternation"][0] == 0.2 and out["cost"][0] == pytest.approx(out["gait"][0] + 1.0)
+
+
+def test_row_sum_does_not_depend_on_the_batch():
+    """A row's sum is bit-identical whether it is summed alone or among others."""
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(7, 50)) * 10.0 ** rng.integers(-3, 4, size=(7, 50))
+    together = row_sum(a)
+    for i in range(len(a)):
+        assert together[i] == row_sum(a[i:i + 1])[0]
+    assert np.allclose(together, a.sum(axis=1), rtol=1e-12, atol=1e-9)
+    assert row_sum(np.zeros((3, 0))).tolist() == [0.0, 0.0, 0.0]

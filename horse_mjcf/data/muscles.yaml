@@ -204,7 +204,10 @@ muscles:
     tuning: fascicle
     delay: *middelay
     crosses: {shoulder: [extend, 0.06], elbow: [flex, 0.05]}
-    path: [[scapula, 0.90, 0.07], [humerus, 0.50, 0.07], [forearm, 0.15, 0.04]]
+    # Humerus and forearm points moved in session 4 (were [humerus, 0.50, 0.07], [forearm,
+    # 0.15, 0.04]): the old line missed the elbow cylinder and gave a 0.067 m elbow arm, more
+    # than the 0.05 m tabled above; now the path wraps it (0.052 m). See triceps_long.
+    path: [[scapula, 0.90, 0.07], [humerus, 0.70, 0.06], [forearm, 0.12, 0.03]]
   triceps_long:
     members: triceps brachii long head
     mass: [4.93, D, "mid-range of 3.200-6.663 kg (watson2007)"]
@@ -212,7 +215,15 @@ muscles:
     tuning: proximal
     delay: *middelay
     crosses: {shoulder: [flex, 0.06], elbow: [extend, 0.08]}
-    path: [[scapula, 0.50, -0.08], [humerus, 0.55, -0.07], [forearm, -0.25, -0.05]]
+    # Origin moved in session 4 from [scapula, 0.50, -0.08] (mid caudal border), which gave a
+    # 0.169 m shoulder arm against the 0.06 m tabled above: with it, biceps and triceps long
+    # head could never extend shoulder and elbow together (biceps shoulder/elbow arm ratio 0.9
+    # < the long head's 1.66: no Lombard pairing), so one forelimb could hold only 0.49 BW
+    # with all muscles on (python -m horse_mjcf.info, coupled). At the distal caudal border
+    # (infraglenoid region, where the long head's fibres converge) the arm is 0.067 m, the
+    # fitted L0 becomes 0.226 m (= the anatomical fascicle length) and the coupled forelimb
+    # capacity 0.71 BW.
+    path: [[scapula, 0.80, -0.05], [humerus, 0.55, -0.07], [forearm, -0.25, -0.05]]
   triceps_short:
     members: triceps brachii lateral + medial heads
     mass: [1.055, D, "mid-ranges 0.877 + 0.178 kg (watson2007)"]

@@ -129,8 +129,8 @@
         <site name="l_delt_teres_p0" size="0.008" pos="-0.0311169 0 -0.0990353" group="3"/>
         <site name="l_delt_teres_shoulder_side" pos="0.154662 0 -0.201619" group="4"/>
         <site name="l_biceps_p0" size="0.008" pos="0.220727 0 -0.211657" group="3"/>
-        <site name="l_biceps_shoulder_side" pos="0.263109 0 -0.32555" group="4"/>
-        <site name="l_triceps_long_p0" size="0.008" pos="0.0228831 0 -0.182285" group="3"/>
+        <site name="l_biceps_shoulder_side" pos="0.254498 0 -0.338048" group="4"/>
+        <site name="l_triceps_long_p0" size="0.008" pos="0.102052 0 -0.24921" group="3"/>
         <site name="l_triceps_long_shoulder_side" pos="0.160068 0 -0.183592" group="4"/>
         <body name="l_humerus" pos="0.18 0 -0.2775">
           <inertial pos="-0.123 0 -0.086" mass="11.22" diaginertia="0.09 0.09 0.09"/>
@@ -146,8 +146,8 @@
           <site name="l_lat_dorsi_p2" size="0.008" pos="-0.176251 0 -0.0622228" group="3"/>
           <site name="l_supraspin_p1" size="0.008" pos="0.0835809 0 -0.0147727" group="3"/>
           <site name="l_delt_teres_p1" size="0.008" pos="-0.133621 0 -0.0446182" group="3"/>
-          <site name="l_biceps_p1" size="0.008" pos="-0.0828889 0 -0.143368" group="3"/>
-          <site name="l_biceps_elbow_side" pos="-0.181715 0 -0.124382" group="4"/>
+          <site name="l_biceps_p1" size="0.008" pos="-0.137819 0 -0.169573" group="3"/>
+          <site name="l_biceps_elbow_side" pos="-0.18029 0 -0.126368" group="4"/>
           <site name="l_triceps_long_p1" size="0.008" pos="-0.175411 0 -0.0372319" group="3"/>
           <site name="l_triceps_long_elbow_side" pos="-0.134108 0 -0.109838" group="4"/>
           <site name="l_triceps_short_p0" size="0.008" pos="-0.102451 0 -0.0106228" group="3"/>
@@ -160,7 +160,7 @@
             <geom size="0.04 0.18" pos="0 0 -0.18" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.85 0.8 0.7 1" mass="0"/>
             <geom name="l_ecr_wrist_wrap" size="0.03 0.01" pos="0 0 -0.36" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="4" rgba="0.3 0.3 0.9 0.3" mass="0"/>
             <geom name="l_carpal_flex_wrist_wrap" size="0.04 0.01" pos="0 0 -0.36" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="4" rgba="0.3 0.3 0.9 0.3" mass="0"/>
-            <site name="l_biceps_p2" size="0.008" pos="0.04 0 -0.054" group="3"/>
+            <site name="l_biceps_p2" size="0.008" pos="0.03 0 -0.0432" group="3"/>
             <site name="l_triceps_long_p2" size="0.008" pos="-0.05 0 0.09" group="3"/>
             <site name="l_triceps_short_p1" size="0.008" pos="-0.05 0 0.09" group="3"/>
             <site name="l_ecr_p1" size="0.008" pos="0.06 0 -0.144" group="3"/>
@@ -299,8 +299,8 @@
         <site name="r_delt_teres_p0" size="0.008" pos="-0.0311169 0 -0.0990353" group="3"/>
         <site name="r_delt_teres_shoulder_side" pos="0.154662 0 -0.201619" group="4"/>
         <site name="r_biceps_p0" size="0.008" pos="0.220727 0 -0.211657" group="3"/>
-        <site name="r_biceps_shoulder_side" pos="0.263109 0 -0.32555" group="4"/>
-        <site name="r_triceps_long_p0" size="0.008" pos="0.0228831 0 -0.182285" group="3"/>
+        <site name="r_biceps_shoulder_side" pos="0.254498 0 -0.338048" group="4"/>
+        <site name="r_triceps_long_p0" size="0.008" pos="0.102052 0 -0.24921" group="3"/>
         <site name="r_triceps_long_shoulder_side" pos="0.160068 0 -0.183592" group="4"/>
         <body name="r_humerus" pos="0.18 0 -0.2775">
           <inertial pos="-0.123 0 -0.086" mass="11.22" diaginertia="0.09 0.09 0.09"/>
@@ -316,8 +316,8 @@
           <site name="r_lat_dorsi_p2" size="0.008" pos="-0.176251 0 -0.0622228" group="3"/>
           <site name="r_supraspin_p1" size="0.008" pos="0.0835809 0 -0.0147727" group="3"/>
           <site name="r_delt_teres_p1" size="0.008" pos="-0.133621 0 -0.0446182" group="3"/>
-          <site name="r_biceps_p1" size="0.008" pos="-0.0828889 0 -0.143368" group="3"/>
-          <site name="r_biceps_elbow_side" pos="-0.181715 0 -0.124382" group="4"/>
+          <site name="r_biceps_p1" size="0.008" pos="-0.137819 0 -0.169573" group="3"/>
+          <site name="r_biceps_elbow_side" pos="-0.18029 0 -0.126368" group="4"/>
           <site name="r_triceps_long_p1" size="0.008" pos="-0.175411 0 -0.0372319" group="3"/>
           <site name="r_triceps_long_elbow_side" pos="-0.134108 0 -0.109838" group="4"/>
           <site name="r_triceps_short_p0" size="0.008" pos="-0.102451 0 -0.0106228" group="3"/>
@@ -330,7 +330,7 @@
             <geom size="0.04 0.18" pos="0 0 -0.18" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.7 0.65 0.55 1" mass="0"/>
             <geom name="r_ecr_wrist_wrap" size="0.03 0.01" pos="0 0 -0.36" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="4" rgba="0.3 0.3 0.9 0.3" mass="0"/>
             <geom name="r_carpal_flex_wrist_wrap" size="0.04 0.01" pos="0 0 -0.36" quat="0.707107 0.707107 0 0" type="cylinder" contype="0" conaffinity="0" group="4" rgba="0.3 0.3 0.9 0.3" mass="0"/>
-            <site name="r_biceps_p2" size="0.008" pos="0.04 0 -0.054" group="3"/>
+            <site name="r_biceps_p2" size="0.008" pos="0.03 0 -0.0432" group="3"/>
             <site name="r_triceps_long_p2" size="0.008" pos="-0.05 0 0.09" group="3"/>
             <site name="r_triceps_short_p1" size="0.008" pos="-0.05 0 0.09" group="3"/>
             <site name="r_ecr_p1" size="0.008" pos="0.06 0 -0.144" group="3"/>
@@ -611,14 +611,14 @@
       <geom geom="l_delt_teres_shoulder_wrap" sidesite="l_delt_teres_shoulder_side"/>
       <site site="l_delt_teres_p1"/>
     </spatial>
-    <spatial name="l_biceps" group="3" springlength="0.425215">
+    <spatial name="l_biceps" group="3" springlength="0.427168">
       <site site="l_biceps_p0"/>
       <geom geom="l_biceps_shoulder_wrap" sidesite="l_biceps_shoulder_side"/>
       <site site="l_biceps_p1"/>
       <geom geom="l_biceps_elbow_wrap" sidesite="l_biceps_elbow_side"/>
       <site site="l_biceps_p2"/>
     </spatial>
-    <spatial name="l_triceps_long" group="3" springlength="0.262335">
+    <spatial name="l_triceps_long" group="3" springlength="0.246071">
       <site site="l_triceps_long_p0"/>
       <geom geom="l_triceps_long_shoulder_wrap" sidesite="l_triceps_long_shoulder_side"/>
       <site site="l_triceps_long_p1"/>
@@ -766,14 +766,14 @@
       <geom geom="r_delt_teres_shoulder_wrap" sidesite="r_delt_teres_shoulder_side"/>
       <site site="r_delt_teres_p1"/>
     </spatial>
-    <spatial name="r_biceps" group="3" springlength="0.425215">
+    <spatial name="r_biceps" group="3" springlength="0.427168">
       <site site="r_biceps_p0"/>
       <geom geom="r_biceps_shoulder_wrap" sidesite="r_biceps_shoulder_side"/>
       <site site="r_biceps_p1"/>
       <geom geom="r_biceps_elbow_wrap" sidesite="r_biceps_elbow_side"/>
       <site site="r_biceps_p2"/>
     </spatial>
-    <spatial name="r_triceps_long" group="3" springlength="0.262335">
+    <spatial name="r_triceps_long" group="3" springlength="0.246071">
       <site site="r_triceps_long_p0"/>
       <geom geom="r_triceps_long_shoulder_wrap" sidesite="r_triceps_long_shoulder_side"/>
       <site site="r_triceps_long_p1"/>
@@ -820,8 +820,8 @@
     <general name="l_lat_dorsi" tendon="l_lat_dorsi" ctrlrange="0 1" ctrllimited="true" lengthrange="0.75084 0.907" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 1656.5 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 1656.5 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="l_supraspin" tendon="l_supraspin" ctrlrange="0 1" ctrllimited="true" lengthrange="0.27216 0.30841" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 4567.34 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 4567.34 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="l_delt_teres" tendon="l_delt_teres" ctrlrange="0 1" ctrllimited="true" lengthrange="0.18746 0.27356" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 2054.43 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 2054.43 200 0.5 1.6 6.6 0.35 1.2"/>
-    <general name="l_biceps" tendon="l_biceps" ctrlrange="0 1" ctrllimited="true" lengthrange="0.40971 0.44071" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2"/>
-    <general name="l_triceps_long" tendon="l_triceps_long" ctrlrange="0 1" ctrllimited="true" lengthrange="0.19106 0.37176" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 3860.77 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 3860.77 200 0.5 1.6 6.6 0.35 1.2"/>
+    <general name="l_biceps" tendon="l_biceps" ctrlrange="0 1" ctrllimited="true" lengthrange="0.41167 0.44267" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2"/>
+    <general name="l_triceps_long" tendon="l_triceps_long" ctrlrange="0 1" ctrllimited="true" lengthrange="0.21827 0.33133" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 6170.54 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 6170.54 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="l_triceps_short" tendon="l_triceps_short" ctrlrange="0 1" ctrllimited="true" lengthrange="0.19664 0.27096" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 2008.78 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 2008.78 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="l_ecr" tendon="l_ecr" ctrlrange="0 1" ctrllimited="true" lengthrange="0.36948 0.51279" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 1974.87 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 1974.87 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="l_carpal_flex" tendon="l_carpal_flex" ctrlrange="0 1" ctrllimited="true" lengthrange="0.30832 0.37067" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 9241.8 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 9241.8 200 0.5 1.6 6.6 0.35 1.2"/>
@@ -845,8 +845,8 @@
     <general name="r_lat_dorsi" tendon="r_lat_dorsi" ctrlrange="0 1" ctrllimited="true" lengthrange="0.75084 0.907" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 1656.5 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 1656.5 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="r_supraspin" tendon="r_supraspin" ctrlrange="0 1" ctrllimited="true" lengthrange="0.27216 0.30841" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 4567.34 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 4567.34 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="r_delt_teres" tendon="r_delt_teres" ctrlrange="0 1" ctrllimited="true" lengthrange="0.18746 0.27356" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 2054.43 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 2054.43 200 0.5 1.6 6.6 0.35 1.2"/>
-    <general name="r_biceps" tendon="r_biceps" ctrlrange="0 1" ctrllimited="true" lengthrange="0.40971 0.44071" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2"/>
-    <general name="r_triceps_long" tendon="r_triceps_long" ctrlrange="0 1" ctrllimited="true" lengthrange="0.19106 0.37176" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 3860.77 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 3860.77 200 0.5 1.6 6.6 0.35 1.2"/>
+    <general name="r_biceps" tendon="r_biceps" ctrlrange="0 1" ctrllimited="true" lengthrange="0.41167 0.44267" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 10490 200 0.5 1.6 6.6 0.35 1.2"/>
+    <general name="r_triceps_long" tendon="r_triceps_long" ctrlrange="0 1" ctrllimited="true" lengthrange="0.21827 0.33133" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 6170.54 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 6170.54 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="r_triceps_short" tendon="r_triceps_short" ctrlrange="0 1" ctrllimited="true" lengthrange="0.19664 0.27096" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.75 1.25 2008.78 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.75 1.25 2008.78 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="r_ecr" tendon="r_ecr" ctrlrange="0 1" ctrllimited="true" lengthrange="0.36948 0.51279" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 1974.87 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 1974.87 200 0.5 1.6 6.6 0.35 1.2"/>
     <general name="r_carpal_flex" tendon="r_carpal_flex" ctrlrange="0 1" ctrllimited="true" lengthrange="0.30832 0.37067" dyntype="muscle" dynprm="0.0194 0.0775" gaintype="muscle" biastype="muscle" gainprm="0.5 1.5 9241.8 200 0.5 1.6 6.6 0.35 1.2" biasprm="0.5 1.5 9241.8 200 0.5 1.6 6.6 0.35 1.2"/>

@@ -39,6 +39,7 @@ measures:
     joint_limit: 0.1
     effort: 0.0
     stepping: 0.0
+    alternation: 0.0
   effort_exponent: 2
   slow_twitch: 0.5
   basal_rate: 1.51
@@ -46,6 +47,7 @@ measures:
   min_swing: 0.15
   min_advance: 0.2
   step_needs_support: true
+  alternation_fraction: 0.3
 optimizer:
   population: null
   diagonal: false

@@ -1,5 +1,5 @@
 variant: 17D50M
-model_sha256: 4b6c64ca446ccda0443c4f280d454374a50f3e901479431cefe2820abad136f7
+model_sha256: 548a1ca5b39fc0ce4d5573d28f36a7684b0858de241e203b7a5056edfd765bc4
 seed: 123
 parameters: 267
 free_parameters: 267
