@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 import yaml
 
 from reflexctl.cli import _campaign
@@ -139,3 +140,35 @@ def test_published_result_evaluates_from_its_own_folder(tmp_path):
     assert doc["controller"]["init_file"] == "../../seeds/init.yaml"
     assert not os.path.isabs(doc["output"])
     assert cli.main(["evaluate", str(pub), "--duration", "0.1"]) == 0
+
+
+def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):
+    """--pathway TARGET-SOURCE=KF sets the antagonistic force gain and raises TARGET's C0 by
+    |KF| x SOURCE's standing force, so the standing excitation stays a fixed point; a bad
+    spec or an unknown pathway exits 2 and writes nothing."""
+    base = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
+    campaign = os.path.join(EXPERIMENTS, "stand_upright.yaml")
+    tool = os.path.join(ROOT, "tools", "force_feedback_seed.py")
+    out = tmp_path / "seed.yaml"
+    proc = subprocess.run([sys.executable, tool, base, "--campaign", campaign, "--pathway", "delt_teres-supraspin=-0.5",
+                           "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    c = _campaign(campaign)
+    layout = layout_from_campaign(c)
+    worker = _Worker(settings_from_campaign(c), layout)
+    before, _, _ = layout.from_dict(read_parameter_file(base))
+    after, _, _ = layout.from_dict(read_parameter_file(out))
+    assert after[layout.index("delt_teres-supraspin.KF")] == -0.5
+    u_star, F, L, _ = _tool("force_feedback_seed").standing_fixed_point(worker, layout, before)
+    supraspin = worker.model.actuator("l_supraspin").id
+    assert F[supraspin] > 0.1  # the source really carries force at stand
+    kf_old = before[layout.index("delt_teres-supraspin.KF")]
+    assert after[layout.index("delt_teres.C0")] == pytest.approx(
+        before[layout.index("delt_teres.C0")] + (kf_old + 0.5) * F[supraspin])
+    u_seed = excitation(layout.gains(after[None]), F[None], L[None])[0]
+    assert np.abs(u_seed - u_star).max() < 1e-9
+    for bad in ("delt_teres=-1", "delt_teres-vasti=-1"):
+        out2 = tmp_path / "bad.yaml"
+        proc = subprocess.run([sys.executable, tool, base, "--campaign", campaign, "--pathway", bad, "--out", str(out2)],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and not out2.exists(), (bad, proc.stderr)

@@ -12,6 +12,11 @@ campaign gives the layout (names) and the settings; the seed keeps the base's in
 Stance held by positive force feedback lets a limb that is unloaded switch its extensors
 off by itself, the pure-reflex route to a swing phase; the standing controllers CMA-ES
 finds use negative KF, and the step between the two basins is too large for its spreads.
+``--pathway TARGET-SOURCE=KF`` (repeatable) sets an antagonistic force pathway the same way:
+TARGET's C0 moves by -(KF_new - KF_old) x SOURCE's F*, so with a negative KF a flexor stays
+at its standing excitation while the extensor it is inhibited by carries load, and rises by
+|KF| x F* when that extensor unloads (a load-driven swing switch without phase switching),
+e.g. ``--pathway iliopsoas-glut_med=-1.5``.
 Writes ``parameters`` (the seed) and ``std`` (the base file's spreads, where it has them, with
 ``--kf-std`` for the changed KF).
 """
@@ -62,7 +67,9 @@ def main() -> int:
     p.add_argument("base")
     p.add_argument("--campaign", required=True)
     p.add_argument("--kf", type=float, default=1.0)
-    p.add_argument("--muscles", nargs="+", required=True)
+    p.add_argument("--muscles", nargs="+", default=[])
+    p.add_argument("--pathway", action="append", default=[], metavar="TARGET-SOURCE=KF",
+                   help="antagonistic force pathway gain (source's force onto target), fixed point kept")
     p.add_argument("--kf-std", type=float, default=0.3, help="spread written for the changed KF")
     p.add_argument("--out", required=True)
     a = p.parse_args()
@@ -75,25 +82,40 @@ def main() -> int:
     if err > 1e-6:
         print(f"warning: the base's standing excitation did not converge (change {err:.2g})", file=sys.stderr)
     left = {worker.model.actuator(i).name: i for i in range(worker.model.nu)}
+    changes = []  # (KF parameter, C0 parameter, source muscle, new KF)
     for muscle in a.muscles:
-        kf_name, c0_name = f"{muscle}.KF", f"{muscle}.C0"
-        if kf_name not in layout.names:
-            print(f"{muscle}: not a symmetric muscle name of this layout", file=sys.stderr)
+        changes.append((f"{muscle}.KF", f"{muscle}.C0", muscle, a.kf))
+    for item in a.pathway:
+        try:
+            pair, value = item.split("=")
+            target, source = pair.split("-")
+            kf = float(value)
+        except ValueError:
+            print(f"--pathway {item}: expected TARGET-SOURCE=KF", file=sys.stderr)
             return 2
-        # the left muscle's force (symmetric layouts share the parameter; sides differ only by the posture)
-        f_stand = float(F[left[f"l_{muscle}"]])
+        changes.append((f"{target}-{source}.KF", f"{target}.C0", source, kf))
+    if not changes:
+        print("nothing to change: give --muscles and/or --pathway", file=sys.stderr)
+        return 2
+    for kf_name, c0_name, source, kf_new in changes:
+        if kf_name not in layout.names or f"l_{source}" not in left:
+            print(f"{kf_name}: not a parameter of this (symmetric) layout", file=sys.stderr)
+            return 2
+        # the left source muscle's force (symmetric layouts share the parameter; sides differ only by the posture)
+        f_stand = float(F[left[f"l_{source}"]])
         kf_old = vec[layout.index(kf_name)]
-        c0 = vec[layout.index(c0_name)] - (a.kf - kf_old) * f_stand
-        vec[layout.index(kf_name)] = a.kf
+        c0 = vec[layout.index(c0_name)] - (kf_new - kf_old) * f_stand
+        vec[layout.index(kf_name)] = kf_new
         vec[layout.index(c0_name)] = float(np.clip(c0, 0.0, 1.0))
         clip = "  (C0 clipped)" if not 0.0 <= c0 <= 1.0 else ""
-        print(f"{muscle:14s} F* {f_stand:.3f}  KF {kf_old:+.3f} -> {a.kf:+.3f}  C0 -> {vec[layout.index(c0_name)]:.3f}{clip}")
+        print(f"{kf_name:24s} F*({source}) {f_stand:.3f}  KF {kf_old:+.3f} -> {kf_new:+.3f}  "
+              f"{c0_name} -> {vec[layout.index(c0_name)]:.3f}{clip}")
     doc = {"parameters": layout.to_dict(vec)}
     base_doc = yaml.safe_load(open(a.base, encoding="utf-8"))
     if isinstance(base_doc, dict) and isinstance(base_doc.get("std"), dict):
         doc["std"] = dict(base_doc["std"])
-        for muscle in a.muscles:
-            doc["std"][f"{muscle}.KF"] = a.kf_std
+        for kf_name, _, _, _ in changes:
+            doc["std"][kf_name] = a.kf_std
     with open(a.out, "w", encoding="utf-8") as fh:
         yaml.safe_dump(doc, fh, sort_keys=False)
     return 0
