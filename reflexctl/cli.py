@@ -28,6 +28,8 @@ def cmd_optimize(a) -> int:
     from .optimize import run_campaign
 
     c = _campaign(a.campaign)
+    if a.seed is not None:  # one run with this seed instead of the campaign's seed(s)
+        c = c.with_value("seeds", None).with_value("optimizer.seed", a.seed)
     dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
                         resume=Path(a.resume) if a.resume else None, progress=not a.quiet)
     for d in dirs:
@@ -153,6 +155,7 @@ def parser() -> argparse.ArgumentParser:
     o.add_argument("--workers", type=int)
     o.add_argument("--out", help="output directory (overrides the campaign's)")
     o.add_argument("--generations", type=int, help="max generations (overrides the campaign's)")
+    o.add_argument("--seed", type=int, help="run once with this CMA-ES seed (overrides optimizer.seed and seeds)")
     o.add_argument("--quiet", action="store_true", help="no progress line")
     e = sub.add_parser("evaluate", help="measures of one parameter file")
     e.add_argument("params", help="parameter file, or a run folder (its best.yaml and campaign.yaml)")

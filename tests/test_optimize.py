@@ -48,6 +48,18 @@ def test_run_folder_contents(tmp_path):
     assert len(read_history(tmp_path / "run" / "history.csv")) == 2
 
 
+def test_seed_option_runs_once_with_that_seed(tmp_path):
+    """--seed N: one run named and seeded N; same N twice gives the same history."""
+    for out in ("a", "b"):
+        assert cli.main(["optimize", str(EXPERIMENTS / "smoke.yaml"), "--out", str(tmp_path / out), "--quiet",
+                         "--generations", "1", "--seed", "5"]) == 0
+    runs = sorted(p.name for p in (tmp_path / "a").iterdir())
+    assert runs == ["smoke_seed-5"]
+    assert yaml.safe_load((tmp_path / "a" / "smoke_seed-5" / "run.yaml").read_text())["seed"] == 5
+    hist = [read_history(tmp_path / o / "smoke_seed-5" / "history.csv")[0] for o in ("a", "b")]
+    assert hist[0]["best"] == hist[1]["best"]
+
+
 def test_smoke_campaign_via_cli(tmp_path, capsys):
     rc = cli.main(["optimize", str(EXPERIMENTS / "smoke.yaml"), "--out", str(tmp_path), "--quiet", "--generations", "2"])
     assert rc == 0
