@@ -25,21 +25,31 @@ def _tool(name: str):
     return module
 
 
+SEED_BASE = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
+SEED_CAMPAIGN = os.path.join(EXPERIMENTS, "stand_upright.yaml")
+
+
+def _run_force_feedback_seed(out, *args):
+    """Run tools/force_feedback_seed.py on the upright stand; (CompletedProcess, layout,
+    worker, base vector, seed vector or None)."""
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "force_feedback_seed.py"), SEED_BASE,
+                           "--campaign", SEED_CAMPAIGN, *args, "--out", str(out)],
+                          capture_output=True, text=True, timeout=120)
+    c = _campaign(SEED_CAMPAIGN)
+    layout = layout_from_campaign(c)
+    worker = _Worker(settings_from_campaign(c), layout)
+    before, _, _ = layout.from_dict(read_parameter_file(SEED_BASE))
+    after = layout.from_dict(read_parameter_file(out))[0] if proc.returncode == 0 else None
+    return proc, layout, worker, before, after
+
+
 def test_force_feedback_seed_keeps_the_standing_excitation(tmp_path):
     """KF is set as asked and C0 moves so that the base's standing excitation u* (a fixed point
     u* = C0 + KF F(u*) + KL L in 'stand') is a fixed point of the seed too."""
-    base = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
-    campaign = os.path.join(EXPERIMENTS, "stand_upright.yaml")
     out = tmp_path / "seed.yaml"
-    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "force_feedback_seed.py"), base,
-                           "--campaign", campaign, "--kf", "0.8", "--muscles", "vasti", "triceps_short",
-                           "--out", str(out)], capture_output=True, text=True, timeout=120)
+    proc, layout, worker, before, after = _run_force_feedback_seed(out, "--kf", "0.8", "--muscles", "vasti",
+                                                                   "triceps_short")
     assert proc.returncode == 0, proc.stderr
-    c = _campaign(campaign)
-    layout = layout_from_campaign(c)
-    worker = _Worker(settings_from_campaign(c), layout)
-    before, _, _ = layout.from_dict(read_parameter_file(base))
-    after, _, _ = layout.from_dict(read_parameter_file(out))
     for m in ("vasti", "triceps_short"):
         assert after[layout.index(f"{m}.KF")] == 0.8
         assert after[layout.index(f"{m}.C0")] < before[layout.index(f"{m}.C0")]
@@ -146,18 +156,9 @@ def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):
     """--pathway TARGET-SOURCE=KF sets the antagonistic force gain and raises TARGET's C0 by
     |KF| x SOURCE's standing force, so the standing excitation stays a fixed point; a bad
     spec or an unknown pathway exits 2 and writes nothing."""
-    base = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
-    campaign = os.path.join(EXPERIMENTS, "stand_upright.yaml")
-    tool = os.path.join(ROOT, "tools", "force_feedback_seed.py")
     out = tmp_path / "seed.yaml"
-    proc = subprocess.run([sys.executable, tool, base, "--campaign", campaign, "--pathway", "delt_teres-supraspin=-0.5",
-                           "--out", str(out)], capture_output=True, text=True, timeout=120)
+    proc, layout, worker, before, after = _run_force_feedback_seed(out, "--pathway", "delt_teres-supraspin=-0.5")
     assert proc.returncode == 0, proc.stderr
-    c = _campaign(campaign)
-    layout = layout_from_campaign(c)
-    worker = _Worker(settings_from_campaign(c), layout)
-    before, _, _ = layout.from_dict(read_parameter_file(base))
-    after, _, _ = layout.from_dict(read_parameter_file(out))
     assert after[layout.index("delt_teres-supraspin.KF")] == -0.5
     u_star, F, L, _ = _tool("force_feedback_seed").standing_fixed_point(worker, layout, before)
     supraspin = worker.model.actuator("l_supraspin").id
@@ -169,6 +170,5 @@ def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):
     assert np.abs(u_seed - u_star).max() < 1e-9
     for bad in ("delt_teres=-1", "delt_teres-vasti=-1"):
         out2 = tmp_path / "bad.yaml"
-        proc = subprocess.run([sys.executable, tool, base, "--campaign", campaign, "--pathway", bad, "--out", str(out2)],
-                              capture_output=True, text=True, timeout=120)
+        proc = _run_force_feedback_seed(out2, "--pathway", bad)[0]
         assert proc.returncode == 2 and not out2.exists(), (bad, proc.stderr)
