@@ -8,6 +8,8 @@ import os
 import sys
 from pathlib import Path
 
+import yaml
+
 EXIT_INPUT = 2
 
 
@@ -28,8 +30,13 @@ def cmd_optimize(a) -> int:
     from .optimize import run_campaign
 
     c = _campaign(a.campaign)
-    if a.seed is not None:  # one run with this seed instead of the campaign's seed(s)
-        c = c.with_value("seeds", None).with_value("optimizer.seed", a.seed)
+    seed = a.seed
+    if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
+        meta = Path(a.resume) / "run.yaml"
+        if meta.is_file():
+            seed = (yaml.safe_load(meta.read_text(encoding="utf-8")) or {}).get("seed")
+    if seed is not None:  # one run with this seed instead of the campaign's seed(s)
+        c = c.with_value("seeds", None).with_value("optimizer.seed", int(seed))
     dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
                         resume=Path(a.resume) if a.resume else None, progress=not a.quiet)
     for d in dirs:

@@ -58,6 +58,12 @@ def test_seed_option_runs_once_with_that_seed(tmp_path):
     assert yaml.safe_load((tmp_path / "a" / "smoke_seed-5" / "run.yaml").read_text())["seed"] == 5
     hist = [read_history(tmp_path / o / "smoke_seed-5" / "history.csv")[0] for o in ("a", "b")]
     assert hist[0]["best"] == hist[1]["best"]
+    # resuming that run needs no --seed (it keeps the run folder's own seed; the campaign's
+    # seed 1 would be refused as another campaign); another explicit seed is refused
+    run = str(tmp_path / "a" / "smoke_seed-5")
+    assert cli.main(["optimize", str(EXPERIMENTS / "smoke.yaml"), "--resume", run, "--quiet", "--generations", "1"]) == 0
+    assert cli.main(["optimize", str(EXPERIMENTS / "smoke.yaml"), "--resume", run, "--quiet", "--generations", "1",
+                     "--seed", "6"]) == 2
 
 
 def test_smoke_campaign_via_cli(tmp_path, capsys):
