@@ -8,7 +8,8 @@ import os
 import sys
 from pathlib import Path
 
-import yaml
+from . import results
+from .measures import WEIGHT_KEYS
 
 EXIT_INPUT = 2
 
@@ -34,7 +35,7 @@ def cmd_optimize(a) -> int:
     if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
         meta = Path(a.resume) / "run.yaml"
         if meta.is_file():
-            seed = (yaml.safe_load(meta.read_text(encoding="utf-8")) or {}).get("seed")
+            seed = (results.read_yaml(meta) or {}).get("seed")
     if seed is not None:  # one run with this seed instead of the campaign's seed(s)
         c = c.with_value("seeds", None).with_value("optimizer.seed", int(seed))
     dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
@@ -67,7 +68,7 @@ def evaluate_file(params_path: str, campaign_path: str | None, duration: float |
     row = res.row(0)
     metrics = {"fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
                "mean_speed": row["mean_speed"], "mcot": row["mcot"], "cost": row["cost"],
-               "terms": {k: row[k] for k in ("gait", "mcot", "joint_limit", "effort", "stepping", "alternation", "distance")},
+               "terms": {k: row[k] for k in (*WEIGHT_KEYS, "distance")},
                "missing_parameters": len(missing), "unused_parameters": len(unused)}
     report = None
     rec = res.recordings[0] if record and res.recordings else None

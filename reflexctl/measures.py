@@ -121,12 +121,12 @@ def row_sum(a: ArrayLike) -> np.ndarray:
 
     numpy's ``sum(axis=1)`` may pick a different summation order for different N (pairwise
     for one row, column by column for several), so a simulation's measures would depend on
-    the batch it ran in by the last bit; this keeps them bit-identical."""
+    the batch it ran in by the last bit; an accumulation (cumsum) is sequential by
+    definition, so this keeps them bit-identical."""
     a = np.asarray(a, dtype=float)
-    out = np.zeros(a.shape[0])
-    for k in range(a.shape[1]):
-        out += a[:, k]
-    return out
+    if a.shape[1] == 0:
+        return np.zeros(a.shape[0])
+    return np.cumsum(a, axis=1)[:, -1]
 
 
 def _check_weights(weights: dict[str, float]) -> None:
@@ -385,14 +385,11 @@ class MeasureAccumulator:
             "joint_limit": self.joint_limit_integral / duration,
             "effort": effort_integral / duration,
         }
-        if stepping is not None:
-            terms["stepping"] = self._batch("stepping", stepping, 1).astype(float)
-        elif float(weights.get("stepping", 0.0)) != 0.0:
-            raise ValueError("a stepping weight needs the stepping term")
-        if alternation is not None:
-            terms["alternation"] = self._batch("alternation", alternation, 1).astype(float)
-        elif float(weights.get("alternation", 0.0)) != 0.0:
-            raise ValueError("an alternation weight needs the alternation term")
+        for name, given in (("stepping", stepping), ("alternation", alternation)):  # shaping terms
+            if given is not None:
+                terms[name] = self._batch(name, given, 1).astype(float)
+            elif float(weights.get(name, 0.0)) != 0.0:
+                raise ValueError(f"the {name} weight needs the {name} term")
         out = {k: v.copy() for k, v in terms.items()}
         out["distance"] = distance
         out["mean_speed"] = np.divide(

@@ -262,8 +262,7 @@ class Optimization:
                     st["history"].append({
                         "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
                         "median": float(np.median(costs)), "sigma": float(es.sigma),
-                        **{f"best_{t}": b[t] for t in ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "mean_speed",
-                                                          "time_simulated")},
+                        **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
                         "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) / dt, 3)})
                     st["stop"] = self._stop_reason(st, costs)
                     st["rng"] = np.random.get_state()

@@ -19,9 +19,11 @@ from pathlib import Path
 
 import yaml
 
-HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "sigma", "best_mcot", "best_gait",
-                   "best_joint_limit", "best_effort", "best_stepping", "best_alternation", "best_mean_speed", "best_time_simulated",
-                   "wall_s", "evals_per_s")
+from .measures import WEIGHT_KEYS
+
+BEST_MEASURES = WEIGHT_KEYS + ("mean_speed", "time_simulated")  # of each generation's best, in history.csv
+HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "sigma",
+                   *(f"best_{t}" for t in BEST_MEASURES), "wall_s", "evals_per_s")
 
 
 def atomic_write(path: str | Path, data: str | bytes) -> Path:
