@@ -72,7 +72,8 @@ DEFAULT_VARIANTS: tuple[str, ...] = ("17D50M", "19D50M")
 LENGTH_OFFSET_MODES = ("none", "free", "rectified")
 INIT_USE_MODES = ("mean", "best")
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
-    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0}
+    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
+     "periodicity": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -464,11 +465,15 @@ class InitialState:
 class Termination:
     """When a rollout counts as a fall and stops.
 
-    min_com_height: fraction of the initial COM height; max_pitch: rad.
+    min_com_height: fraction of the reference COM height; max_pitch: rad. height_reference:
+    "initial" (the rollout's own start, as SCONE does) or "stand" (the 'stand' keyframe, hooves
+    on the floor): with "initial" an optimised initial state can start crouched and so lower
+    its own fall threshold.
     """
 
     min_com_height: float = _leaf(0.75, _number(gt=0.0, lt=1.0))
     max_pitch: float = _leaf(0.7, _number(gt=0.0))
+    height_reference: str = _leaf("initial", _choice(("initial", "stand")))
 
 
 @dataclass(frozen=True)
@@ -532,7 +537,13 @@ class MeasuresConfig:
     default) is a denser shaping term for the same thing: 1 - mean over girdles of
     min(1, min(time LH alone, time RH alone) / (alternation_fraction x duration)) (fore
     likewise), "alone" meaning the only loaded limb of its girdle; in phase (bound, pronk) or
-    one limb held up throughout scores 1, a walk or trot 0.
+    one limb held up throughout scores 1, a walk or trot 0. periodicity (weight 0 by default)
+    rewards a limit cycle: over the window [periodicity_start, duration] s, the state (joint
+    angles, trunk height and pitch, velocities x 0.1 s) is compared with itself one lag earlier,
+    mirrored left-right when periodicity_mirror (the lag is then half a stride); each sample
+    scores min(1, mean squared difference / periodicity_scale^2), samples after a fall 1, and
+    the term is the window mean for the best lag in [periodicity_min_lag, periodicity_max_lag]
+    s: 0 for a gait that repeats exactly, 1 for one that never comes back.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -548,6 +559,11 @@ class MeasuresConfig:
     min_advance: float = _leaf(0.2, _number())  # m
     step_needs_support: bool = _leaf(True, _boolean)  # the other limb of the girdle loaded at lift-off
     alternation_fraction: float = _leaf(0.3, _number(gt=0.0, le=1.0))  # per limb, of duration
+    periodicity_min_lag: float = _leaf(0.25, _number(gt=0.0))  # s
+    periodicity_max_lag: float = _leaf(1.0, _number(gt=0.0))  # s
+    periodicity_start: float = _leaf(1.0, _number(gt=0.0))  # s, start of the window
+    periodicity_scale: float = _leaf(0.2, _number(gt=0.0))  # rms state difference scoring 1
+    periodicity_mirror: bool = _leaf(True, _boolean)
 
     @property
     def speed_range(self) -> tuple[float, float]:
@@ -810,8 +826,30 @@ def _check_control_dt(values: dict[str, Any], key: str, problems: _Problems) -> 
         )
 
 
+def _check_periodicity_lags(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """periodicity_min_lag <= periodicity_max_lag <= periodicity_start."""
+    lo, hi, start = (values.get(f"periodicity_{k}") for k in ("min_lag", "max_lag", "start"))
+    if lo is not None and hi is not None and lo > hi:
+        problems.add(_join(key, "periodicity_min_lag"), f"must be <= periodicity_max_lag ({hi:g} s), got {lo:g}")
+    if hi is not None and start is not None and hi > start:
+        problems.add(_join(key, "periodicity_max_lag"),
+                     f"must be <= periodicity_start ({start:g} s): the lagged sample must lie in the run, got {hi:g}")
+
+
+def _check_periodicity_window(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """A weighted periodicity term needs its window to start before the end of the run."""
+    sim, meas = values.get("simulation"), values.get("measures")
+    if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
+        return
+    if meas.weights.get("periodicity", 0.0) > 0 and meas.periodicity_start >= sim.duration:
+        problems.add(_join(key, "measures.periodicity_start"),
+                     f"must be < simulation.duration ({sim.duration:g} s) when the periodicity weight is > 0, "
+                     f"got {meas.periodicity_start:g}")
+
+
 _CROSS_CHECKS: dict[type, Callable[[dict[str, Any], str, _Problems], None]] = {
     SimulationConfig: _check_control_dt,
+    MeasuresConfig: _check_periodicity_lags,
 }
 
 
@@ -902,6 +940,7 @@ def _validate(
             and not ctrl.optimize_initial_state):
         problems.add("controller.optimize_initial_velocities",
                      "needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
+    _check_periodicity_window(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation")
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity")
 
 
 def cost_of_transport(
@@ -197,6 +197,89 @@ class AlternationMeter:
         self.alone += np.where(only, float(dt), 0.0)
 
 
+def mirror_permutation(names: list[str] | tuple[str, ...]) -> np.ndarray:
+    """Index of each name's contralateral twin (``l_x`` <-> ``r_x``), itself for unsided names.
+
+    Raises ValueError when a sided name has no twin."""
+    names = list(names)
+    where = {n: i for i, n in enumerate(names)}
+    perm = np.arange(len(names))
+    for i, n in enumerate(names):
+        if n[:2] in ("l_", "r_"):
+            twin = ("r_" if n[:2] == "l_" else "l_") + n[2:]
+            if twin not in where:
+                raise ValueError(f"{n!r} has no contralateral twin {twin!r}")
+            perm[i] = where[twin]
+    return perm
+
+
+def periodicity_term(samples: ArrayLike, sample_dt: float, time_alive: ArrayLike, duration: float,
+                     min_lag: float, max_lag: float, start: float, scale: float,
+                     mirror: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Shaping term for a limit cycle, dimensionless in [0, 1]: 0 when the state repeats itself
+    after some lag throughout the window [start, duration], 1 when it never comes close.
+
+    For each lag T (multiples of sample_dt in [min_lag, max_lag]) and each sample time t in the
+    window, c(t, T) = min(1, mean_d (s_d(t) - s_P(d)(t - T))^2 / scale^2), P the ``mirror``
+    permutation (identity when None). With the left-right mirror, T is half a stride: a
+    symmetric gait (walk, trot, pace, tölt) returns to its mirror image after half a cycle.
+    Samples after the simulation's fall count c = 1. term = min over T of the window
+    mean of c.
+
+    Args:
+        samples: state samples, shape (N, S, D), sample k taken at t = k sample_dt.
+        sample_dt: s between samples.
+        time_alive: simulated time of each simulation, s, (N,).
+        duration: intended duration, s; samples beyond it are ignored.
+        min_lag, max_lag: lag range, s, 0 < min_lag <= max_lag <= start.
+        start: window start, s (< duration).
+        scale: rms state difference that counts as "not repeating" (same units as samples).
+        mirror: (D,) permutation of state components, or None.
+
+    Returns:
+        (term (N,), best lag (N,) s).
+    """
+    x = np.asarray(samples, dtype=float)
+    if x.ndim != 3:
+        raise ValueError(f"samples must be (N, S, D), got shape {x.shape}")
+    if not 0 < min_lag <= max_lag <= start < duration or scale <= 0 or sample_dt <= 0:
+        raise ValueError("need 0 < min_lag <= max_lag <= start < duration, scale > 0 and sample_dt > 0")
+    n, s, _ = x.shape
+    t = np.arange(s) * sample_dt
+    window = np.flatnonzero((t >= start - 1e-9) & (t <= duration + 1e-9))
+    if window.size == 0:
+        raise ValueError(f"no samples in the window [{start}, {duration}] s")
+    live = t[window][None, :] <= np.asarray(time_alive, dtype=float)[:, None] + 1e-9  # (N, W)
+    y = x if mirror is None else x[:, :, np.asarray(mirror, dtype=int)]
+    lags = np.arange(int(round(min_lag / sample_dt)), int(round(max_lag / sample_dt)) + 1)
+    per_lag = np.empty((n, lags.size))
+    for j, k in enumerate(lags):
+        d = x[:, window] - y[:, window - k]
+        c = np.minimum(1.0, np.mean(d * d, axis=2) / scale**2)
+        per_lag[:, j] = np.where(live, c, 1.0).mean(axis=1)
+    best = np.argmin(per_lag, axis=1)
+    return per_lag[np.arange(n), best], lags[best] * sample_dt
+
+
+class PeriodicityMeter:
+    """State samples for :func:`periodicity_term`, vectorised over N, shape (N, S, D): call
+    :meth:`offer` at t = 0 and after every control step; the first call and every ``every``-th
+    after it store the state (sample k at k x every control steps)."""
+
+    def __init__(self, n: int, n_samples: int, dim: int, every: int) -> None:
+        if every < 1 or n_samples < 0:
+            raise ValueError("every must be >= 1 and n_samples >= 0")
+        self.samples = np.zeros((n, n_samples, dim))
+        self.every, self._calls, self._k = int(every), 0, 0
+
+    def offer(self, state_fn) -> None:
+        """Called once per control step; ``state_fn()`` returns the (N, D) state when needed."""
+        if self._calls % self.every == 0 and self._k < self.samples.shape[1]:
+            self.samples[:, self._k] = state_fn()
+            self._k += 1
+        self._calls += 1
+
+
 class StepCounter:
     """Counts steps per limb during a rollout, vectorised over N simulations x L limbs.
 
@@ -341,6 +424,7 @@ class MeasureAccumulator:
         effort_exponent: int = 2,
         stepping: ArrayLike | None = None,
         alternation: ArrayLike | None = None,
+        periodicity: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
 
@@ -353,6 +437,7 @@ class MeasureAccumulator:
             effort_exponent: 2 or 3, selects the sum u^2 or u^3 effort integral.
             stepping: the :func:`stepping_term` per simulation, (N,), or None.
             alternation: the :func:`alternation_term` per simulation, (N,), or None.
+            periodicity: the :func:`periodicity_term` per simulation, (N,), or None.
 
         Returns:
             dict with
@@ -362,7 +447,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation": as given (only when given);
+                "stepping", "alternation", "periodicity": as given (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -385,7 +470,8 @@ class MeasureAccumulator:
             "joint_limit": self.joint_limit_integral / duration,
             "effort": effort_integral / duration,
         }
-        for name, given in (("stepping", stepping), ("alternation", alternation)):  # shaping terms
+        for name, given in (("stepping", stepping), ("alternation", alternation),
+                            ("periodicity", periodicity)):  # shaping terms
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

@@ -48,12 +48,16 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
     return SimulationSettings(
         variant=c.model.variant, duration=c.simulation.duration, dt=c.simulation.dt,
         control_dt=c.simulation.control_dt, min_com_height=c.simulation.termination.min_com_height,
+        height_reference=c.simulation.termination.height_reference,
         max_pitch=c.simulation.termination.max_pitch, delay_scale=c.controller.delay_scale,
         delay_overrides=dict(c.controller.delay_overrides), v_min=v_min, v_max=v_max,
         weights=dict(c.measures.weights), effort_exponent=c.measures.effort_exponent,
         slow_twitch=c.measures.slow_twitch, basal_rate=c.measures.basal_rate,
         step_rate=c.measures.step_rate, min_swing=c.measures.min_swing, min_advance=c.measures.min_advance,
         step_needs_support=c.measures.step_needs_support, alternation_fraction=c.measures.alternation_fraction,
+        periodicity_min_lag=c.measures.periodicity_min_lag, periodicity_max_lag=c.measures.periodicity_max_lag,
+        periodicity_start=c.measures.periodicity_start, periodicity_scale=c.measures.periodicity_scale,
+        periodicity_mirror=c.measures.periodicity_mirror,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)

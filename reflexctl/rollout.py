@@ -10,7 +10,8 @@ at every 1 ms control step cost more than the controller itself.
 Simulations are sharded over worker processes; each worker steps its shard as one
 ``mujoco.batch.Batch`` with the controller vectorised over the shard.
 
-Termination per simulation: COM below ``min_com_height`` x its initial height, |root
+Termination per simulation: COM below ``min_com_height`` x its initial height (or the
+'stand' keyframe's, ``height_reference="stand"``), |root
 pitch| above ``max_pitch``, a generalised velocity above ``BLOWUP_VELOCITY``, or a
 non-finite state (MuJoCo's automatic reset after an
 instability is disabled, so the NaN stays visible). A terminated simulation keeps its measures up to that time.
@@ -33,13 +34,15 @@ import horse_mjcf
 from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import (AlternationMeter, MeasureAccumulator, StepCounter, alternation_term, joint_limit_torque,
-                       stepping_term)
+from .measures import (AlternationMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
+                       joint_limit_torque, mirror_permutation, periodicity_term, stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
 
 BLOWUP_VELOCITY = 1e3  # m/s or rad/s: any generalised velocity beyond this is a numerical blow-up
+PERIODICITY_SAMPLE_DT = 0.02  # s between the state samples of the periodicity term
+PERIODICITY_VELOCITY_TIME = 0.1  # s: velocities enter the periodicity state as qvel x this (rad, m)
 
 
 @dataclass(frozen=True)
@@ -50,7 +53,8 @@ class SimulationSettings:
     duration: float = 10.0
     dt: float = 0.001
     control_dt: float = 0.005
-    min_com_height: float = 0.75  # fraction of the initial COM height
+    min_com_height: float = 0.75  # fraction of the reference COM height
+    height_reference: str = "initial"  # "initial": each rollout's own start; "stand": the 'stand' keyframe on the floor
     max_pitch: float = 0.7  # rad
     delay_scale: float = 1.0
     delay_overrides: dict = field(default_factory=dict)  # muscle (actuator) name -> s
@@ -71,6 +75,11 @@ class SimulationSettings:
     min_advance: float = 0.2  # m: a step lands at least this far ahead of its lift-off
     step_needs_support: bool = True  # a step counts only if the other limb of its girdle was loaded at lift-off
     alternation_fraction: float = 0.3  # time alone in its girdle per limb (fraction of duration) for full credit
+    periodicity_min_lag: float = 0.25  # s: shortest lag (half stride when mirrored) the periodicity term tries
+    periodicity_max_lag: float = 1.0  # s: longest lag
+    periodicity_start: float = 1.0  # s: the periodicity window runs from here to the end
+    periodicity_scale: float = 0.2  # rms state difference (rad; m; velocities x 0.1 s) that scores 1
+    periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
@@ -165,6 +174,28 @@ class _Worker:
         self.offset_dadr = np.array([m.jnt_dofadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
                                      else -1 for j in layout.init_joints], dtype=int)
         self.scratch = mujoco.MjData(m)
+        # periodicity state: qpos without root_x, then qvel x PERIODICITY_VELOCITY_TIME
+        qnames = [m.joint(j).name for j in range(m.njnt)]
+        self.period_qadr = np.array([m.jnt_qposadr[j] for j in range(m.njnt) if qnames[j] != "root_x"])
+        self.period_dadr = np.array([m.jnt_dofadr[j] for j in range(m.njnt)])
+        names = [qnames[j] for j in range(m.njnt) if qnames[j] != "root_x"] + qnames
+        self.period_mirror = mirror_permutation(names) if settings.periodicity_mirror else None
+        if settings.height_reference not in ("initial", "stand"):
+            raise ValueError(f"height_reference must be 'initial' or 'stand', got {settings.height_reference!r}")
+        self.stand_com_z = self._stand_com_height()
+
+    def _stand_com_height(self) -> float:
+        """COM height, m, of the 'stand' keyframe with its lowest hoof sphere on the floor."""
+        m, d = self.model, mujoco.MjData(self.model)
+        mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
+        mujoco.mj_kinematics(m, d)
+        d.qpos[self.root_z_adr] -= (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
+        mujoco.mj_forward(m, d)
+        return float(d.subtree_com[0, 2])
+
+    def periodicity_state(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+        """(N, D) state the periodicity term compares: qpos without root_x, qvel x 0.1 s."""
+        return np.concatenate([qpos[:, self.period_qadr], PERIODICITY_VELOCITY_TIME * qvel[:, self.period_dadr]], axis=1)
 
     def _chain_dofs(self, body: int) -> np.ndarray:
         """qvel addresses of the limb joints between the trunk and ``body`` (root joints excluded)."""
@@ -287,6 +318,7 @@ class _Worker:
         f["time"][:] = 0.0
         batch.forward()
         com0 = f["subtree_com"][:, 0, :].copy()
+        fall_z = s.min_com_height * (com0[:, 2] if s.height_reference == "initial" else self.stand_com_z)
         last_com = com0.copy()  # COM at termination; com0 for a row dead at its first control step
         state0 = batch.state.copy() if return_ctrl else None
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
@@ -298,6 +330,9 @@ class _Worker:
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * weight
         alone = AlternationMeter(n, contact_n)
+        p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
+        period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
+        period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -314,6 +349,7 @@ class _Worker:
                 ctrl_hist[:, step] = u
             batch.step(nstep=s.control_steps)
             t_now += s.control_steps * s.dt
+            period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
             if (step + 1) % every and step + 1 < s.n_control:
                 continue
             qpos, qvel = f["qpos"], f["qvel"]
@@ -324,7 +360,7 @@ class _Worker:
             tau = joint_limit_torque(qpos[:, self.limit_qadr], self.limit_lo, self.limit_hi)
             com = f["subtree_com"][:, 0, :]
             ok = (np.isfinite(qpos).all(1) & (np.abs(qvel) < BLOWUP_VELOCITY).all(1)
-                  & (com[:, 2] >= s.min_com_height * com0[:, 2]) & (np.abs(qpos[:, self.pitch_adr]) <= s.max_pitch))
+                  & (com[:, 2] >= fall_z) & (np.abs(qpos[:, self.pitch_adr]) <= s.max_pitch))
             newly_dead = alive & ~ok
             died_at[newly_dead] = t_now
             alive &= ok
@@ -338,12 +374,20 @@ class _Worker:
             if stop_when_all_dead and not alive.any():
                 ctrl_hist = ctrl_hist[:, : step + 1] if ctrl_hist is not None else None
                 break
+        time_simulated = np.where(alive, s.duration, died_at)
+        if s.periodicity_start < s.duration:
+            periodic, _ = periodicity_term(period.samples, p_every * s.control_steps * s.dt, time_simulated, s.duration,
+                                           s.periodicity_min_lag, s.periodicity_max_lag, s.periodicity_start,
+                                           s.periodicity_scale, self.period_mirror)
+        else:  # too short to show a repeat (the campaign check refuses a weight on it)
+            periodic = np.ones(n)
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
                          effort_exponent=s.effort_exponent,
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
-                         alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction))
+                         alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
+                         periodicity=periodic)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
-               "fell": ~alive, "time_simulated": np.where(alive, s.duration, died_at)}
+               "fell": ~alive, "time_simulated": time_simulated}
         if rec is not None:
             out["recordings"] = rec.finish(self, s)
         if return_ctrl:

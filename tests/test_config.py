@@ -61,7 +61,7 @@ def test_minimal_campaign_gets_every_default(tmp_path):
 def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
-                                  "alternation": 0.0}
+                                  "alternation": 0.0, "periodicity": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -209,6 +209,22 @@ def test_wrong_types(data, key, text):
 def test_impossible_values(data, key, text):
     errors = errors_of({"name": "x", **data})
     assert text in errors[key]
+
+
+@pytest.mark.parametrize(
+    ("measures", "duration", "key", "text"),
+    [({"periodicity_min_lag": 0.8, "periodicity_max_lag": 0.5}, 5.0, "measures.periodicity_min_lag",
+      "must be <= periodicity_max_lag"),
+     ({"periodicity_max_lag": 1.5, "periodicity_start": 1.0}, 5.0, "measures.periodicity_max_lag",
+      "must be <= periodicity_start"),
+     ({"periodicity_start": 4.0, "weights": {"periodicity": 10.0}}, 4.0, "measures.periodicity_start",
+      "must be < simulation.duration")],
+)
+def test_periodicity_window_must_fit(measures, duration, key, text):
+    errors = errors_of({"name": "x", "simulation": {"duration": duration}, "measures": measures})
+    assert text in errors[key]
+    # an unweighted term may have a window beyond the run (it then scores 1)
+    assert campaign_from_dict({"name": "x", "simulation": {"duration": 1.0}}).measures.periodicity_start == 1.0
 
 
 def test_name_is_required():

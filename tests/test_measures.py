@@ -5,7 +5,10 @@ import pytest
 
 from reflexctl.measures import (
     AlternationMeter,
+    PeriodicityMeter,
     StepCounter,
+    mirror_permutation,
+    periodicity_term,
     alternation_term,
     row_sum,
     stepping_term,
@@ -235,3 +238,51 @@ def test_row_sum_does_not_depend_on_the_batch():
         assert together[i] == row_sum(a[i:i + 1])[0]
     assert np.allclose(together, a.sum(axis=1), rtol=1e-12, atol=1e-9)
     assert row_sum(np.zeros((3, 0))).tolist() == [0.0, 0.0, 0.0]
+
+
+# ------------------------------------------------------------------------------ periodicity
+def _gait_states(times, period, phase_r):
+    """(1, S, 3) synthetic states [trunk, left joint, right joint]: the trunk oscillates at twice
+    the stride frequency, the right joint lags the left by phase_r strides."""
+    w = 2 * np.pi / period
+    return np.stack([0.1 * np.sin(2 * w * times), 0.5 * np.sin(w * times),
+                     0.5 * np.sin(w * (times - phase_r * period))], axis=1)[None]
+
+
+def test_mirror_permutation_swaps_sides_and_needs_twins():
+    assert mirror_permutation(["root_z", "l_hip", "r_hip", "l_knee", "r_knee"]).tolist() == [0, 2, 1, 4, 3]
+    with pytest.raises(ValueError, match="l_hip"):
+        mirror_permutation(["l_hip", "r_knee"])
+
+
+def test_periodicity_term_finds_half_stride_of_a_symmetric_gait():
+    """A walk-like trace (right half a stride behind the left, stride 1.0 s) returns to its mirror
+    image after 0.5 s (term 0, lag 0.5) and to itself after 1.0 s; a bound (left = right) is
+    mirror-periodic at its full stride; a drifting trace is not periodic at all; samples after
+    a fall count as not repeating."""
+    dt = 0.02
+    times = np.arange(0.0, 5.0 + 1e-9, dt)
+    perm = np.array([0, 2, 1])
+    walk = _gait_states(times, 1.0, 0.5)
+    term, lag = periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
+    assert term[0] < 1e-12 and lag[0] == pytest.approx(0.5)
+    term, lag = periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.6, 1.2, 2.0, 0.2, None)
+    assert term[0] < 1e-12 and lag[0] == pytest.approx(1.0)
+    bound = _gait_states(times, 0.8, 0.0)
+    term, lag = periodicity_term(bound, dt, np.array([5.0]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
+    assert term[0] < 1e-12 and lag[0] == pytest.approx(0.8)
+    drift = np.stack([times, 0.3 * times, -0.2 * times], axis=1)[None]  # a steady fall, never the same state
+    term, _ = periodicity_term(drift, dt, np.array([5.0]), 5.0, 0.25, 1.0, 2.0, 0.2, perm)
+    assert term[0] > 0.9
+    # the walk falls at 3.5 s: 1.5 s of the 3 s window are unsimulated and score 1
+    term, _ = periodicity_term(walk, dt, np.array([3.5]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
+    assert term[0] == pytest.approx(1.5 / 3.0, abs=0.01)
+    with pytest.raises(ValueError):
+        periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.25, 2.5, 2.0, 0.2, perm)  # lag beyond the window start
+
+
+def test_periodicity_meter_samples_every_nth_call_from_t0():
+    meter = PeriodicityMeter(2, 4, 1, every=3)
+    for k in range(12):
+        meter.offer(lambda k=k: np.full((2, 1), float(k)))
+    assert meter.samples[0, :, 0].tolist() == [0.0, 3.0, 6.0, 9.0]

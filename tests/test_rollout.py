@@ -272,6 +272,36 @@ def test_fixed_initial_state_applies_without_optimize_initial_state():
     assert a["qvel"][m.jnt_dofadr[m.joint("root_x").id]] == pytest.approx(0.8)
 
 
+def test_height_reference_stand_measures_falls_from_the_stand_not_a_crouched_start():
+    """A start crouched ~4 % below the stand is alive with the default (its own start as the
+    reference) and terminated at once with height_reference 'stand' and a 97 % threshold."""
+    m = build_model(SETTINGS)
+    layout = ReflexLayout.from_model(m, joint_offsets={"l_knee": 0.3, "r_knee": 0.3, "l_ankle": -0.4,
+                                                       "r_ankle": -0.4, "l_elbow": -0.3, "r_elbow": -0.3})
+    base = dict(duration=0.05, min_com_height=0.97, ground_contact=True)
+    own = _Worker(SimulationSettings(**base), layout)
+    stand = _Worker(SimulationSettings(**base, height_reference="stand"), layout)
+    st = own.initial_state(layout.mean())
+    d = mujoco.MjData(m)
+    d.qpos[:] = st["qpos"]
+    mujoco.mj_forward(m, d)
+    assert d.subtree_com[0, 2] < 0.97 * stand.stand_com_z  # the start is below the stand threshold
+    assert stand.stand_com_z == pytest.approx(1.1235, abs=0.01)
+    assert own.run(layout.mean()[None])["time_simulated"][0] > 0.02
+    assert stand.run(layout.mean()[None])["time_simulated"][0] <= 0.005 + 1e-9
+
+
+def test_periodicity_term_in_a_rollout_is_one_when_the_run_is_too_short():
+    """Rollouts report the periodicity term; a run shorter than the window start scores 1."""
+    m = build_model(SETTINGS)
+    layout = ReflexLayout.from_model(m)
+    out = _Worker(SimulationSettings(duration=0.3, min_com_height=0.5), layout).run(layout.mean()[None])
+    assert out["terms"]["periodicity"].tolist() == [1.0]
+    out = _Worker(SimulationSettings(duration=0.3, min_com_height=0.5, periodicity_start=0.2,
+                                     periodicity_min_lag=0.05, periodicity_max_lag=0.2), layout).run(layout.mean()[None])
+    assert 0.0 <= out["terms"]["periodicity"][0] <= 1.0
+
+
 # ------------------------------------------------------------------------------ gait-state option
 def test_muscle_limbs():
     from reflexctl.reflex import LIMB_ORDER, muscle_limbs
