@@ -239,6 +239,10 @@ class Optimization:
             return st
         o = self.c.optimizer
         limit = max_generations if max_generations is not None else o.max_generations
+        # an explicit limit extends a run that had stopped: max generations is then that limit,
+        # and the progress test looks only at generations after this point
+        self._progress_from = st["generation"] if st["stop"] else 0
+        st["stop"] = None
         np.random.set_state(st["rng"])
         es = st["es"]
         _Stop.requested = False
@@ -268,7 +272,7 @@ class Optimization:
                         "median": float(np.median(costs)), "sigma": float(es.sigma),
                         **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
                         "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) / dt, 3)})
-                    st["stop"] = self._stop_reason(st, costs)
+                    st["stop"] = self._stop_reason(st, costs, limit)
                     st["rng"] = np.random.get_state()
                     if improved:
                         self._write_best(st)
@@ -283,15 +287,16 @@ class Optimization:
             print(file=sys.stderr)
         return st
 
-    def _stop_reason(self, st: dict, costs: np.ndarray) -> str | None:
+    def _stop_reason(self, st: dict, costs: np.ndarray, limit: int) -> str | None:
         o = self.c.optimizer
         if o.target_fitness is not None and st["best_cost"] <= o.target_fitness:
             return "target fitness"
         if np.ptp(costs) <= o.flat_fitness_tol:
             return "flat fitness"
-        if _progress_stop([h["best"] for h in st["history"]], o.progress_window, o.min_progress):
+        recent = st["history"][getattr(self, "_progress_from", 0):]
+        if _progress_stop([h["best"] for h in recent], o.progress_window, o.min_progress):
             return "min progress"
-        if st["generation"] >= o.max_generations:
+        if st["generation"] >= max(limit, o.max_generations):  # a smaller explicit limit only pauses
             return "max generations"
         return None
 

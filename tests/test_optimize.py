@@ -35,6 +35,21 @@ def test_resume_equals_uninterrupted(tmp_path):
     assert (one["best_x"] == two["best_x"]).all()
 
 
+def test_stopped_run_extends_with_an_explicit_limit(tmp_path):
+    """A run that stopped at its campaign's max_generations returns at once on a plain resume,
+    continues to an explicit larger limit, and equals a run made with that limit from the
+    start for the generations they share."""
+    c = _campaign(tmp_path, max_generations=3)
+    done = Optimization(c, tmp_path / "run", progress=False).run()
+    assert done["stop"] == "max generations" and done["generation"] == 3
+    assert Optimization(c, tmp_path / "run", progress=False).run()["generation"] == 3
+    more = Optimization(c, tmp_path / "run", progress=False).run(max_generations=5)
+    assert more["generation"] == 5 and more["stop"] == "max generations"
+    ref = Optimization(_campaign(tmp_path, max_generations=5), tmp_path / "ref", progress=False).run()
+    strip = lambda rows: [r["best"] for r in rows]
+    assert strip(read_history(tmp_path / "run" / "history.csv")) == strip(read_history(tmp_path / "ref" / "history.csv"))
+
+
 def test_run_folder_contents(tmp_path):
     c = _campaign(tmp_path, max_generations=2)
     Optimization(c, tmp_path / "run", progress=False).run()
