@@ -267,8 +267,9 @@ def test_forelimb_biarticular_pair_can_extend_shoulder_and_elbow_together():
     """Lombard pairing: the biceps (shoulder extensor, elbow flexor) and the triceps long head
     (shoulder flexor, elbow extensor) can only extend both joints together if the biceps's
     shoulder/elbow moment-arm ratio exceeds the long head's. Without it one forelimb held at
-    most 0.49 BW (session 4); with it the coupled capacity covers a walk's peak forelimb load
-    (~0.6 BW)."""
+    most 0.49 BW (session 4); with it, and the infraspinatus in the supraspinatus group
+    (session 5), the coupled capacity covers a walk's peak forelimb load (~0.6 BW) with a
+    reserve (0.92 BW)."""
     from horse_mjcf.info import coupled_support_capacity
 
     m = horse_mjcf.load("17D50M")
@@ -278,7 +279,7 @@ def test_forelimb_biarticular_pair_can_extend_shoulder_and_elbow_together():
              for mu in ("biceps", "triceps_long")}
     assert ratio["biceps"] > ratio["triceps_long"], ratio
     bw, active = coupled_support_capacity(m, "LF", ("l_wrist",))
-    assert bw >= 0.6 and "l_biceps" in active and "l_triceps_long" in active
+    assert bw >= 0.85 and "l_biceps" in active and "l_triceps_long" in active
 
 
 def test_support_capacity_lever_arms_and_values():

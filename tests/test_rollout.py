@@ -79,13 +79,14 @@ def test_nan_row_does_not_spoil_the_batch(layout, params, local, case):
         bad[layout.select(["*.KL", "*.KF"])] *= 1e6
     batch = np.vstack([params[0], bad, params[2]])
     res = local.evaluate(batch)
-    assert res.fell[1] and res.time_simulated[1] < SETTINGS.duration
     if case == "speed":  # MuJoCo flags the instability and resets that row at once
-        assert res.time_simulated[1] == pytest.approx(SETTINGS.control_dt)
+        assert res.fell[1] and res.time_simulated[1] == pytest.approx(SETTINGS.control_dt)
+    # (huge gains make every excitation bang-bang 0 or 1; whether that row falls within 0.5 s
+    # depends on the model, so only its neighbours are checked)
     alone = local.evaluate(params[[0, 2]])
     _assert_same(alone, res, slice(None), [0, 2])
     res_bad = local.evaluate(bad[None])  # alone too: no crash even if it dies at its first step
-    assert res_bad.fell[0]
+    assert res_bad.fell[0] == res.fell[1] and res_bad.time_simulated[0] == res.time_simulated[1]
     assert np.isfinite(res_bad.terms["distance"][0])
 
 

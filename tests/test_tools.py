@@ -47,11 +47,13 @@ def test_force_feedback_seed_keeps_the_standing_excitation(tmp_path):
     """KF is set as asked and C0 moves so that the base's standing excitation u* (a fixed point
     u* = C0 + KF F(u*) + KL L in 'stand') is a fixed point of the seed too."""
     out = tmp_path / "seed.yaml"
-    proc, layout, worker, before, after = _run_force_feedback_seed(out, "--kf", "0.8", "--muscles", "vasti",
+    # KF 0.4 keeps both C0 inside [0, 1] with the session-5 stand (0.8 would clip the triceps')
+    proc, layout, worker, before, after = _run_force_feedback_seed(out, "--kf", "0.4", "--muscles", "vasti",
                                                                    "triceps_short")
     assert proc.returncode == 0, proc.stderr
+    assert "clipped" not in proc.stdout, proc.stdout
     for m in ("vasti", "triceps_short"):
-        assert after[layout.index(f"{m}.KF")] == 0.8
+        assert after[layout.index(f"{m}.KF")] == 0.4
         assert after[layout.index(f"{m}.C0")] < before[layout.index(f"{m}.C0")]
     changed = np.flatnonzero(after != before)
     assert sorted(layout.names[i] for i in changed) == sorted(

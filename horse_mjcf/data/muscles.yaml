@@ -175,8 +175,14 @@ muscles:
     crosses: {sct: [retract, 0.06], shoulder: [flex, 0.06]}
     path: [[torso, -0.15, 1.50], [scapula, 0.00, -0.10], [humerus, 0.60, -0.05]]
   supraspin:
-    members: supraspinatus
-    mass: [1.170, D, "mid-range of 0.793-1.546 kg (watson2007)"]
+    # Issue 6, session 5: the infraspinatus was in no group (horse_data lists it, 1.0-1.5 kg
+    # [E]); it inserts on the greater tubercle beside the supraspinatus and the paper's
+    # aggregation puts muscles of like sagittal action in one group, so it joins this one and
+    # keeps the supraspinatus' line of action (the infraspinatus' own sagittal arm changes
+    # sign with posture; it is mainly the shoulder's lateral collateral). Coupled forelimb
+    # support capacity 0.71 -> 0.92 BW (python -m horse_mjcf.info).
+    members: "supraspinatus + infraspinatus"
+    mass: [2.420, E, "supraspinatus mid-range 1.170 kg (watson2007) + infraspinatus ~1.25 kg (1.0-1.5, not found)"]
     fascicle: [0.086, D, "mid-range of 47-124 mm (watson2007)"]
     tuning: proximal
     delay: *hipdelay

@@ -32,19 +32,19 @@ parameters:
   lde.C0: 0.0
   lde.KL: 0.0
   lde.KF: 0.0
-  rhomboid.C0: 0.108966
+  rhomboid.C0: 0.054059
   rhomboid.KL: 0.0
   rhomboid.KF: 0.0
   serr_cerv.C0: 0.0
   serr_cerv.KL: 0.0
   serr_cerv.KF: 0.0
-  serr_thor.C0: 0.196115
+  serr_thor.C0: 0.097294
   serr_thor.KL: 0.0
   serr_thor.KF: 0.0
-  brachioceph.C0: 0.24955
+  brachioceph.C0: 0.083899
   brachioceph.KL: 0.0
   brachioceph.KF: 0.0
-  pect_desc.C0: 0.20262
+  pect_desc.C0: 0.072312
   pect_desc.KL: 0.0
   pect_desc.KF: 0.0
   pect_asc.C0: 0.0
@@ -53,19 +53,19 @@ parameters:
   lat_dorsi.C0: 0.0
   lat_dorsi.KL: 0.0
   lat_dorsi.KF: 0.0
-  supraspin.C0: 0.600241
+  supraspin.C0: 0.478767
   supraspin.KL: 0.0
   supraspin.KF: 0.0
   delt_teres.C0: 0.0
   delt_teres.KL: 0.0
   delt_teres.KF: 0.0
-  biceps.C0: 0.177531
+  biceps.C0: 0.0
   biceps.KL: 0.0
   biceps.KF: 0.0
-  triceps_long.C0: 0.410193
+  triceps_long.C0: 0.277326
   triceps_long.KL: 0.0
   triceps_long.KF: 0.0
-  triceps_short.C0: 0.326632
+  triceps_short.C0: 0.158282
   triceps_short.KL: 0.0
   triceps_short.KF: 0.0
   ecr.C0: 0.0

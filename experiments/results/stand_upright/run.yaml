@@ -1,5 +1,5 @@
 variant: 17D50M
-model_sha256: 548a1ca5b39fc0ce4d5573d28f36a7684b0858de241e203b7a5056edfd765bc4
+model_sha256: fe405e87132f604dc4f9cadd71ff261fb0fbb868f32bd7f633ae749249689960
 seed: 123
 parameters: 267
 free_parameters: 267
