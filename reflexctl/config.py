@@ -543,7 +543,10 @@ class MeasuresConfig:
     mirrored left-right when periodicity_mirror (the lag is then half a stride); each sample
     scores min(1, mean squared difference / periodicity_scale^2), samples after a fall 1, and
     the term is the window mean for the best lag in [periodicity_min_lag, periodicity_max_lag]
-    s: 0 for a gait that repeats exactly, 1 for one that never comes back.
+    s: 0 for a gait that repeats exactly, 1 for one that never comes back. speed_from: "com"
+    (default, SCONE's gait measure: the integral of the per-step COM speed score) or "support":
+    the gait measure of the mean speed min(COM distance, mean hoof distance) / time alive, so
+    that leaning or gliding the trunk over planted hooves earns no speed credit.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -564,6 +567,7 @@ class MeasuresConfig:
     periodicity_start: float = _leaf(1.0, _number(gt=0.0))  # s, start of the window
     periodicity_scale: float = _leaf(0.2, _number(gt=0.0))  # rms state difference scoring 1
     periodicity_mirror: bool = _leaf(True, _boolean)
+    speed_from: str = _leaf("com", _choice(("com", "support")))
 
     @property
     def speed_range(self) -> tuple[float, float]:

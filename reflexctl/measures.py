@@ -425,6 +425,7 @@ class MeasureAccumulator:
         stepping: ArrayLike | None = None,
         alternation: ArrayLike | None = None,
         periodicity: ArrayLike | None = None,
+        support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
 
@@ -438,6 +439,10 @@ class MeasureAccumulator:
             stepping: the :func:`stepping_term` per simulation, (N,), or None.
             alternation: the :func:`alternation_term` per simulation, (N,), or None.
             periodicity: the :func:`periodicity_term` per simulation, (N,), or None.
+            support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
+                None. When given, "gait" is the closed form :func:`gait_score` of the mean
+                speed min(COM distance, support distance) / time alive: a trunk that leans or
+                glides forward over planted hooves earns no speed credit.
 
         Returns:
             dict with
@@ -464,9 +469,15 @@ class MeasureAccumulator:
         effort_integral = (
             self.effort2_integral if effort_exponent == 2 else self.effort3_integral
         )
+        if support_distance is None:
+            gait = 1.0 - self.speed_score_integral / duration
+        else:
+            travelled = np.minimum(distance, self._batch("support_distance", support_distance, 1).astype(float))
+            speed = np.divide(travelled, self.time_alive, out=np.zeros(self.n), where=self.time_alive > 0)
+            gait = gait_score(self.time_alive, duration, speed, self.v_min, self.v_max)
         terms = {
             "mcot": cost_of_transport(self.energy, body_mass, distance),
-            "gait": 1.0 - self.speed_score_integral / duration,
+            "gait": gait,
             "joint_limit": self.joint_limit_integral / duration,
             "effort": effort_integral / duration,
         }

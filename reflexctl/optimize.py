@@ -57,7 +57,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         step_needs_support=c.measures.step_needs_support, alternation_fraction=c.measures.alternation_fraction,
         periodicity_min_lag=c.measures.periodicity_min_lag, periodicity_max_lag=c.measures.periodicity_max_lag,
         periodicity_start=c.measures.periodicity_start, periodicity_scale=c.measures.periodicity_scale,
-        periodicity_mirror=c.measures.periodicity_mirror,
+        periodicity_mirror=c.measures.periodicity_mirror, speed_from=c.measures.speed_from,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)

@@ -80,6 +80,7 @@ class SimulationSettings:
     periodicity_start: float = 1.0  # s: the periodicity window runs from here to the end
     periodicity_scale: float = 0.2  # rms state difference (rad; m; velocities x 0.1 s) that scores 1
     periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
+    speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
@@ -180,6 +181,8 @@ class _Worker:
         self.period_dadr = np.array([m.jnt_dofadr[j] for j in range(m.njnt)])
         names = [qnames[j] for j in range(m.njnt) if qnames[j] != "root_x"] + qnames
         self.period_mirror = mirror_permutation(names) if settings.periodicity_mirror else None
+        if settings.speed_from not in ("com", "support"):
+            raise ValueError(f"speed_from must be 'com' or 'support', got {settings.speed_from!r}")
         if settings.height_reference not in ("initial", "stand"):
             raise ValueError(f"height_reference must be 'initial' or 'stand', got {settings.height_reference!r}")
         self.stand_com_z = self._stand_com_height()
@@ -320,6 +323,8 @@ class _Worker:
         com0 = f["subtree_com"][:, 0, :].copy()
         fall_z = s.min_com_height * (com0[:, 2] if s.height_reference == "initial" else self.stand_com_z)
         last_com = com0.copy()  # COM at termination; com0 for a row dead at its first control step
+        hoof0 = f["xpos"][:, self.hoof_body, 0].copy()
+        last_hoof = hoof0.copy()
         state0 = batch.state.copy() if return_ctrl else None
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
         every = s.measure_every(record)
@@ -369,6 +374,7 @@ class _Worker:
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
             last_com = np.where(alive[:, None], com, last_com)
+            last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:
                 rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
             if stop_when_all_dead and not alive.any():
@@ -385,7 +391,8 @@ class _Worker:
                          effort_exponent=s.effort_exponent,
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
                          alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
-                         periodicity=periodic)
+                         periodicity=periodic,
+                         support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}
         if rec is not None:

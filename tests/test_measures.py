@@ -286,3 +286,18 @@ def test_periodicity_meter_samples_every_nth_call_from_t0():
     for k in range(12):
         meter.offer(lambda k=k: np.full((2, 1), float(k)))
     assert meter.samples[0, :, 0].tolist() == [0.0, 3.0, 6.0, 9.0]
+
+
+def test_support_distance_caps_the_speed_credit():
+    """With support_distance the gait measure scores the mean speed of min(COM, hoof) travel:
+    a trunk that moved 2 m over hooves that moved 0.5 m is scored at 0.5 m of travel."""
+    acc = MeasureAccumulator(2, 0.01, 0.9, 1.6)
+    for _ in range(400):
+        acc.update(np.array([True, True]), np.full(2, 500.0), np.full(2, 0.5), np.zeros((2, 1)), np.zeros((2, 1)))
+    args = (np.zeros(2), np.array([2.0, 2.0]), 4.0, 500.0, {"gait": 1.0})
+    plain = acc.result(*args)
+    capped = acc.result(*args, support_distance=np.array([0.5, 3.0]))
+    assert capped["gait"][0] == pytest.approx(gait_score(4.0, 4.0, 0.5 / 4.0, 0.9, 1.6))
+    assert capped["gait"][1] == pytest.approx(gait_score(4.0, 4.0, 2.0 / 4.0, 0.9, 1.6))  # COM is the lesser
+    assert capped["gait"][0] > capped["gait"][1]
+    assert plain["gait"][0] == pytest.approx(1.0 - speed_score(0.5, 0.9, 1.6))  # per-step COM score
