@@ -2,7 +2,8 @@
 # stand for 3 s with little effort, starting from the static-optimisation activations
 # (experiments/results/stand_static/params.yaml, made by `reflexctl static`); the cost
 # falls as CMA-ES tunes the reflex gains so that the horse stays up longer (the trunk is
-# set down so the hooves touch the floor; 40 generations reach ~2.3 s of the 3 s).
+# set down so the hooves touch the floor). Session 5 model: 60 generations of 20 stand the
+# whole 3 s from generation 30 (40 of 16 reached only 1.7 s), ~90 s on 2 cores.
 name: quickstart
 simulation:
   duration: 3.0
@@ -19,8 +20,8 @@ measures:
   speed_tolerance: 0.1
   weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.01, effort: 0.0}
 optimizer:
-  population: 16
+  population: 20
   sigma0: 0.5
-  max_generations: 40
+  max_generations: 60
   seed: 123
 output: ../runs
