@@ -1,0 +1,41 @@
+# Issue 6, session 5: the three session-5 measures together, from the upright stand instead of a
+# glide-basin controller: speed credit only for travel the hooves make too (speed_from: support),
+# a 10 s horizon (no glide lasts that long), the mirrored periodicity term over 2-10 s
+# (weight 50), alternation 30, stepping 50; walk posture offsets and a 1.0 m/s push; any speed
+# 0.4-1.4 m/s scores; fall threshold 85 % of the stand's COM height.
+name: walk_sup_st
+simulation:
+  duration: 10.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.0
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+    height_reference: stand
+controller:
+  symmetric: true
+  init_file: results/stand_upright/best.yaml
+  init_use: best
+  init_std_scale: 2.0
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 0.9
+  speed_tolerance: 0.5
+  speed_from: support
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0, alternation: 30.0,
+            periodicity: 50.0}
+  min_advance: 0.1
+  periodicity_start: 2.0
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 300
+  seed: 471
+  diagonal: true   # sep-CMA-ES
+output: ../runs
