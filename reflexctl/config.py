@@ -71,6 +71,8 @@ __all__ = [
 DEFAULT_VARIANTS: tuple[str, ...] = ("17D50M", "19D50M")
 LENGTH_OFFSET_MODES = ("none", "free", "rectified")
 INIT_USE_MODES = ("mean", "best")
+HEIGHT_REFERENCES = ("initial", "stand")  # termination.height_reference
+SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
      "periodicity": 0.0}
@@ -473,7 +475,7 @@ class Termination:
 
     min_com_height: float = _leaf(0.75, _number(gt=0.0, lt=1.0))
     max_pitch: float = _leaf(0.7, _number(gt=0.0))
-    height_reference: str = _leaf("initial", _choice(("initial", "stand")))
+    height_reference: str = _leaf("initial", _choice(HEIGHT_REFERENCES))
 
 
 @dataclass(frozen=True)
@@ -567,7 +569,7 @@ class MeasuresConfig:
     periodicity_start: float = _leaf(1.0, _number(gt=0.0))  # s, start of the window
     periodicity_scale: float = _leaf(0.2, _number(gt=0.0))  # rms state difference scoring 1
     periodicity_mirror: bool = _leaf(True, _boolean)
-    speed_from: str = _leaf("com", _choice(("com", "support")))
+    speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
 
     @property
     def speed_range(self) -> tuple[float, float]:

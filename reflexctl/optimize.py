@@ -240,8 +240,9 @@ class Optimization:
         o = self.c.optimizer
         limit = max_generations if max_generations is not None else o.max_generations
         # an explicit limit extends a run that had stopped: max generations is then that limit,
-        # and the progress test looks only at generations after this point
-        self._progress_from = st["generation"] if st["stop"] else 0
+        # and the progress test looks only at generations from here on (kept in the checkpoint)
+        if st["stop"]:
+            st["progress_from"] = st["generation"]
         st["stop"] = None
         np.random.set_state(st["rng"])
         es = st["es"]
@@ -293,7 +294,7 @@ class Optimization:
             return "target fitness"
         if np.ptp(costs) <= o.flat_fitness_tol:
             return "flat fitness"
-        recent = st["history"][getattr(self, "_progress_from", 0):]
+        recent = st["history"][st.get("progress_from", 0):]
         if _progress_stop([h["best"] for h in recent], o.progress_window, o.min_progress):
             return "min progress"
         if st["generation"] >= max(limit, o.max_generations):  # a smaller explicit limit only pauses

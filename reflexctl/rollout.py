@@ -33,6 +33,7 @@ import numpy as np
 import horse_mjcf
 from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
+from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
 from .measures import (AlternationMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
                        joint_limit_torque, mirror_permutation, periodicity_term, stepping_term)
@@ -84,6 +85,12 @@ class SimulationSettings:
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
+
+    def __post_init__(self) -> None:
+        if self.height_reference not in HEIGHT_REFERENCES:
+            raise ValueError(f"height_reference must be one of {HEIGHT_REFERENCES}, got {self.height_reference!r}")
+        if self.speed_from not in SPEED_SOURCES:
+            raise ValueError(f"speed_from must be one of {SPEED_SOURCES}, got {self.speed_from!r}")
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -181,20 +188,21 @@ class _Worker:
         self.period_dadr = np.array([m.jnt_dofadr[j] for j in range(m.njnt)])
         names = [qnames[j] for j in range(m.njnt) if qnames[j] != "root_x"] + qnames
         self.period_mirror = mirror_permutation(names) if settings.periodicity_mirror else None
-        if settings.speed_from not in ("com", "support"):
-            raise ValueError(f"speed_from must be 'com' or 'support', got {settings.speed_from!r}")
-        if settings.height_reference not in ("initial", "stand"):
-            raise ValueError(f"height_reference must be 'initial' or 'stand', got {settings.height_reference!r}")
         self.stand_com_z = self._stand_com_height()
 
     def _stand_com_height(self) -> float:
         """COM height, m, of the 'stand' keyframe with its lowest hoof sphere on the floor."""
         m, d = self.model, mujoco.MjData(self.model)
         mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
-        mujoco.mj_kinematics(m, d)
-        d.qpos[self.root_z_adr] -= (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
+        self._set_down(d)
         mujoco.mj_forward(m, d)
         return float(d.subtree_com[0, 2])
+
+    def _set_down(self, d: mujoco.MjData) -> None:
+        """Shift the trunk vertically so that the lowest hoof sphere touches the floor."""
+        m = self.model
+        mujoco.mj_kinematics(m, d)
+        d.qpos[self.root_z_adr] -= (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
 
     def periodicity_state(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
         """(N, D) state the periodicity term compares: qpos without root_x, qvel x 0.1 s."""
@@ -264,9 +272,7 @@ class _Worker:
         else:
             d.qvel[self.root_x_dof] = init.forward_speed[0]
         if self.s.ground_contact:
-            mujoco.mj_kinematics(m, d)
-            gap = (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
-            d.qpos[self.root_z_adr] -= gap
+            self._set_down(d)
         if self.s.stance_at_rest:
             self._stance_velocities(d)
         if self.layout.init_velocities:

@@ -365,3 +365,10 @@ def test_gait_state_uses_swing_gains_for_limbs_in_the_air():
             assert np.array_equal(u, np.where(swing, 1.0, 0.0)), (muscle, side)
             seen.update(swing.tolist())
     assert seen == {True, False}
+
+
+def test_settings_refuse_unknown_height_reference_and_speed_source():
+    with pytest.raises(ValueError, match="height_reference"):
+        SimulationSettings(height_reference="floor")
+    with pytest.raises(ValueError, match="speed_from"):
+        SimulationSettings(speed_from="trunk")
