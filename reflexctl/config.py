@@ -75,7 +75,7 @@ HEIGHT_REFERENCES = ("initial", "stand")  # termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "periodicity": 0.0}
+     "periodicity": 0.0, "assist": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -479,6 +479,23 @@ class Termination:
 
 
 @dataclass(frozen=True)
+class Assist:
+    """Training aid (0 = off, the default): springs on the trunk's vertical slide and pitch
+    hinge toward the 'stand' keyframe's height (hooves on the floor) and pitch, in N/m, N s/m,
+    N m/rad and N m s/rad. A curriculum optimises with the aid, then with less, and last without
+    it (assisted-training curricula, e.g. Yu, Turk & Liu 2018); only an unassisted replay shows a
+    gait. The measures' "assist" term is the mean aid load (|vertical force| + |pitch torque| /
+    1 m) per body weight over the duration, so a weight on it teaches the controller to lean on
+    the aid less.
+    """
+
+    height_stiffness: float = _leaf(0.0, _number(ge=0.0))
+    height_damping: float = _leaf(0.0, _number(ge=0.0))
+    pitch_stiffness: float = _leaf(0.0, _number(ge=0.0))
+    pitch_damping: float = _leaf(0.0, _number(ge=0.0))
+
+
+@dataclass(frozen=True)
 class SimulationConfig:
     """Rollout timing (all in s): physics step ``dt``, reflex update every ``control_dt``."""
 
@@ -487,6 +504,7 @@ class SimulationConfig:
     control_dt: float = _leaf(0.005, _number(gt=0.0))
     initial_state: InitialState = _section_field(InitialState)
     termination: Termination = _section_field(Termination)
+    assist: Assist = _section_field(Assist)
 
     @property
     def control_steps(self) -> int:

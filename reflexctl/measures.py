@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity")
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist")
 
 
 def cost_of_transport(
@@ -425,6 +425,7 @@ class MeasureAccumulator:
         stepping: ArrayLike | None = None,
         alternation: ArrayLike | None = None,
         periodicity: ArrayLike | None = None,
+        assist: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -439,6 +440,7 @@ class MeasureAccumulator:
             stepping: the :func:`stepping_term` per simulation, (N,), or None.
             alternation: the :func:`alternation_term` per simulation, (N,), or None.
             periodicity: the :func:`periodicity_term` per simulation, (N,), or None.
+            assist: mean training-aid load per body weight over the duration, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -452,7 +454,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity": as given (only when given);
+                "stepping", "alternation", "periodicity", "assist": as given (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -482,7 +484,7 @@ class MeasureAccumulator:
             "effort": effort_integral / duration,
         }
         for name, given in (("stepping", stepping), ("alternation", alternation),
-                            ("periodicity", periodicity)):  # shaping terms
+                            ("periodicity", periodicity), ("assist", assist)):  # shaping terms
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

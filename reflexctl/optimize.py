@@ -60,7 +60,11 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         periodicity_mirror=c.measures.periodicity_mirror, speed_from=c.measures.speed_from,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
-        joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel)
+        joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel,
+        assist_height_stiffness=c.simulation.assist.height_stiffness,
+        assist_height_damping=c.simulation.assist.height_damping,
+        assist_pitch_stiffness=c.simulation.assist.pitch_stiffness,
+        assist_pitch_damping=c.simulation.assist.pitch_damping)
 
 
 def layout_from_campaign(c: Campaign) -> ReflexLayout:

@@ -83,6 +83,10 @@ class SimulationSettings:
     periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
+    assist_height_stiffness: float = 0.0  # N/m: training aid, trunk slide spring toward the stand's height
+    assist_height_damping: float = 0.0  # N s/m
+    assist_pitch_stiffness: float = 0.0  # N m/rad: trunk pitch spring toward the stand's pitch
+    assist_pitch_damping: float = 0.0  # N m s/rad
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
 
@@ -91,6 +95,12 @@ class SimulationSettings:
             raise ValueError(f"height_reference must be one of {HEIGHT_REFERENCES}, got {self.height_reference!r}")
         if self.speed_from not in SPEED_SOURCES:
             raise ValueError(f"speed_from must be one of {SPEED_SOURCES}, got {self.speed_from!r}")
+
+    @property
+    def assisted(self) -> bool:
+        """Whether the training aid (trunk springs) is on."""
+        return any(v > 0 for v in (self.assist_height_stiffness, self.assist_height_damping,
+                                   self.assist_pitch_stiffness, self.assist_pitch_damping))
 
     def measure_every(self, record: bool = False) -> int:
         """Control steps per measure sample (1 when recording)."""
@@ -119,7 +129,39 @@ def build_model(settings: SimulationSettings) -> mujoco.MjModel:
     # an unstable simulation keeps its non-finite state (caught as a termination) instead of
     # being silently reset to qpos0 by MuJoCo
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+    if settings.assisted:
+        _add_assist(model, settings)
     return model
+
+
+def set_down(model: mujoco.MjModel, d: mujoco.MjData) -> None:
+    """Shift the trunk vertically so that the lowest hoof sphere touches the floor."""
+    mujoco.mj_kinematics(model, d)
+    hoofs = {model.body(horse_mjcf.HOOF_BODY[limb]).id for limb in LIMBS}
+    spheres = [g for g in range(model.ngeom) if model.geom_bodyid[g] in hoofs
+               and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE]
+    d.qpos[model.jnt_qposadr[model.joint("root_z").id]] -= (d.geom_xpos[spheres, 2] - model.geom_size[spheres, 0]).min()
+
+
+def stand_on_floor(model: mujoco.MjModel) -> mujoco.MjData:
+    """Data at the 'stand' keyframe with its lowest hoof sphere on the floor (kinematics done)."""
+    d = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, d, model.key("stand").id)
+    set_down(model, d)
+    mujoco.mj_forward(model, d)
+    return d
+
+
+def _add_assist(model: mujoco.MjModel, s: SimulationSettings) -> None:
+    """The training aid as MuJoCo joint springs and dampers on root_z and root_pitch, their
+    rest positions the stand's (so the aid acts inside every physics step)."""
+    d = stand_on_floor(model)
+    for joint, k, c in (("root_z", s.assist_height_stiffness, s.assist_height_damping),
+                        ("root_pitch", s.assist_pitch_stiffness, s.assist_pitch_damping)):
+        j = model.joint(joint).id
+        model.jnt_stiffness[j] += k
+        model.qpos_spring[model.jnt_qposadr[j]] = d.qpos[model.jnt_qposadr[j]]
+        model.dof_damping[model.jnt_dofadr[j]] += c
 
 
 def muscle_passive_force(l_norm: np.ndarray, f0: np.ndarray, lmax: float = LMAX, fpmax: float = FPMAX) -> np.ndarray:
@@ -188,21 +230,17 @@ class _Worker:
         self.period_dadr = np.array([m.jnt_dofadr[j] for j in range(m.njnt)])
         names = [qnames[j] for j in range(m.njnt) if qnames[j] != "root_x"] + qnames
         self.period_mirror = mirror_permutation(names) if settings.periodicity_mirror else None
-        self.stand_com_z = self._stand_com_height()
+        self.stand_com_z = float(stand_on_floor(m).subtree_com[0, 2])
+        self.weight = self.energetics.body_mass * float(-m.opt.gravity[2])  # N
+        self.assist_joints = [m.joint(j).id for j in ("root_z", "root_pitch")] if settings.assisted else []
 
-    def _stand_com_height(self) -> float:
-        """COM height, m, of the 'stand' keyframe with its lowest hoof sphere on the floor."""
-        m, d = self.model, mujoco.MjData(self.model)
-        mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
-        self._set_down(d)
-        mujoco.mj_forward(m, d)
-        return float(d.subtree_com[0, 2])
-
-    def _set_down(self, d: mujoco.MjData) -> None:
-        """Shift the trunk vertically so that the lowest hoof sphere touches the floor."""
-        m = self.model
-        mujoco.mj_kinematics(m, d)
-        d.qpos[self.root_z_adr] -= (d.geom_xpos[self.hoof_geoms, 2] - m.geom_size[self.hoof_geoms, 0]).min()
+    def assist_load(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+        """(N,) training-aid load per body weight: (|vertical force| + |pitch torque| / 1 m) / (m g)."""
+        m, out = self.model, np.zeros(qpos.shape[0])
+        for j in self.assist_joints:
+            qa, da = m.jnt_qposadr[j], m.jnt_dofadr[j]
+            out += np.abs(m.jnt_stiffness[j] * (m.qpos_spring[qa] - qpos[:, qa]) - m.dof_damping[da] * qvel[:, da])
+        return out / self.weight
 
     def periodicity_state(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
         """(N, D) state the periodicity term compares: qpos without root_x, qvel x 0.1 s."""
@@ -272,7 +310,7 @@ class _Worker:
         else:
             d.qvel[self.root_x_dof] = init.forward_speed[0]
         if self.s.ground_contact:
-            self._set_down(d)
+            set_down(self.model, d)
         if self.s.stance_at_rest:
             self._stance_velocities(d)
         if self.layout.init_velocities:
@@ -344,6 +382,7 @@ class _Worker:
         p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
+        assist_integral = np.zeros(n)  # s x body weights
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -379,6 +418,8 @@ class _Worker:
                        np.where(alive[:, None], tau, 0.0), u)
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
+            if self.assist_joints:
+                assist_integral += np.where(alive, self.assist_load(qpos, qvel) * acc.dt, 0.0)
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:
@@ -397,7 +438,7 @@ class _Worker:
                          effort_exponent=s.effort_exponent,
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
                          alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
-                         periodicity=periodic,
+                         periodicity=periodic, assist=assist_integral / s.duration,
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -61,7 +61,7 @@ def test_minimal_campaign_gets_every_default(tmp_path):
 def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
-                                  "alternation": 0.0, "periodicity": 0.0}
+                                  "alternation": 0.0, "periodicity": 0.0, "assist": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -205,6 +205,7 @@ def test_wrong_types(data, key, text):
         ({"measures": {"speed_from": "trunk"}}, "measures.speed_from", "com, support"),
         ({"simulation": {"termination": {"height_reference": "floor"}}}, "simulation.termination.height_reference",
          "initial, stand"),
+        ({"simulation": {"assist": {"pitch_damping": -5.0}}}, "simulation.assist.pitch_damping", ">= 0"),
         ({"name": "my run"}, "name", "letters, digits"),
         ({"model": {"variant": "21D50M"}}, "model.variant", "one of 17D50M, 19D50M"),
     ],

@@ -1,0 +1,43 @@
+# Issue 6, session 6, curriculum stage 1 of an assisted-training curriculum: the trunk hangs in
+# soft springs toward the stand's height (3e4 N/m: 0.56 BW at 0.1 m sag, ~0.9 BW at the fall line) and pitch
+# (2e4 N m/rad), so a sag is caught before it ends a rollout and the optimiser can look for stepping cycles
+# that carry the horse forward at 0.9-1.6 m/s; the assist term (weight 50) charges the mean aid
+# load in body weights. Later stages (walk_assist2, ...) start from this best with weaker
+# springs; only an unassisted replay counts. Pure reflex controller, from walk_sup_st's best.
+name: walk_assist
+simulation:
+  duration: 10.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.25
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+    height_reference: stand
+  assist: {height_stiffness: 3.0e4, height_damping: 3000.0, pitch_stiffness: 2.0e4, pitch_damping: 1000.0}
+controller:
+  symmetric: true
+  init_file: results/walk_sup_st/best.yaml
+  init_use: best
+  init_std_scale: 2.0
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 1.25
+  speed_tolerance: 0.35
+  speed_from: support
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0, alternation: 30.0,
+            periodicity: 50.0, assist: 50.0}
+  min_advance: 0.1
+  periodicity_start: 2.0
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 300
+  seed: 481
+  diagonal: true   # sep-CMA-ES
+output: ../runs
