@@ -1,9 +1,10 @@
-# Issue 6, session 6, curriculum stage 1 of an assisted-training curriculum: the trunk hangs in
-# soft springs toward the stand's height (3e4 N/m: 0.56 BW at 0.1 m sag, ~0.9 BW at the fall line) and pitch
-# (2e4 N m/rad), so a sag is caught before it ends a rollout and the optimiser can look for stepping cycles
-# that carry the horse forward at 0.9-1.6 m/s; the assist term (weight 50) charges the mean aid
-# load in body weights. Later stages (walk_assist2, ...) start from this best with weaker
-# springs; only an unassisted replay counts. Pure reflex controller, from walk_sup_st's best.
+# Issue 6, session 6, stage 1 of an assisted-training curriculum: an upward force on the torso
+# (spring 5e4 N/m and damper toward the stand's root height, capped at 0.5 body weight, so the
+# limbs must carry at least half the weight or the horse sinks to the fall line) and a pitch
+# torque (2e4 N m/rad, capped at 0.3 BW x 1 m) catch stumbles while the optimiser looks for
+# stepping cycles that carry the horse forward at 0.9-1.6 m/s; the assist term (weight 30)
+# charges the mean aid load in body weights. Later stages start from this best with a lower cap;
+# only an unassisted replay counts. Pure reflex controller, from walk_sup_st's best.
 name: walk_assist
 simulation:
   duration: 10.0
@@ -18,7 +19,8 @@ simulation:
   termination:
     min_com_height: 0.85
     height_reference: stand
-  assist: {height_stiffness: 3.0e4, height_damping: 3000.0, pitch_stiffness: 2.0e4, pitch_damping: 1000.0}
+  assist: {height_stiffness: 5.0e4, height_damping: 3000.0, max_force: 0.5, pitch_stiffness: 2.0e4, pitch_damping: 1000.0,
+           max_torque: 0.3}
 controller:
   symmetric: true
   init_file: results/walk_sup_st/best.yaml
@@ -31,7 +33,7 @@ measures:
   speed_tolerance: 0.35
   speed_from: support
   weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0, alternation: 30.0,
-            periodicity: 50.0, assist: 50.0}
+            periodicity: 50.0, assist: 30.0}
   min_advance: 0.1
   periodicity_start: 2.0
 optimizer:

@@ -480,19 +480,22 @@ class Termination:
 
 @dataclass(frozen=True)
 class Assist:
-    """Training aid (0 = off, the default): springs on the trunk's vertical slide and pitch
-    hinge toward the 'stand' keyframe's height (hooves on the floor) and pitch, in N/m, N s/m,
-    N m/rad and N m s/rad. A curriculum optimises with the aid, then with less, and last without
-    it (assisted-training curricula, e.g. Yu, Turk & Liu 2018); only an unassisted replay shows a
-    gait. The measures' "assist" term is the mean aid load (|vertical force| + |pitch torque| /
-    1 m) per body weight over the duration, so a weight on it teaches the controller to lean on
-    the aid less.
+    """Training aid (0 = off, the default): a force and a torque on the torso from springs and
+    dampers toward the 'stand' keyframe's root height (hooves on the floor) and pitch, in N/m,
+    N s/m, N m/rad and N m s/rad, recomputed every controller step. The force only pushes up and
+    is capped at max_force body weights, so the limbs must carry the rest or the horse sinks to
+    the fall line; the torque is capped at +-max_torque body weights x 1 m. A curriculum
+    optimises with the aid, then with less, and last without it (assisted-training curricula,
+    e.g. Yu, Turk & Liu 2018); only an unassisted replay shows a gait. The measures' "assist"
+    term is the mean aid load (|force| + |torque| / 1 m) per body weight over the duration.
     """
 
     height_stiffness: float = _leaf(0.0, _number(ge=0.0))
     height_damping: float = _leaf(0.0, _number(ge=0.0))
     pitch_stiffness: float = _leaf(0.0, _number(ge=0.0))
     pitch_damping: float = _leaf(0.0, _number(ge=0.0))
+    max_force: float = _leaf(1.0, _number(gt=0.0))  # body weights
+    max_torque: float = _leaf(1.0, _number(gt=0.0))  # body weights x 1 m
 
 
 @dataclass(frozen=True)

@@ -64,7 +64,8 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         assist_height_stiffness=c.simulation.assist.height_stiffness,
         assist_height_damping=c.simulation.assist.height_damping,
         assist_pitch_stiffness=c.simulation.assist.pitch_stiffness,
-        assist_pitch_damping=c.simulation.assist.pitch_damping)
+        assist_pitch_damping=c.simulation.assist.pitch_damping, assist_max_force=c.simulation.assist.max_force,
+        assist_max_torque=c.simulation.assist.max_torque)
 
 
 def layout_from_campaign(c: Campaign) -> ReflexLayout:

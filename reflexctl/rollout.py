@@ -87,6 +87,8 @@ class SimulationSettings:
     assist_height_damping: float = 0.0  # N s/m
     assist_pitch_stiffness: float = 0.0  # N m/rad: trunk pitch spring toward the stand's pitch
     assist_pitch_damping: float = 0.0  # N m s/rad
+    assist_max_force: float = 1.0  # body weights: the aid pushes up, never more than this
+    assist_max_torque: float = 1.0  # body weights x 1 m: pitch torque limit
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
 
@@ -129,8 +131,6 @@ def build_model(settings: SimulationSettings) -> mujoco.MjModel:
     # an unstable simulation keeps its non-finite state (caught as a termination) instead of
     # being silently reset to qpos0 by MuJoCo
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
-    if settings.assisted:
-        _add_assist(model, settings)
     return model
 
 
@@ -150,18 +150,6 @@ def stand_on_floor(model: mujoco.MjModel) -> mujoco.MjData:
     set_down(model, d)
     mujoco.mj_forward(model, d)
     return d
-
-
-def _add_assist(model: mujoco.MjModel, s: SimulationSettings) -> None:
-    """The training aid as MuJoCo joint springs and dampers on root_z and root_pitch, their
-    rest positions the stand's (so the aid acts inside every physics step)."""
-    d = stand_on_floor(model)
-    for joint, k, c in (("root_z", s.assist_height_stiffness, s.assist_height_damping),
-                        ("root_pitch", s.assist_pitch_stiffness, s.assist_pitch_damping)):
-        j = model.joint(joint).id
-        model.jnt_stiffness[j] += k
-        model.qpos_spring[model.jnt_qposadr[j]] = d.qpos[model.jnt_qposadr[j]]
-        model.dof_damping[model.jnt_dofadr[j]] += c
 
 
 def muscle_passive_force(l_norm: np.ndarray, f0: np.ndarray, lmax: float = LMAX, fpmax: float = FPMAX) -> np.ndarray:
@@ -230,17 +218,25 @@ class _Worker:
         self.period_dadr = np.array([m.jnt_dofadr[j] for j in range(m.njnt)])
         names = [qnames[j] for j in range(m.njnt) if qnames[j] != "root_x"] + qnames
         self.period_mirror = mirror_permutation(names) if settings.periodicity_mirror else None
-        self.stand_com_z = float(stand_on_floor(m).subtree_com[0, 2])
+        stand = stand_on_floor(m)
+        self.stand_com_z = float(stand.subtree_com[0, 2])
         self.weight = self.energetics.body_mass * float(-m.opt.gravity[2])  # N
-        self.assist_joints = [m.joint(j).id for j in ("root_z", "root_pitch")] if settings.assisted else []
+        self.assist_ref = (float(stand.qpos[self.root_z_adr]), float(stand.qpos[self.pitch_adr]))  # m, rad
+        self.torso = m.body("torso").id
 
-    def assist_load(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
-        """(N,) training-aid load per body weight: (|vertical force| + |pitch torque| / 1 m) / (m g)."""
-        m, out = self.model, np.zeros(qpos.shape[0])
-        for j in self.assist_joints:
-            qa, da = m.jnt_qposadr[j], m.jnt_dofadr[j]
-            out += np.abs(m.jnt_stiffness[j] * (m.qpos_spring[qa] - qpos[:, qa]) - m.dof_damping[da] * qvel[:, da])
-        return out / self.weight
+    def assist_wrench(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Training aid on the torso: upward force, N, and pitch torque, N m, each (N,).
+
+        Springs and dampers toward the stand's root height and pitch; the force only pushes up
+        and is capped at assist_max_force body weights, the torque at +-assist_max_torque x m g x 1 m.
+        """
+        s, (z0, p0) = self.s, self.assist_ref
+        za, pa = self.root_z_adr, self.pitch_adr
+        zd, pd = self.model.jnt_dofadr[self.model.joint("root_z").id], self.model.jnt_dofadr[self.model.joint("root_pitch").id]
+        force = s.assist_height_stiffness * (z0 - qpos[:, za]) - s.assist_height_damping * qvel[:, zd]
+        torque = s.assist_pitch_stiffness * (p0 - qpos[:, pa]) - s.assist_pitch_damping * qvel[:, pd]
+        return (np.clip(force, 0.0, s.assist_max_force * self.weight),
+                np.clip(torque, -s.assist_max_torque * self.weight, s.assist_max_torque * self.weight))
 
     def periodicity_state(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
         """(N, D) state the periodicity term compares: qpos without root_x, qvel x 0.1 s."""
@@ -356,7 +352,7 @@ class _Worker:
         muscle_limb = np.array(self.layout.muscle_limb, dtype=int)
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
-                  "actuator_velocity", "actuator_force", "subtree_com", "xpos")
+                  "actuator_velocity", "actuator_force", "subtree_com", "xpos") + (("xfrc_applied",) if s.assisted else ())
         f = {k: batch.bind(k) for k in fields}  # every bound output is copied after each step call
         for i in range(n):
             st = self.initial_state(params[i], _row(gains, i))
@@ -397,6 +393,12 @@ class _Worker:
             f["ctrl"][:] = u
             if ctrl_hist is not None:
                 ctrl_hist[:, step] = u
+            if s.assisted:
+                lift, torque = self.assist_wrench(f["qpos"], f["qvel"])
+                lift, torque = np.where(alive, lift, 0.0), np.where(alive, torque, 0.0)
+                f["xfrc_applied"][:, self.torso, 2] = lift
+                f["xfrc_applied"][:, self.torso, 4] = torque  # about world y, the root_pitch axis
+                assist_integral += (np.abs(lift) + np.abs(torque)) / self.weight * s.dt * s.control_steps
             batch.step(nstep=s.control_steps)
             t_now += s.control_steps * s.dt
             period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
@@ -418,8 +420,6 @@ class _Worker:
                        np.where(alive[:, None], tau, 0.0), u)
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
-            if self.assist_joints:
-                assist_integral += np.where(alive, self.assist_load(qpos, qvel) * acc.dt, 0.0)
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:
