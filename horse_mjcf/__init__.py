@@ -12,7 +12,7 @@ import mujoco
 
 from .variants import HOOF_BODY, LIMB_ORDER, MODELS_DIR, VARIANTS, check_variant
 
-__all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep"]
+__all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep", "add_reciprocal_apparatus"]
 
 
 def model_path(variant: str = "17D50M") -> Path:
@@ -31,6 +31,14 @@ def set_timestep(spec: mujoco.MjSpec, timestep: float, delay_scale: float = 1.0,
     from .build import set_timestep as _set
 
     return _set(spec, timestep, delay_scale, delays)
+
+
+def add_reciprocal_apparatus(spec: mujoco.MjSpec, ratio: float | None = None, stiffness: float | None = None,
+                             slack_deg: float | None = None) -> mujoco.MjSpec:
+    """Couple each hind stifle and hock by a passive tendon spring, in place (see build)."""
+    from .build import add_reciprocal_apparatus as _add
+
+    return _add(spec, ratio, stiffness, slack_deg)
 
 
 def load(variant: str = "17D50M") -> mujoco.MjModel:

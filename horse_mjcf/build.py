@@ -383,6 +383,31 @@ def build_spec(variant: str = "17D50M") -> mujoco.MjSpec:
     return spec
 
 
+def add_reciprocal_apparatus(spec: mujoco.MjSpec, ratio: float | None = None, stiffness: float | None = None,
+                             slack_deg: float | None = None) -> mujoco.MjSpec:
+    """Add the hind limbs' reciprocal apparatus to a horse spec, in place.
+
+    One fixed tendon per side, length = hock flexion - ratio x stifle flexion (rad, 0 at
+    'stand'), with a spring of ``stiffness`` N m/rad outside +-slack_deg: flexing the stifle
+    flexes the hock and the reverse, as the peroneus tertius and the SDF make them do. Values
+    left None come from joints.yaml (reciprocal_*). Named ``<side>_reciprocal``.
+    """
+    jp = load_tables().joint_params
+    ratio = jp["reciprocal_ratio"].value if ratio is None else ratio
+    stiffness = jp["reciprocal_stiffness"].value if stiffness is None else stiffness
+    slack = math.radians(jp["reciprocal_slack"].value if slack_deg is None else slack_deg)
+    joints = load_tables().joints
+    names = {j.name for j in spec.joints}
+    for side in ("l", "r"):
+        knee, ankle = f"{side}_knee", f"{side}_ankle"
+        if knee not in names or ankle not in names:
+            raise ValueError(f"reciprocal apparatus needs joints {knee} and {ankle}")
+        ten = spec.add_tendon(name=f"{side}_reciprocal", stiffness=stiffness, springlength=[-slack, slack], group=5)
+        ten.wrap_joint(ankle, float(joints["ankle"].directions["flex"]))
+        ten.wrap_joint(knee, -ratio * float(joints["knee"].directions["flex"]))
+    return spec
+
+
 def rigid_horse(spec: mujoco.MjSpec) -> mujoco.MjSpec:
     """A copy of a horse spec with every limb joint welded at 'stand' (root kept, no keyframes)."""
     rigid = mujoco.MjSpec.from_string(spec.to_xml())
@@ -390,7 +415,7 @@ def rigid_horse(spec: mujoco.MjSpec) -> mujoco.MjSpec:
         if not j.name.startswith("root_"):
             rigid.delete(j)
     for t in list(rigid.tendons):
-        if t.name.endswith("_limit"):
+        if t.name.endswith(("_limit", "_reciprocal")):
             rigid.delete(t)
     for k in list(rigid.keys):
         rigid.delete(k)

@@ -430,9 +430,14 @@ def _map_field(check: _NameMap) -> Any:
 
 @dataclass(frozen=True)
 class ModelConfig:
-    """Which horse model variant to simulate (``17D50M``: MTP locked; ``19D50M``: unlocked)."""
+    """Which horse model variant to simulate (``17D50M``: MTP locked; ``19D50M``: unlocked).
+
+    reciprocal_apparatus: couple each hind stifle and hock by a passive tendon spring (the
+    peroneus tertius / SDF link; joints.yaml reciprocal_*), not in the study's model.
+    """
 
     variant: str = _leaf("17D50M", _choice(lambda context: context.variants))
+    reciprocal_apparatus: bool = _leaf(False, _boolean)
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,7 @@ class SimulationSettings:
     """Everything a rollout needs besides the parameters. Times in s, speeds in m/s."""
 
     variant: str = "17D50M"
+    reciprocal_apparatus: bool = False  # couple each hind stifle and hock (horse_mjcf.add_reciprocal_apparatus)
     duration: float = 10.0
     dt: float = 0.001
     control_dt: float = 0.005
@@ -122,6 +123,8 @@ class SimulationSettings:
 def build_model(settings: SimulationSettings) -> mujoco.MjModel:
     """The horse variant with the settings' timestep and reflex delays."""
     spec = horse_mjcf.spec(settings.variant)
+    if settings.reciprocal_apparatus:
+        horse_mjcf.add_reciprocal_apparatus(spec)
     overrides = {}
     for muscle, delay in settings.delay_overrides.items():
         overrides[f"{muscle}_len_delayed"] = delay

@@ -303,3 +303,25 @@ def test_support_capacity_lever_arms_and_values():
             axis_x = d.xanchor[m.joint(joint).id, 0]
             assert abs(abs(need) - abs(sole_x - axis_x) * weight) < 1e-6 * weight, joint
             assert capacity > 0 and bw > 0
+
+
+def test_reciprocal_apparatus_links_stifle_and_hock():
+    """With the option, flexing the stifle beyond the slack pulls the hock into flexion (and the
+    stifle back), with the tabled stiffness; at 'stand' the link is slack; off, nothing links them."""
+    jp = load_tables().joint_params
+    k, slack = jp["reciprocal_stiffness"].value, math.radians(jp["reciprocal_slack"].value)
+    for linked in (False, True):
+        spec = horse_mjcf.spec("17D50M")
+        if linked:
+            horse_mjcf.add_reciprocal_apparatus(spec)
+        m = spec.compile()
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
+        mujoco.mj_forward(m, d)
+        knee, ankle = m.joint("r_knee"), m.joint("r_ankle")
+        assert d.qfrc_passive[ankle.dofadr[0]] == pytest.approx(0.0, abs=1e-9)  # slack at stand
+        d.qpos[knee.qposadr[0]] += 0.3  # stifle flexion is positive, hock flexion negative
+        mujoco.mj_forward(m, d)
+        expected = k * (0.3 - slack) if linked else 0.0
+        assert -d.qfrc_passive[ankle.dofadr[0]] == pytest.approx(expected, rel=1e-6, abs=1e-9)
+        assert -d.qfrc_passive[knee.dofadr[0]] == pytest.approx(expected, rel=1e-6, abs=1e-9)

@@ -337,6 +337,16 @@ def test_assist_is_read_from_the_campaign(tmp_path):
     assert s.assisted and not settings_from_campaign(campaign_from_dict({"name": "x"})).assisted
 
 
+def test_reciprocal_apparatus_is_read_from_the_campaign():
+    from reflexctl.config import campaign_from_dict
+    from reflexctl.optimize import settings_from_campaign
+
+    s = settings_from_campaign(campaign_from_dict({"name": "x", "model": {"reciprocal_apparatus": True}}))
+    names = {build_model(s).tendon(i).name for i in range(build_model(s).ntendon)}
+    assert {"l_reciprocal", "r_reciprocal"} <= names
+    assert "l_reciprocal" not in {build_model(SETTINGS).tendon(i).name for i in range(build_model(SETTINGS).ntendon)}
+
+
 # ------------------------------------------------------------------------------ gait-state option
 def test_muscle_limbs():
     from reflexctl.reflex import LIMB_ORDER, muscle_limbs

@@ -14,6 +14,13 @@ limit_damping: [0.0, E, "no extra damping in the limit spring; joint damping bel
 joint_damping: [1.0, E, "N m s/rad, small viscous joint damping for all limb hinges (synovial friction)"]
 hard_stop_margin: [10.0, E, "deg beyond the soft range where a rigid MuJoCo limit (bone stop) engages"]
 root_damping: [0.0, E, "no damping on the root degrees of freedom"]
+# Reciprocal apparatus (optional, horse_mjcf.add_reciprocal_apparatus; off in the committed XMLs,
+# as in the study's model): the tendinous peroneus tertius (cranial) and the hind SDF (caudal)
+# link stifle and hock so that they flex and extend together. Modelled as one passive fixed
+# tendon per hind limb on (hock flexion - ratio x stifle flexion), a spring beyond the slack.
+reciprocal_ratio: [1.0, E, "hock flexion per stifle flexion; the two joints move nearly 1:1 in the horse"]
+reciprocal_stiffness: [10000.0, E, "N m/rad beyond the slack: tendinous straps, far stiffer than the 500 N m/rad joint-limit springs"]
+reciprocal_slack: [3.0, E, "deg of play either side of the stand's stifle-hock relation"]
 
 joints:
   sct:      {child: scapula,      directions: {retract: 1, protract: -1}, range: [[-25, 25], E, "scapular rotation +-25 deg"], tuning: [[-15, 15], E, "locomotion range of motion (walk/trot), narrower than the limit range"], locked_in: []}
