@@ -84,9 +84,9 @@ class SimulationSettings:
     periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
-    assist_height_stiffness: float = 0.0  # N/m: training aid, trunk slide spring toward the stand's height
+    assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
     assist_height_damping: float = 0.0  # N s/m
-    assist_pitch_stiffness: float = 0.0  # N m/rad: trunk pitch spring toward the stand's pitch
+    assist_pitch_stiffness: float = 0.0  # N m/rad: training aid, torso torque toward the stand's pitch
     assist_pitch_damping: float = 0.0  # N m s/rad
     assist_max_force: float = 1.0  # body weights: the aid pushes up, never more than this
     assist_max_torque: float = 1.0  # body weights x 1 m: pitch torque limit
@@ -101,7 +101,7 @@ class SimulationSettings:
 
     @property
     def assisted(self) -> bool:
-        """Whether the training aid (trunk springs) is on."""
+        """Whether the training aid (torso force and torque) is on."""
         return any(v > 0 for v in (self.assist_height_stiffness, self.assist_height_damping,
                                    self.assist_pitch_stiffness, self.assist_pitch_damping))
 
@@ -137,12 +137,17 @@ def build_model(settings: SimulationSettings) -> mujoco.MjModel:
     return model
 
 
+def hoof_spheres(model: mujoco.MjModel) -> np.ndarray:
+    """Geom ids of the hoof contact spheres (all limbs)."""
+    hoofs = {model.body(horse_mjcf.HOOF_BODY[limb]).id for limb in LIMBS}
+    return np.array([g for g in range(model.ngeom) if model.geom_bodyid[g] in hoofs
+                     and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE])
+
+
 def set_down(model: mujoco.MjModel, d: mujoco.MjData) -> None:
     """Shift the trunk vertically so that the lowest hoof sphere touches the floor."""
     mujoco.mj_kinematics(model, d)
-    hoofs = {model.body(horse_mjcf.HOOF_BODY[limb]).id for limb in LIMBS}
-    spheres = [g for g in range(model.ngeom) if model.geom_bodyid[g] in hoofs
-               and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE]
+    spheres = hoof_spheres(model)
     d.qpos[model.jnt_qposadr[model.joint("root_z").id]] -= (d.geom_xpos[spheres, 2] - model.geom_size[spheres, 0]).min()
 
 
@@ -207,8 +212,7 @@ class _Worker:
         self.offset_qadr = np.array([m.jnt_qposadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
                                      else -1 for j in layout.init_joints], dtype=int)
         self.root_z_adr = m.jnt_qposadr[m.joint("root_z").id]
-        self.hoof_geoms = np.array([g for g in range(m.ngeom) if m.geom_bodyid[g] in set(self.hoof_body.tolist())
-                                    and m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE])
+        self.hoof_geoms = hoof_spheres(m)
         self.hoof_geoms_of = [np.array([g for g in self.hoof_geoms if m.geom_bodyid[g] == b]) for b in self.hoof_body]
         self.limb_dofs = [self._chain_dofs(b) for b in self.hoof_body]
         # qvel address of each initial-state joint (-1: absent), for init.<joint>.vel
@@ -226,6 +230,7 @@ class _Worker:
         self.weight = self.energetics.body_mass * float(-m.opt.gravity[2])  # N
         self.assist_ref = (float(stand.qpos[self.root_z_adr]), float(stand.qpos[self.pitch_adr]))  # m, rad
         self.torso = m.body("torso").id
+        self.assist_dofs = (m.jnt_dofadr[m.joint("root_z").id], m.jnt_dofadr[self.model.joint("root_pitch").id])
 
     def assist_wrench(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Training aid on the torso: upward force, N, and pitch torque, N m, each (N,).
@@ -235,7 +240,7 @@ class _Worker:
         """
         s, (z0, p0) = self.s, self.assist_ref
         za, pa = self.root_z_adr, self.pitch_adr
-        zd, pd = self.model.jnt_dofadr[self.model.joint("root_z").id], self.model.jnt_dofadr[self.model.joint("root_pitch").id]
+        zd, pd = self.assist_dofs
         force = s.assist_height_stiffness * (z0 - qpos[:, za]) - s.assist_height_damping * qvel[:, zd]
         torque = s.assist_pitch_stiffness * (p0 - qpos[:, pa]) - s.assist_pitch_damping * qvel[:, pd]
         return (np.clip(force, 0.0, s.assist_max_force * self.weight),
@@ -342,9 +347,12 @@ class _Worker:
         stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
         for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
         each control step (held for control_steps physics steps), and "state0" (n, nstate),
-        the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop.
+        the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop (not
+        with the training aid on: its torso wrench is not part of ctrl).
         """
         s, m = self.s, self.model
+        if return_ctrl and s.assisted:
+            raise ValueError("return_ctrl: an assisted rollout cannot be replayed open loop (the aid is not in ctrl)")
         params = np.atleast_2d(params)
         n = params.shape[0]
         gains = self.layout.gains(params)
