@@ -16,3 +16,16 @@ def test_committed_standing_controller_stands_5_s_upright():
     assert metrics["terms"]["joint_limit"] < 10.0  # N m s/s: muscles hold it, not the limit springs
     assert metrics["terms"]["stepping"] == 1.0  # standing: no limb takes a step
     assert metrics["terms"]["alternation"] == 1.0  # all four hooves down: no limb alone in its girdle
+
+
+def test_committed_20_s_locomotion_lives_20_s_and_keeps_stepping():
+    """walk_sup_st20 (seed 474, pure reflex): the first controller that moves forward for the
+    whole 20 s. Not yet the issue's gait (0.45 m/s, forelimbs in phase, classifier
+    "irregular"), but it must keep doing what it was committed for: no fall in 20 s, a mean
+    speed inside its campaign's band (0.4-1.4 m/s), and at least 12 strides on every limb."""
+    run = RESULTS / "walk_sup_st20"
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert 0.4 <= metrics["mean_speed"] <= 1.4
+    assert min(metrics["strides"].values()) >= 12
+    assert metrics["terms"]["gait"] < 0.01  # inside the speed band the whole time
