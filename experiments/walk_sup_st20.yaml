@@ -1,4 +1,4 @@
-# Issue 6, session 6: the next stage of walk_sup_st. Its seed-471 best (1068 generations) lives
+# Issue 6, session 6: the next stage of walk_sup_st. Its seed-471 best (1070 generations) lives
 # the whole 10 s, bounding at 0.40 m/s, but falls at 10.7 s when run longer: tuned to its
 # horizon. Same costs over a 20 s horizon (the issue's replay length), from that best.
 name: walk_sup_st20
