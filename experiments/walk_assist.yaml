@@ -4,7 +4,7 @@
 # torque (2e4 N m/rad, capped at 0.2 BW x 1 m) catch stumbles while the optimiser looks for
 # stepping cycles that carry the horse forward at 0.9-1.6 m/s; the assist term (weight 100:
 # a first try at 30 let the hind limbs dangle while the aid and one forelimb held the horse)
-# charges the mean aid load in body weights. Later stages start from this best with a lower cap;
+# charges the mean aid load in body weights. A later stage would start from this best with a lower cap;
 # only an unassisted replay counts. Pure reflex controller, from walk_sup_st's best.
 name: walk_assist
 simulation:
