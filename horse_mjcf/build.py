@@ -392,11 +392,11 @@ def add_reciprocal_apparatus(spec: mujoco.MjSpec, ratio: float | None = None, st
     flexes the hock and the reverse, as the peroneus tertius and the SDF make them do. Values
     left None come from joints.yaml (reciprocal_*). Named ``<side>_reciprocal``.
     """
-    jp = load_tables().joint_params
+    tables = load_tables()
+    jp, joints = tables.joint_params, tables.joints
     ratio = jp["reciprocal_ratio"].value if ratio is None else ratio
     stiffness = jp["reciprocal_stiffness"].value if stiffness is None else stiffness
     slack = math.radians(jp["reciprocal_slack"].value if slack_deg is None else slack_deg)
-    joints = load_tables().joints
     names = {j.name for j in spec.joints}
     for side in ("l", "r"):
         knee, ankle = f"{side}_knee", f"{side}_ankle"

@@ -46,7 +46,8 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         qpos, qvel = read_state_file(c.simulation.initial_state.state_file, horse_mjcf.load(c.model.variant))
         qpos, qvel = tuple(qpos), tuple(qvel)
     return SimulationSettings(
-        variant=c.model.variant, reciprocal_apparatus=c.model.reciprocal_apparatus, duration=c.simulation.duration, dt=c.simulation.dt,
+        variant=c.model.variant, reciprocal_apparatus=c.model.reciprocal_apparatus,
+        duration=c.simulation.duration, dt=c.simulation.dt,
         control_dt=c.simulation.control_dt, min_com_height=c.simulation.termination.min_com_height,
         height_reference=c.simulation.termination.height_reference,
         max_pitch=c.simulation.termination.max_pitch, delay_scale=c.controller.delay_scale,

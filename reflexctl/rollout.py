@@ -380,11 +380,10 @@ class _Worker:
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
         every = s.measure_every(record)
         acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
-        weight = self.energetics.body_mass * float(-m.opt.gravity[2])
-        steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * weight, s.min_swing, s.min_advance,
+        steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * self.weight, s.min_swing, s.min_advance,
                             partner=(3, 2, 1, 0) if s.step_needs_support else None)  # LH-RH, LF-RF
         grf_z_adr = self.grf_adr + 2
-        contact_n = s.contact_threshold_bw * weight
+        contact_n = s.contact_threshold_bw * self.weight
         alone = AlternationMeter(n, contact_n)
         p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
