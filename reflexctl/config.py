@@ -75,7 +75,7 @@ HEIGHT_REFERENCES = ("initial", "stand")  # termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "periodicity": 0.0, "assist": 0.0}
+     "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -198,7 +198,7 @@ def _join(prefix: str, key: str) -> str:
     return f"{prefix}.{key}" if prefix else key
 
 
-def _hint(name: str, candidates: Sequence[str], *, list_max: int = 8) -> str:
+def _hint(name: str, candidates: Sequence[str], *, list_max: int = 10) -> str:
     """'; did you mean ...?' for a close candidate, else the list of choices when short."""
     lowered = {c.lower(): c for c in candidates}
     match = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
@@ -574,7 +574,12 @@ class MeasuresConfig:
     s: 0 for a gait that repeats exactly, 1 for one that never comes back. speed_from: "com"
     (default, SCONE's gait measure: the integral of the per-step COM speed score) or "support":
     the gait measure of the mean speed min(COM distance, mean hoof distance) / time alive, so
-    that leaning or gliding the trunk over planted hooves earns no speed credit.
+    that leaning or gliding the trunk over planted hooves earns no speed credit. antiphase
+    (weight 0 by default) grades left-right phase smoothly: over [antiphase_start, duration] s,
+    per girdle the correlation r of the left and right hooves' fore-aft positions relative to
+    the COM (the product of their stds floored at antiphase_floor^2), scored (1 + r) / 2 and
+    averaged over girdles, the window after a fall scoring 1: 0 in exact antiphase (walk, trot,
+    pace, tölt), 1 in phase (bound, pronk), 0.5 for hooves that do not move.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -595,6 +600,8 @@ class MeasuresConfig:
     periodicity_start: float = _leaf(1.0, _number(gt=0.0))  # s, start of the window
     periodicity_scale: float = _leaf(0.2, _number(gt=0.0))  # rms state difference scoring 1
     periodicity_mirror: bool = _leaf(True, _boolean)
+    antiphase_start: float = _leaf(1.0, _number(ge=0.0))  # s, start of the antiphase window
+    antiphase_floor: float = _leaf(0.05, _number(gt=0.0))  # m, hoof position std for full weight
     speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
 
     @property
@@ -869,14 +876,16 @@ def _check_periodicity_lags(values: dict[str, Any], key: str, problems: _Problem
 
 
 def _check_periodicity_window(values: dict[str, Any], key: str, problems: _Problems) -> None:
-    """A weighted periodicity term needs its window to start before the end of the run."""
+    """A weighted periodicity or antiphase term needs its window to start before the end of the run."""
     sim, meas = values.get("simulation"), values.get("measures")
     if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
         return
-    if meas.weights.get("periodicity", 0.0) > 0 and meas.periodicity_start >= sim.duration:
-        problems.add(_join(key, "measures.periodicity_start"),
-                     f"must be < simulation.duration ({sim.duration:g} s) when the periodicity weight is > 0, "
-                     f"got {meas.periodicity_start:g}")
+    for term in ("periodicity", "antiphase"):
+        start = getattr(meas, f"{term}_start")
+        if meas.weights.get(term, 0.0) > 0 and start >= sim.duration:
+            problems.add(_join(key, f"measures.{term}_start"),
+                         f"must be < simulation.duration ({sim.duration:g} s) when the {term} weight is > 0, "
+                         f"got {start:g}")
 
 
 _CROSS_CHECKS: dict[type, Callable[[dict[str, Any], str, _Problems], None]] = {

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist")
+WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist",
+               "antiphase")
 
 
 def cost_of_transport(
@@ -195,6 +196,70 @@ class AlternationMeter:
         contact = np.asarray(grf_z, dtype=float) > self.threshold
         only = contact & ~contact[:, self.PARTNER] & np.asarray(alive, dtype=bool)[:, None]
         self.alone += np.where(only, float(dt), 0.0)
+
+
+GIRDLES = ((0, 3), (1, 2))  # (left, right) limb indices in LIMB_ORDER (LH, LF, RF, RH): hind, fore
+
+
+class GirdlePhaseMeter:
+    """Accumulates, per simulation, the moments of each hoof's fore-aft position relative to
+    the body's centre of mass over a window starting at ``start`` s, for :func:`antiphase_term`.
+    Only live simulations are updated; every sample has the same weight (equal spacing)."""
+
+    def __init__(self, n: int, start: float) -> None:
+        if start < 0:
+            raise ValueError("start must be >= 0")
+        self.start = float(start)
+        self.count = np.zeros(n)
+        self.sum = np.zeros((n, 4))
+        self.sum_sq = np.zeros((n, 4))
+        self.sum_cross = np.zeros((n, len(GIRDLES)))
+
+    def update(self, alive: ArrayLike, t: float, rel_x: ArrayLike) -> None:
+        """One sample at time t (s): alive (N,) bool, rel_x (N, 4) hoof x minus COM x, m."""
+        if t < self.start:
+            return
+        w = np.asarray(alive, dtype=bool)
+        x = np.where(w[:, None], np.asarray(rel_x, dtype=float), 0.0)  # a dead row's NaN never enters
+        self.count += w
+        self.sum += x
+        self.sum_sq += x * x
+        self.sum_cross += np.stack([x[:, a] * x[:, b] for a, b in GIRDLES], axis=1)
+
+
+def antiphase_term(meter: GirdlePhaseMeter, time_alive: ArrayLike, duration: float,
+                   amplitude_floor: float) -> np.ndarray:
+    """Shaping term for left-right antiphase, dimensionless in [0, 1], per simulation (N,):
+    0 when in both girdles the left and right hooves swing fore and aft in exact antiphase
+    (walk, trot, pace, tölt), 1 when in phase (bound, pronk), 0.5 when they do not move.
+
+    Per girdle, r = cov(x_L, x_R) / max(std x_L std x_R, amplitude_floor^2) over the window
+    (x a hoof's position relative to the COM), scored (1 + r) / 2; the term is the girdle mean,
+    and the part of the window after a fall scores 1:
+    antiphase = f x mean_g (1 + r_g) / 2 + (1 - f), f = window time alive / window length.
+    Unlike :func:`alternation_term` it is smooth in the phase lag, so it grades how far a
+    bound is from a walk rather than only rewarding single support once reached.
+
+    Args:
+        meter: the accumulated window moments.
+        time_alive: simulated time before a fall (duration when none), s, (N,).
+        duration: intended simulation duration, s (> meter.start).
+        amplitude_floor: std of hoof position, m (> 0), below which the swing counts as small:
+            tiny antiphase jitter earns little.
+    """
+    if duration <= meter.start or amplitude_floor <= 0:
+        raise ValueError("duration must be > the window start and amplitude_floor > 0")
+    k = np.maximum(meter.count, 1.0)
+    mean = meter.sum / k[:, None]
+    var = np.maximum(meter.sum_sq / k[:, None] - mean**2, 0.0)
+    phase = []
+    for g, (a, b) in enumerate(GIRDLES):
+        cov = meter.sum_cross[:, g] / k - mean[:, a] * mean[:, b]
+        r = np.clip(cov / np.maximum(np.sqrt(var[:, a] * var[:, b]), amplitude_floor**2), -1.0, 1.0)
+        phase.append((1.0 + r) / 2.0)
+    f = np.clip((np.asarray(time_alive, dtype=float) - meter.start) / (duration - meter.start), 0.0, 1.0)
+    f = np.where(meter.count >= 2, f, 0.0)  # fewer than two samples: no phase to measure
+    return f * np.stack(phase, axis=1).mean(axis=1) + (1.0 - f)
 
 
 def mirror_permutation(names: list[str] | tuple[str, ...]) -> np.ndarray:
@@ -426,6 +491,7 @@ class MeasureAccumulator:
         alternation: ArrayLike | None = None,
         periodicity: ArrayLike | None = None,
         assist: ArrayLike | None = None,
+        antiphase: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -441,6 +507,7 @@ class MeasureAccumulator:
             alternation: the :func:`alternation_term` per simulation, (N,), or None.
             periodicity: the :func:`periodicity_term` per simulation, (N,), or None.
             assist: mean training-aid load per body weight over the duration, (N,), or None.
+            antiphase: the :func:`antiphase_term` per simulation, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -454,7 +521,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity", "assist": as given (only when given);
+                "stepping", "alternation", "periodicity", "assist", "antiphase": as given (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -483,8 +550,8 @@ class MeasureAccumulator:
             "joint_limit": self.joint_limit_integral / duration,
             "effort": effort_integral / duration,
         }
-        for name, given in (("stepping", stepping), ("alternation", alternation),
-                            ("periodicity", periodicity), ("assist", assist)):  # shaping terms
+        for name, given in (("stepping", stepping), ("alternation", alternation), ("periodicity", periodicity),
+                            ("assist", assist), ("antiphase", antiphase)):  # shaping terms
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

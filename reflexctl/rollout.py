@@ -35,8 +35,9 @@ from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import (AlternationMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
-                       joint_limit_torque, mirror_permutation, periodicity_term, stepping_term)
+from .measures import (AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
+                       joint_limit_torque, mirror_permutation, periodicity_term, stepping_term,
+                       antiphase_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
@@ -82,6 +83,8 @@ class SimulationSettings:
     periodicity_start: float = 1.0  # s: the periodicity window runs from here to the end
     periodicity_scale: float = 0.2  # rms state difference (rad; m; velocities x 0.1 s) that scores 1
     periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
+    antiphase_start: float = 1.0  # s: the antiphase window runs from here to the end
+    antiphase_floor: float = 0.05  # m: hoof position std below which a swing counts as small
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
@@ -385,6 +388,7 @@ class _Worker:
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * self.weight
         alone = AlternationMeter(n, contact_n)
+        phase = GirdlePhaseMeter(n, s.antiphase_start)
         p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
@@ -430,6 +434,7 @@ class _Worker:
                        np.where(alive[:, None], tau, 0.0), u)
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
+            phase.update(alive, t_now, f["xpos"][:, self.hoof_body, 0] - com[:, :1])
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:
@@ -444,11 +449,13 @@ class _Worker:
                                            s.periodicity_scale, self.period_mirror)
         else:  # too short to show a repeat (the campaign check refuses a weight on it)
             periodic = np.ones(n)
+        antiphase = (antiphase_term(phase, time_simulated, s.duration, s.antiphase_floor)
+                     if s.antiphase_start < s.duration else np.ones(n))  # likewise
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
                          effort_exponent=s.effort_exponent,
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
                          alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
-                         periodicity=periodic, assist=assist_integral / s.duration,
+                         periodicity=periodic, assist=assist_integral / s.duration, antiphase=antiphase,
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -61,7 +61,8 @@ def test_minimal_campaign_gets_every_default(tmp_path):
 def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
-                                  "alternation": 0.0, "periodicity": 0.0, "assist": 0.0}
+                                  "alternation": 0.0, "periodicity": 0.0, "assist": 0.0,
+                                  "antiphase": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -222,9 +223,12 @@ def test_impossible_values(data, key, text):
      ({"periodicity_max_lag": 1.5, "periodicity_start": 1.0}, 5.0, "measures.periodicity_max_lag",
       "must be <= periodicity_start"),
      ({"periodicity_start": 4.0, "weights": {"periodicity": 10.0}}, 4.0, "measures.periodicity_start",
-      "must be < simulation.duration")],
+      "must be < simulation.duration"),
+     ({"antiphase_start": 5.0, "weights": {"antiphase": 10.0}}, 4.0, "measures.antiphase_start",
+      "when the antiphase weight is > 0"),
+     ({"antiphase_floor": 0.0}, 4.0, "measures.antiphase_floor", "must be > 0")],
 )
-def test_periodicity_window_must_fit(measures, duration, key, text):
+def test_periodicity_and_antiphase_windows_must_fit(measures, duration, key, text):
     errors = errors_of({"name": "x", "simulation": {"duration": duration}, "measures": measures})
     assert text in errors[key]
     # an unweighted term may have a window beyond the run (it then scores 1)

@@ -5,6 +5,8 @@ import pytest
 
 from reflexctl.measures import (
     AlternationMeter,
+    GirdlePhaseMeter,
+    antiphase_term,
     PeriodicityMeter,
     StepCounter,
     mirror_permutation,
@@ -301,3 +303,48 @@ def test_support_distance_caps_the_speed_credit():
     assert capped["gait"][1] == pytest.approx(gait_score(4.0, 4.0, 2.0 / 4.0, 0.9, 1.6))  # COM is the lesser
     assert capped["gait"][0] > capped["gait"][1]
     assert plain["gait"][0] == pytest.approx(1.0 - speed_score(0.5, 0.9, 1.6))  # per-step COM score
+
+
+def _hoof_swings(times, phases, amplitude=0.4):
+    """(T, 4) hoof fore-aft positions relative to the COM, m: sinusoids at 1 Hz with the given
+    phase per limb (fractions of a cycle, LIMB_ORDER), offset fore (+0.7) and hind (-0.7)."""
+    offset = np.array([-0.7, 0.7, 0.7, -0.7])
+    return offset + amplitude * np.sin(2 * np.pi * (times[:, None] - np.asarray(phases)[None, :]))
+
+
+def test_antiphase_term_grades_walk_bound_stand_and_falls():
+    """Synthetic hoof traces (6 s at 5 ms, window from 1 s): a walk (LH 0, LF 0.25, RF 0.75,
+    RH 0.5) has each girdle in exact antiphase and scores 0; a bound (left = right) scores 1;
+    hooves that do not move score 0.5; half a cycle of phase lag gives the closed form
+    (1 + cos(2 pi lag)) / 2 in between; a walk that falls halfway through the window scores
+    0.5 x 0 + 0.5 x 1; samples before the window and a dead row's NaN never enter."""
+    dt, duration, start = 0.005, 6.0, 1.0
+    times = np.arange(dt, duration + dt / 2, dt)
+    walk = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5))
+    traces = [walk, _hoof_swings(times, (0.0, 0.25, 0.25, 0.0)), np.tile(walk[0], (len(times), 1)),
+              _hoof_swings(times, (0.0, 0.25, 0.375, 0.125)), walk]
+    meter = GirdlePhaseMeter(len(traces), start)
+    died = 3.5
+    for i, t in enumerate(times):
+        x = np.stack([tr[i] for tr in traces])
+        if t < start:
+            x[0] = 5.0  # garbage before the window
+        alive = np.array([True, True, True, True, t < died])
+        if not alive[4]:
+            x[4] = np.nan
+        meter.update(alive, t, x)
+    time_alive = np.array([duration] * 4 + [died])
+    term = antiphase_term(meter, time_alive, duration, amplitude_floor=0.05)
+    assert term[0] == pytest.approx(0.0, abs=1e-3)
+    assert term[1] == pytest.approx(1.0, abs=1e-3)
+    assert term[2] == pytest.approx(0.5)
+    assert term[3] == pytest.approx((1 + np.cos(2 * np.pi * 0.125)) / 2, abs=1e-3)
+    assert term[4] == pytest.approx(0.5 * 0.0 + 0.5 * 1.0, abs=2e-3)
+    # a tiny antiphase jitter (std 1 cm, below the 5 cm floor) earns little
+    jitter = GirdlePhaseMeter(1, start)
+    tiny = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5), amplitude=0.014)
+    for i, t in enumerate(times):
+        jitter.update(np.array([True]), t, tiny[i:i + 1])
+    assert 0.45 < antiphase_term(jitter, np.array([duration]), duration, 0.05)[0] < 0.5
+    with pytest.raises(ValueError):
+        antiphase_term(meter, time_alive, start, 0.05)

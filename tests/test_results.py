@@ -29,3 +29,5 @@ def test_committed_20_s_locomotion_lives_20_s_and_keeps_stepping():
     assert 0.4 <= metrics["mean_speed"] <= 1.4
     assert min(metrics["strides"].values()) >= 12
     assert metrics["terms"]["gait"] < 0.01  # inside the speed band the whole time
+    # forelimbs in phase: the antiphase term sees it (a walk scores ~0, hooves at rest 0.5)
+    assert metrics["terms"]["antiphase"] > 0.6
