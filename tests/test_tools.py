@@ -174,3 +174,34 @@ def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):
         out2 = tmp_path / "bad.yaml"
         proc = _run_force_feedback_seed(out2, "--pathway", bad)[0]
         assert proc.returncode == 2 and not out2.exists(), (bad, proc.stderr)
+
+
+def test_split_sides_controller_drives_the_model_as_the_symmetric_one(tmp_path):
+    """tools/split_sides.py copies every symmetric gain to its left and right parameters: the
+    asymmetric controller replays the committed 20 s result bit for bit (its first 2.5 s here);
+    the seed it writes covers the whole asymmetric layout; an already-split file is refused
+    with the file and field named, and nothing is written."""
+    from reflexctl.cli import evaluate_file
+
+    run = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    out = tmp_path / "asym.yaml"
+    tool = [sys.executable, os.path.join(ROOT, "tools", "split_sides.py")]
+    proc = subprocess.run(tool + [os.path.join(run, "best.yaml"), os.path.join(run, "campaign.yaml"), str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    doc = yaml.safe_load(out.read_text())
+    assert set(doc) == {"parameters", "mean", "std"}
+    asym = _campaign(os.path.join(run, "campaign.yaml")).to_dict()
+    asym["controller"].update(symmetric=False, init_file=None)
+    asym_path = tmp_path / "asym_campaign.yaml"
+    asym_path.write_text(yaml.safe_dump(asym))
+    sym_metrics, _, _ = evaluate_file(os.path.join(run, "best.yaml"), os.path.join(run, "campaign.yaml"), 2.5,
+                                      record=False)
+    asym_metrics, _, _ = evaluate_file(str(out), str(asym_path), 2.5, record=False)
+    assert asym_metrics["missing_parameters"] == 0 and asym_metrics["unused_parameters"] == 0
+    assert asym_metrics["cost"] == sym_metrics["cost"]
+    assert doc["parameters"]["l_glut_med.KL"] == doc["parameters"]["r_glut_med.KL"] != 0.0
+    again = tmp_path / "again.yaml"
+    proc = subprocess.run(tool + [str(out), os.path.join(run, "campaign.yaml"), str(again)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0 and "asym.yaml: parameters.l_" in proc.stderr and not again.exists()
