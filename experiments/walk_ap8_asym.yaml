@@ -1,0 +1,40 @@
+# Issue 6, session 7: walk_ap20_asym on an 8 s horizon (2.5 x more generations per hour) with the
+# full search width (init std x 1) and the antiphase weight at 150: a stage to break the forelimbs'
+# in-phase lock first, to be lengthened to 20 s after. Same seed file (split walk_sup_st20).
+name: walk_ap8_asym
+simulation:
+  duration: 8.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.0
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+    height_reference: stand
+controller:
+  symmetric: false
+  init_file: results/walk_sup_st20_asym_seed.yaml
+  init_use: best
+  init_std_scale: 1.0
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 0.9
+  speed_tolerance: 0.5
+  speed_from: support
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0, alternation: 30.0,
+            periodicity: 50.0, antiphase: 150.0}
+  min_advance: 0.1
+  periodicity_start: 2.0
+  antiphase_start: 0.5
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 300
+  seed: 505
+  diagonal: true   # sep-CMA-ES
+output: ../runs
