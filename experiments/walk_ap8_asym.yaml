@@ -31,6 +31,7 @@ measures:
   min_advance: 0.1
   periodicity_start: 2.0
   antiphase_start: 0.5
+  antiphase_signal: position   # what these session-7 runs used (the velocity default came after them)
 optimizer:
   sigma0: 1.0
   max_generations: 4000

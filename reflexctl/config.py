@@ -49,6 +49,8 @@ from typing import Any, Callable, Mapping, Sequence
 
 import yaml
 
+from .measures import ANTIPHASE_SIGNALS
+
 __all__ = [
     "DEFAULT_VARIANTS",
     "DEFAULT_WEIGHTS",
@@ -576,8 +578,10 @@ class MeasuresConfig:
     the gait measure of the mean speed min(COM distance, mean hoof distance) / time alive, so
     that leaning or gliding the trunk over planted hooves earns no speed credit. antiphase
     (weight 0 by default) grades left-right phase smoothly: over [antiphase_start, duration] s,
-    per girdle the correlation r of the left and right hooves' fore-aft positions relative to
-    the COM (the product of their stds floored at antiphase_floor^2), scored (1 + r) / 2 and
+    per girdle the correlation r of the left and right hooves' fore-aft velocities
+    (antiphase_signal: velocity) or positions (position; also follows slow drifts of where the
+    hooves stand) relative to the COM (the product of their stds floored at antiphase_floor^2),
+    scored (1 + r) / 2 and
     averaged over girdles, the window after a fall scoring 1: 0 in exact antiphase (walk, trot,
     pace, tölt), 1 in phase (bound, pronk), 0.5 for hooves that do not move.
     """
@@ -601,7 +605,8 @@ class MeasuresConfig:
     periodicity_scale: float = _leaf(0.2, _number(gt=0.0))  # rms state difference scoring 1
     periodicity_mirror: bool = _leaf(True, _boolean)
     antiphase_start: float = _leaf(1.0, _number(ge=0.0))  # s, start of the antiphase window
-    antiphase_floor: float = _leaf(0.05, _number(gt=0.0))  # m, hoof position std for full weight
+    antiphase_signal: str = _leaf("velocity", _choice(ANTIPHASE_SIGNALS))  # hoof velocity or position
+    antiphase_floor: float = _leaf(0.05, _number(gt=0.0))  # m/s (velocity) or m (position): std for full weight
     speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
 
     @property

@@ -201,26 +201,47 @@ class AlternationMeter:
 GIRDLES = ((0, 3), (1, 2))  # (left, right) limb indices in LIMB_ORDER (LH, LF, RF, RH): hind, fore
 
 
-class GirdlePhaseMeter:
-    """Accumulates, per simulation, the moments of each hoof's fore-aft position relative to
-    the body's centre of mass over a window starting at ``start`` s, for :func:`antiphase_term`.
-    Only live simulations are updated; every sample has the same weight (equal spacing)."""
+ANTIPHASE_SIGNALS = ("velocity", "position")
 
-    def __init__(self, n: int, start: float) -> None:
+
+class GirdlePhaseMeter:
+    """Accumulates, per simulation, the moments of each hoof's fore-aft signal relative to the
+    body's centre of mass over a window starting at ``start`` s, for :func:`antiphase_term`.
+
+    ``signal`` "velocity" (default) uses the hoof's fore-aft velocity relative to the COM
+    (finite difference between samples, m/s): only the stride-scale motion counts. "position"
+    uses the relative position itself, m; its correlation also follows slow drifts of where
+    the hooves stand under the body (one hind hoof wandering back for seconds while the other
+    moves forward scores as antiphase without a single alternating stride), which the session-7
+    runs exploited. Only live simulations are updated; every sample has the same weight
+    (equal spacing)."""
+
+    def __init__(self, n: int, start: float, signal: str = "velocity") -> None:
         if start < 0:
             raise ValueError("start must be >= 0")
-        self.start = float(start)
+        if signal not in ANTIPHASE_SIGNALS:
+            raise ValueError(f"signal must be one of {ANTIPHASE_SIGNALS}, got {signal!r}")
+        self.start, self.signal = float(start), signal
         self.count = np.zeros(n)
         self.sum = np.zeros((n, 4))
         self.sum_sq = np.zeros((n, 4))
         self.sum_cross = np.zeros((n, len(GIRDLES)))
+        self._last: tuple[float, np.ndarray] | None = None  # (t, rel_x) of the previous sample
 
     def update(self, alive: ArrayLike, t: float, rel_x: ArrayLike) -> None:
         """One sample at time t (s): alive (N,) bool, rel_x (N, 4) hoof x minus COM x, m."""
+        rel_x = np.asarray(rel_x, dtype=float)
+        if self.signal == "velocity":
+            last, self._last = self._last, (float(t), rel_x.copy())
+            if last is None or t <= last[0]:
+                return
+            value = (rel_x - last[1]) / (t - last[0])
+        else:
+            value = rel_x
         if t < self.start:
             return
         w = np.asarray(alive, dtype=bool)
-        x = np.where(w[:, None], np.asarray(rel_x, dtype=float), 0.0)  # a dead row's NaN never enters
+        x = np.where(w[:, None], value, 0.0)  # a dead row's NaN never enters
         self.count += w
         self.sum += x
         self.sum_sq += x * x
@@ -234,7 +255,8 @@ def antiphase_term(meter: GirdlePhaseMeter, time_alive: ArrayLike, duration: flo
     (walk, trot, pace, tölt), 1 when in phase (bound, pronk), 0.5 when they do not move.
 
     Per girdle, r = cov(x_L, x_R) / max(std x_L std x_R, amplitude_floor^2) over the window
-    (x a hoof's position relative to the COM), scored (1 + r) / 2; the term is the girdle mean,
+    (x a hoof's velocity, or position, relative to the COM: the meter's signal), scored
+    (1 + r) / 2; the term is the girdle mean,
     and the part of the window after a fall scores 1:
     antiphase = f x mean_g (1 + r_g) / 2 + (1 - f), f = window time alive / window length.
     Unlike :func:`alternation_term` it is smooth in the phase lag, so it grades how far a
@@ -244,8 +266,8 @@ def antiphase_term(meter: GirdlePhaseMeter, time_alive: ArrayLike, duration: flo
         meter: the accumulated window moments.
         time_alive: simulated time before a fall (duration when none), s, (N,).
         duration: intended simulation duration, s (> meter.start).
-        amplitude_floor: std of hoof position, m (> 0), below which the swing counts as small:
-            tiny antiphase jitter earns little.
+        amplitude_floor: std of the signal (m/s for velocity, m for position; > 0) below which
+            the swing counts as small: tiny antiphase jitter earns little.
     """
     if duration <= meter.start or amplitude_floor <= 0:
         raise ValueError("duration must be > the window start and amplitude_floor > 0")

@@ -59,7 +59,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         periodicity_min_lag=c.measures.periodicity_min_lag, periodicity_max_lag=c.measures.periodicity_max_lag,
         periodicity_start=c.measures.periodicity_start, periodicity_scale=c.measures.periodicity_scale,
         periodicity_mirror=c.measures.periodicity_mirror, antiphase_start=c.measures.antiphase_start,
-        antiphase_floor=c.measures.antiphase_floor, speed_from=c.measures.speed_from,
+        antiphase_signal=c.measures.antiphase_signal, antiphase_floor=c.measures.antiphase_floor, speed_from=c.measures.speed_from,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel,

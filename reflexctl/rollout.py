@@ -35,7 +35,7 @@ from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import (AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
+from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
                        joint_limit_torque, mirror_permutation, periodicity_term, stepping_term,
                        antiphase_term)
 from .recording import LIMBS, Recording
@@ -84,7 +84,8 @@ class SimulationSettings:
     periodicity_scale: float = 0.2  # rms state difference (rad; m; velocities x 0.1 s) that scores 1
     periodicity_mirror: bool = True  # compare with the left-right mirror image (half-stride symmetry)
     antiphase_start: float = 1.0  # s: the antiphase window runs from here to the end
-    antiphase_floor: float = 0.05  # m: hoof position std below which a swing counts as small
+    antiphase_signal: str = "velocity"  # hoof fore-aft "velocity" or "position" relative to the COM
+    antiphase_floor: float = 0.05  # m/s (velocity) or m (position): signal std below which a swing counts as small
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
@@ -101,6 +102,8 @@ class SimulationSettings:
             raise ValueError(f"height_reference must be one of {HEIGHT_REFERENCES}, got {self.height_reference!r}")
         if self.speed_from not in SPEED_SOURCES:
             raise ValueError(f"speed_from must be one of {SPEED_SOURCES}, got {self.speed_from!r}")
+        if self.antiphase_signal not in ANTIPHASE_SIGNALS:
+            raise ValueError(f"antiphase_signal must be one of {ANTIPHASE_SIGNALS}, got {self.antiphase_signal!r}")
 
     @property
     def assisted(self) -> bool:
@@ -388,7 +391,7 @@ class _Worker:
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * self.weight
         alone = AlternationMeter(n, contact_n)
-        phase = GirdlePhaseMeter(n, s.antiphase_start)
+        phase = GirdlePhaseMeter(n, s.antiphase_start, s.antiphase_signal)
         p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))

@@ -411,3 +411,9 @@ def test_initial_velocities_need_the_initial_state_parameters():
     errors = errors_of({"name": "x", "simulation": {"initial_state": {"joint_velocities": {"hip": 1.0}}}},
                        joints=JOINTS)
     assert errors["simulation.initial_state.joint_velocities.hip"].startswith("unknown joint 'hip'")
+
+
+def test_antiphase_signal_is_velocity_or_position():
+    assert campaign_from_dict({"name": "x"}).measures.antiphase_signal == "velocity"
+    errors = errors_of({"name": "x", "measures": {"antiphase_signal": "speed"}})
+    assert "velocity" in errors["measures.antiphase_signal"] and "position" in errors["measures.antiphase_signal"]

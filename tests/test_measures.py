@@ -312,23 +312,25 @@ def _hoof_swings(times, phases, amplitude=0.4):
     return offset + amplitude * np.sin(2 * np.pi * (times[:, None] - np.asarray(phases)[None, :]))
 
 
-def test_antiphase_term_grades_walk_bound_stand_and_falls():
+@pytest.mark.parametrize(("signal", "tiny"), [("velocity", 0.004), ("position", 0.014)])
+def test_antiphase_term_grades_walk_bound_stand_and_falls(signal, tiny):
     """Synthetic hoof traces (6 s at 5 ms, window from 1 s): a walk (LH 0, LF 0.25, RF 0.75,
     RH 0.5) has each girdle in exact antiphase and scores 0; a bound (left = right) scores 1;
-    hooves that do not move score 0.5; half a cycle of phase lag gives the closed form
+    hooves that do not move score 0.5; a phase lag of 1/8 cycle gives the closed form
     (1 + cos(2 pi lag)) / 2 in between; a walk that falls halfway through the window scores
-    0.5 x 0 + 0.5 x 1; samples before the window and a dead row's NaN never enter."""
+    0.5 x 0 + 0.5 x 1; samples well before the window and a dead row's NaN never enter; a
+    swing below the floor (std 5 cm, or 5 cm/s) earns little. Same for both signals."""
     dt, duration, start = 0.005, 6.0, 1.0
     times = np.arange(dt, duration + dt / 2, dt)
     walk = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5))
     traces = [walk, _hoof_swings(times, (0.0, 0.25, 0.25, 0.0)), np.tile(walk[0], (len(times), 1)),
               _hoof_swings(times, (0.0, 0.25, 0.375, 0.125)), walk]
-    meter = GirdlePhaseMeter(len(traces), start)
+    meter = GirdlePhaseMeter(len(traces), start, signal)
     died = 3.5
     for i, t in enumerate(times):
         x = np.stack([tr[i] for tr in traces])
-        if t < start:
-            x[0] = 5.0  # garbage before the window
+        if t < start - 0.5:
+            x[0] = 5.0  # garbage well before the window
         alive = np.array([True, True, True, True, t < died])
         if not alive[4]:
             x[4] = np.nan
@@ -340,11 +342,29 @@ def test_antiphase_term_grades_walk_bound_stand_and_falls():
     assert term[2] == pytest.approx(0.5)
     assert term[3] == pytest.approx((1 + np.cos(2 * np.pi * 0.125)) / 2, abs=1e-3)
     assert term[4] == pytest.approx(0.5 * 0.0 + 0.5 * 1.0, abs=2e-3)
-    # a tiny antiphase jitter (std 1 cm, below the 5 cm floor) earns little
-    jitter = GirdlePhaseMeter(1, start)
-    tiny = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5), amplitude=0.014)
+    jitter = GirdlePhaseMeter(1, start, signal)
+    small = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5), amplitude=tiny)
     for i, t in enumerate(times):
-        jitter.update(np.array([True]), t, tiny[i:i + 1])
-    assert 0.45 < antiphase_term(jitter, np.array([duration]), duration, 0.05)[0] < 0.5
+        jitter.update(np.array([True]), t, small[i:i + 1])
+    assert 0.4 < antiphase_term(jitter, np.array([duration]), duration, 0.05)[0] < 0.5
     with pytest.raises(ValueError):
         antiphase_term(meter, time_alive, start, 0.05)
+
+
+def test_antiphase_velocity_signal_ignores_slow_drift_that_the_position_signal_rewards():
+    """Hooves striding in phase (a bound) while the left ones drift back and the right ones
+    forward by 0.5 m over the run: the position signal mistakes the drift for antiphase
+    (below 0.5), the velocity signal still sees the bound (above 0.9). Bad signals are refused."""
+    dt, duration = 0.005, 10.0
+    times = np.arange(dt, duration + dt / 2, dt)
+    bound = _hoof_swings(times, (0.0, 0.25, 0.25, 0.0), amplitude=0.1)
+    drift = 0.5 * (times / duration)[:, None] * np.array([-1.0, -1.0, 1.0, 1.0])
+    scores = {}
+    for signal in ("position", "velocity"):
+        meter = GirdlePhaseMeter(1, 1.0, signal)
+        for i, t in enumerate(times):
+            meter.update(np.array([True]), t, (bound + drift)[i:i + 1])
+        scores[signal] = antiphase_term(meter, np.array([duration]), duration, 0.05)[0]
+    assert scores["position"] < 0.5 < 0.9 < scores["velocity"]
+    with pytest.raises(ValueError, match="signal"):
+        GirdlePhaseMeter(1, 1.0, "acceleration")

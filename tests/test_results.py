@@ -1,6 +1,9 @@
 """Committed results still do what they were committed for (issue 6 stages)."""
 
+import json
 from pathlib import Path
+
+import pytest
 
 from reflexctl.cli import evaluate_file
 
@@ -31,3 +34,18 @@ def test_committed_20_s_locomotion_lives_20_s_and_keeps_stepping():
     assert metrics["terms"]["gait"] < 0.01  # inside the speed band the whole time
     # forelimbs in phase: the antiphase term sees it (a walk scores ~0, hooves at rest 0.5)
     assert metrics["terms"]["antiphase"] > 0.6
+
+
+
+def test_committed_asymmetric_20_s_locomotion_lives_20_s_and_is_faster():
+    """walk_ap20_asym (seed 504, left and right gains of their own, position antiphase term):
+    lives 20 s inside its band with >= 12 strides per limb like walk_sup_st20, faster than its
+    0.45 m/s, and it scores the cost its run recorded. Not the issue's gait:
+    the forelimbs still land together and the right hind steps every other cycle."""
+    run = RESULTS / "walk_ap20_asym"
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert 0.5 <= metrics["mean_speed"] <= 1.4
+    assert min(metrics["strides"].values()) >= 12
+    committed = json.loads((run / "metrics.json").read_text())
+    assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)

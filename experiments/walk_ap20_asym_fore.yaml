@@ -1,0 +1,41 @@
+# Issue 6, session 7: walk_ap20_asym's best (seed 504, generation 102: hind limbs in antiphase,
+# r = -0.80, forelimbs still in phase, r = 0.97) with the antiphase weight at 300, so that the
+# forelimb pair's lock costs more than a little speed or stepping (init std x 0.5).
+name: walk_ap20_asym_fore
+simulation:
+  duration: 20.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 1.0
+    ground_contact: true
+    stance_at_rest: true
+    joint_offsets: {l_hip: -0.25, l_knee: 0.1, r_hip: 0.05, l_elbow: -0.5, l_wrist: 0.8,
+                    r_sct: -0.08, r_shoulder: -0.05}
+  termination:
+    min_com_height: 0.85
+    height_reference: stand
+controller:
+  symmetric: false
+  init_file: results/walk_ap20_asym/best.yaml
+  init_use: best
+  init_std_scale: 0.5
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+measures:
+  target_speed: 0.9
+  speed_tolerance: 0.5
+  speed_from: support
+  weights: {gait: 100.0, mcot: 0.1, joint_limit: 0.1, effort: 0.0, stepping: 50.0, alternation: 30.0,
+            periodicity: 50.0, antiphase: 300.0}
+  min_advance: 0.1
+  periodicity_start: 2.0
+  antiphase_start: 0.5
+  antiphase_signal: position   # what these session-7 runs used (the velocity default came after them)
+optimizer:
+  sigma0: 1.0
+  max_generations: 4000
+  progress_window: 300
+  seed: 506
+  diagonal: true   # sep-CMA-ES
+output: ../runs
