@@ -581,9 +581,9 @@ class MeasuresConfig:
     per girdle the correlation r of the left and right hooves' fore-aft velocities
     (antiphase_signal: velocity) or positions (position; also follows slow drifts of where the
     hooves stand) relative to the COM (the product of their stds floored at antiphase_floor^2),
-    scored (1 + r) / 2 and
-    averaged over girdles, the window after a fall scoring 1: 0 in exact antiphase (walk, trot,
-    pace, tölt), 1 in phase (bound, pronk), 0.5 for hooves that do not move.
+    scored (1 + r) / 2 and averaged over girdles, the window after a fall scoring 1: 0 in exact
+    antiphase (walk, trot, pace, tölt), 1 in phase (bound, pronk), 0.5 for hooves that do not
+    move.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))

@@ -256,8 +256,7 @@ def antiphase_term(meter: GirdlePhaseMeter, time_alive: ArrayLike, duration: flo
 
     Per girdle, r = cov(x_L, x_R) / max(std x_L std x_R, amplitude_floor^2) over the window
     (x a hoof's velocity, or position, relative to the COM: the meter's signal), scored
-    (1 + r) / 2; the term is the girdle mean,
-    and the part of the window after a fall scores 1:
+    (1 + r) / 2; the term is the girdle mean, and the part of the window after a fall scores 1:
     antiphase = f x mean_g (1 + r_g) / 2 + (1 - f), f = window time alive / window length.
     Unlike :func:`alternation_term` it is smooth in the phase lag, so it grades how far a
     bound is from a walk rather than only rewarding single support once reached.

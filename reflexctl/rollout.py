@@ -35,9 +35,9 @@ from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter, StepCounter, alternation_term,
-                       joint_limit_torque, mirror_permutation, periodicity_term, stepping_term,
-                       antiphase_term)
+from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter,
+                       StepCounter, alternation_term, antiphase_term, joint_limit_torque, mirror_permutation,
+                       periodicity_term, stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
