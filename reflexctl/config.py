@@ -880,7 +880,7 @@ def _check_periodicity_lags(values: dict[str, Any], key: str, problems: _Problem
                      f"must be <= periodicity_start ({start:g} s): the lagged sample must lie in the run, got {hi:g}")
 
 
-def _check_periodicity_window(values: dict[str, Any], key: str, problems: _Problems) -> None:
+def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -> None:
     """A weighted periodicity or antiphase term needs its window to start before the end of the run."""
     sim, meas = values.get("simulation"), values.get("measures")
     if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
@@ -986,7 +986,7 @@ def _validate(
             and not ctrl.optimize_initial_state):
         problems.add("controller.optimize_initial_velocities",
                      "needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
-    _check_periodicity_window(values, "", problems)
+    _check_term_windows(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

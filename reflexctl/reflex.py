@@ -94,6 +94,21 @@ class InitialState:
 
 
 @dataclass
+def side_free(muscle: str) -> str:
+    """A muscle's name without its side prefix (``l_glut_med`` -> ``glut_med``): the name a
+    symmetric layout gives the gains it shares between sides."""
+    return muscle[2:] if muscle[:2] in ("l_", "r_") else muscle
+
+
+def symmetric_parameter_name(name: str) -> str:
+    """The symmetric layout's parameter that an asymmetric one shares its value with
+    (``l_iliopsoas-l_glut_med.KL`` -> ``iliopsoas-glut_med.KL``); ``init.*`` unchanged."""
+    if name.startswith("init."):
+        return name
+    base, _, rest = name.partition(".")
+    return "-".join(side_free(m) for m in base.split("-")) + "." + rest
+
+
 class ReflexLayout:
     """Maps (N, P) parameter arrays to controller gains and initial states, by name."""
 
@@ -138,7 +153,7 @@ class ReflexLayout:
         return layout
 
     def _pname(self, muscle: str) -> str:
-        return muscle[2:] if self.symmetric else muscle
+        return side_free(muscle) if self.symmetric else muscle
 
     def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict, velocities: dict):
         seen = set()

@@ -362,3 +362,12 @@ def test_select_with_exclusions():
     assert not any("-" in n for n in names[mask])
     assert all(("-" in n) for n in names[~mask])
     assert layout.select(["init.*"]).sum() == len([n for n in names if n.startswith("init.")])
+
+
+def test_symmetric_parameter_name_drops_sides_of_every_muscle():
+    from reflexctl.reflex import symmetric_parameter_name
+
+    assert symmetric_parameter_name("l_glut_med.KL") == "glut_med.KL"
+    assert symmetric_parameter_name("r_iliopsoas-r_glut_med.KF") == "iliopsoas-glut_med.KF"
+    assert symmetric_parameter_name("l_vasti.swing.C0") == "vasti.swing.C0"
+    assert symmetric_parameter_name("init.l_hip.vel") == "init.l_hip.vel"

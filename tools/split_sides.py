@@ -24,18 +24,10 @@ import yaml  # noqa: E402
 
 from reflexctl.config import load_campaign  # noqa: E402
 from reflexctl.optimize import layout_from_campaign  # noqa: E402
+from reflexctl.reflex import symmetric_parameter_name  # noqa: E402
 from reflexctl.results import write_yaml  # noqa: E402
 
 SECTIONS = ("parameters", "mean", "std")
-
-
-def symmetric_name(name: str) -> str:
-    """The symmetric parameter an asymmetric one is copied from: side prefixes dropped."""
-    if name.startswith("init."):
-        return name
-    base, _, kind = name.rpartition(".")
-    muscles = [m[2:] if m[:2] in ("l_", "r_") else m for m in base.split("-")]
-    return "-".join(muscles) + "." + kind
 
 
 def split(doc: dict, sym_names: list[str], asym_names: list[str], source: str) -> dict:
@@ -55,7 +47,7 @@ def split(doc: dict, sym_names: list[str], asym_names: list[str], source: str) -
                              f"({len(extra)} such); is the file already asymmetric?")
         converted = {}
         for name in asym_names:
-            sym = symmetric_name(name)
+            sym = symmetric_parameter_name(name)
             if sym not in values:
                 raise ValueError(f"{source}: {section}.{sym}: missing (needed for {name})")
             converted[name] = float(values[sym])
