@@ -93,7 +93,6 @@ class InitialState:
     joint_velocities: np.ndarray | None = None
 
 
-@dataclass
 def side_free(muscle: str) -> str:
     """A muscle's name without its side prefix (``l_glut_med`` -> ``glut_med``): the name a
     symmetric layout gives the gains it shares between sides."""
@@ -109,6 +108,7 @@ def symmetric_parameter_name(name: str) -> str:
     return "-".join(side_free(m) for m in base.split("-")) + "." + rest
 
 
+@dataclass
 class ReflexLayout:
     """Maps (N, P) parameter arrays to controller gains and initial states, by name."""
 
