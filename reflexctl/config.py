@@ -533,6 +533,9 @@ class ControllerConfig:
     the initial-state parameters (needs optimize_initial_state). gait_state: true switches
     each muscle between stance and swing monosynaptic parameters (``<muscle>.swing.*``) by its
     limb's ground contact; that is NOT the study's constant-gain controller (default false).
+    feedforward_harmonics: K > 0 adds a periodic pattern of K harmonics per muscle (parameters
+    ``<muscle>.ff.a<k>`` / ``.ff.b<k>`` and ``ff.frequency``, Hz; right side half a stride behind)
+    to the reflex sum; NOT the study's controller either (default 0: off).
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -552,6 +555,7 @@ class ControllerConfig:
     optimize_initial_state: bool = _leaf(True, _boolean)
     optimize_initial_velocities: bool = _leaf(False, _boolean)
     gait_state: bool = _leaf(False, _boolean)
+    feedforward_harmonics: int = _leaf(0, _integer(ge=0, le=4))
 
 
 @dataclass(frozen=True)

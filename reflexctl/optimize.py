@@ -81,7 +81,8 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    joint_offsets=dict(init.joint_offsets),
                                    optimize_initial_velocities=c.controller.optimize_initial_velocities,
                                    joint_velocities=dict(init.joint_velocities),
-                                   gait_state=c.controller.gait_state)
+                                   gait_state=c.controller.gait_state,
+                                   feedforward_harmonics=c.controller.feedforward_harmonics)
 
 
 @dataclass

@@ -22,6 +22,15 @@ act in stance; antagonistic pathways are the same in both phases. This is the st
 switching of SCONE's GaitStateController, simplified to two states, offered to reach a gait
 and bootstrap the pure form from it.
 
+Feedforward option (``feedforward_harmonics=K > 0``, NOT the study's controller): a periodic
+pattern is added to every muscle's reflex sum before the clip,
+``sum_k a_k cos(2 pi k f t + phi) + b_k sin(2 pi k f t + phi)`` with parameters
+``<muscle>.ff.a<k>`` / ``.ff.b<k>`` (excitation units) and one stride frequency ``ff.frequency``
+(Hz); phi = pi for right-side muscles, so that a symmetric layout's right limbs run half a
+stride behind the left ones (the left-right relation of the walk, trot, pace and tölt). Like
+SCONE's feedforward-plus-reflex controllers; offered to reach a walk at speed and bootstrap the
+pure form from it (tools/clone_reflexes.py).
+
 Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
 ``<target>-<source>.KL`` / ``.KF`` (and ``.L0`` with a length offset). With
 ``symmetric=True`` (default) left and right share one parameter and names drop the
@@ -81,6 +90,23 @@ class ReflexGains:
     rectified: bool = False
 
 
+@dataclass(frozen=True)
+class FeedforwardPattern:
+    """Periodic excitation of the feedforward option: frequency (N,) Hz, a and b (N, M, K)
+    cosine and sine coefficients of harmonics 1..K, phase (M,) rad (pi on the right side)."""
+
+    frequency: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    phase: np.ndarray
+
+    def at(self, t: float) -> np.ndarray:
+        """(N, M) excitation added at time t (s), before the clip to [0, 1]."""
+        k = np.arange(1, self.a.shape[2] + 1)
+        angle = k[None, None, :] * (2 * np.pi * self.frequency[:, None, None] * t + self.phase[None, :, None])
+        return (self.a * np.cos(angle) + self.b * np.sin(angle)).sum(axis=2)
+
+
 @dataclass
 class InitialState:
     """Per-simulation initial-state offsets: speed (N,) m/s, pitch (N,) rad, joints (N, J) rad,
@@ -120,6 +146,7 @@ class ReflexLayout:
     init_joints: tuple = ()
     init_velocities: bool = False
     gait_state: bool = False
+    feedforward_harmonics: int = 0
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
     _index: dict = field(default_factory=dict, repr=False)
@@ -131,12 +158,15 @@ class ReflexLayout:
                    length_offset: str = "none", optimize_initial_state: bool = True,
                    forward_speed: float = 0.0, pitch: float = 0.0,
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
-                   joint_velocities: dict | None = None, gait_state: bool = False) -> "ReflexLayout":
+                   joint_velocities: dict | None = None, gait_state: bool = False,
+                   feedforward_harmonics: int = 0) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
         pathways = antagonistic_pairs(model) if antagonistic else ()
         limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
+        if int(feedforward_harmonics) != feedforward_harmonics or feedforward_harmonics < 0:
+            raise ValueError(f"feedforward_harmonics must be a whole number >= 0, got {feedforward_harmonics!r}")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -146,7 +176,7 @@ class ReflexLayout:
             **{f"init.{j}": float(v) for j, v in (joint_offsets or {}).items()}}
         layout = cls(muscles, pathways, (), symmetric, length_offset,
                      limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
-                     optimize_initial_velocities, gait_state, muscle_limbs(model), fixed)
+                     optimize_initial_velocities, gait_state, int(feedforward_harmonics), muscle_limbs(model), fixed)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -177,6 +207,12 @@ class ReflexLayout:
                 add(f"{p}.swing.C0", 0.05, 0.05, 0.0, 1.0)
                 add(f"{p}.swing.KL", 0.1, 0.1, 0.0, 5.0)
                 add(f"{p}.swing.KF", 0.0, 0.1, -5.0, 5.0)
+        if self.feedforward_harmonics:
+            add("ff.frequency", 0.9, 0.1, 0.3, 3.0)  # Hz: a horse's walk strides at ~0.8-1 Hz
+            for m in self.muscle_names:
+                for k in range(1, self.feedforward_harmonics + 1):
+                    add(f"{self._pname(m)}.ff.a{k}", 0.0, 0.1, -1.0, 1.0)
+                    add(f"{self._pname(m)}.ff.b{k}", 0.0, 0.1, -1.0, 1.0)
         for t, s in self.pathways:
             name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
             add(f"{name}.KL", -0.01, 0.05, -5.0, 0.0)
@@ -228,6 +264,11 @@ class ReflexLayout:
                 slots[kind] = (np.array([k[1] for k in keys]), np.array([k[2] for k in keys]),
                                np.array([idx[k] for k in keys]))
         return slots
+
+    def gain_slots(self) -> dict:
+        """kind ("C0", "KL", "KF", "L0") -> (targets, sources, parameter indices), each (S,):
+        where each parameter enters the stance-phase gain arrays (C0 has source = target)."""
+        return {k: tuple(a.copy() for a in v) for k, v in self._slots.items()}
 
     # ------------------------------------------------------------------ vectors
     @property
@@ -285,6 +326,18 @@ class ReflexLayout:
             a[:, t, s] = x[:, k]
             mats[kind] = a
         return ReflexGains(c0, mats["KF"], mats["KL"], mats.get("L0"), self.length_offset == "rectified")
+
+    def feedforward(self, params: np.ndarray) -> "FeedforwardPattern | None":
+        """The (N, P) rows' periodic patterns, or None for a layout without the option."""
+        K = self.feedforward_harmonics
+        if not K:
+            return None
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        idx = lambda c, k: [self._index[f"{self._pname(m)}.ff.{c}{k}"] for m in self.muscle_names]
+        a = np.stack([x[:, idx("a", k)] for k in range(1, K + 1)], axis=2)
+        b = np.stack([x[:, idx("b", k)] for k in range(1, K + 1)], axis=2)
+        phase = np.array([np.pi if m.startswith("r_") else 0.0 for m in self.muscle_names])
+        return FeedforwardPattern(x[:, self._index["ff.frequency"]].copy(), a, b, phase)
 
     def initial_state(self, params: np.ndarray) -> InitialState:
         x = np.atleast_2d(np.asarray(params, dtype=float))
@@ -533,8 +586,11 @@ class SparseGains:
         object.__setattr__(self, "starts2", np.array(starts2))
 
 
-def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -> np.ndarray:
-    """u (N, M) = clip(C0 + KF F + KL L, 0, 1), with the optional length offset.
+def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray,
+               bias: np.ndarray | None = None) -> np.ndarray:
+    """u (N, M) = clip(C0 + KF F + KL L [+ bias], 0, 1), with the optional length offset.
+
+    bias (N, M): added before the clip (the feedforward option's pattern); None adds nothing.
 
     Row-wise products and sums (not BLAS matmul) so that every simulation's result is
     bit-identical whatever the batch size or composition. SparseGains give the same law
@@ -544,12 +600,12 @@ def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -
         if gains.l0ref is None:
             FL = np.concatenate([F, L], axis=1)[:, gains.source2]
             contrib = gains.kfl * FL
-            return np.clip(gains.c0 + np.add.reduceat(contrib, gains.starts2, axis=1), 0.0, 1.0)
+            return _clip(gains.c0 + np.add.reduceat(contrib, gains.starts2, axis=1), bias)
         Ls = L[:, gains.source] - gains.l0ref
         if gains.rectified:
             Ls = np.maximum(Ls, 0.0)
         contrib = gains.kf * F[:, gains.source] + gains.kl * Ls
-        return np.clip(gains.c0 + np.add.reduceat(contrib, gains.starts, axis=1), 0.0, 1.0)
+        return _clip(gains.c0 + np.add.reduceat(contrib, gains.starts, axis=1), bias)
     u = gains.c0 + (gains.kf * F[:, None, :]).sum(-1)
     if gains.l0ref is None:
         u = u + (gains.kl * L[:, None, :]).sum(-1)
@@ -558,4 +614,8 @@ def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray) -
         if gains.rectified:
             dl = np.maximum(dl, 0.0)
         u = u + (gains.kl * dl).sum(-1)
-    return np.clip(u, 0.0, 1.0)
+    return _clip(u, bias)
+
+
+def _clip(u: np.ndarray, bias: np.ndarray | None) -> np.ndarray:
+    return np.clip(u if bias is None else u + bias, 0.0, 1.0)

@@ -304,7 +304,8 @@ class _Worker:
         if gains is None:
             return state
         F, L = self.sensors.signals(self.scratch.sensordata[None])
-        return self._initial_state(params_row, excitation(gains, F, L)[0])
+        ff = self.layout.feedforward(params_row)
+        return self._initial_state(params_row, excitation(gains, F, L, None if ff is None else ff.at(0.0))[0])
 
     def _initial_state(self, params_row: np.ndarray, act0) -> dict:
         m, d = self.model, self.scratch
@@ -347,14 +348,16 @@ class _Worker:
 
     # -------------------------------------------------------------- rollout
     def run(self, params: np.ndarray, record: bool = False, *, stop_when_all_dead: bool = True,
-            return_ctrl: bool = False) -> dict:
+            return_ctrl: bool = False, return_signals: bool = False) -> dict:
         """Closed-loop rollout of (n, P) parameter rows; measures per row, each (n,).
 
         stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
         for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
         each control step (held for control_steps physics steps), and "state0" (n, nstate),
         the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop (not
-        with the training aid on: its torso wrench is not part of ctrl).
+        with the training aid on: its torso wrench is not part of ctrl). return_signals=True adds
+        "F" and "L" (n, steps, M), the delayed normalised forces and fibre lengths the controller
+        read at each control step (what tools/clone_reflexes.py fits gains to), and "ctrl".
         """
         s, m = self.s, self.model
         if return_ctrl and s.assisted:
@@ -367,6 +370,7 @@ class _Worker:
         swing = (SparseGains.from_dense(self.layout.gains(params, "swing"), self.layout.pathway_mask())
                  if self.layout.gait_state else None)
         muscle_limb = np.array(self.layout.muscle_limb, dtype=int)
+        ff = self.layout.feedforward(params)  # None unless the (non-study) feedforward option is on
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
                   "actuator_velocity", "actuator_force", "subtree_com", "xpos") + (("xfrc_applied",) if s.assisted else ())
@@ -383,7 +387,8 @@ class _Worker:
         hoof0 = f["xpos"][:, self.hoof_body, 0].copy()
         last_hoof = hoof0.copy()
         state0 = batch.state.copy() if return_ctrl else None
-        ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl else None
+        ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl or return_signals else None
+        sig_hist = (np.zeros((n, s.n_control, m.nu)), np.zeros((n, s.n_control, m.nu))) if return_signals else None
         every = s.measure_every(record)
         acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
         steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * self.weight, s.min_swing, s.min_advance,
@@ -402,14 +407,17 @@ class _Worker:
         t_now = 0.0
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
-            u = excitation(sparse, F, L)
+            bias = None if ff is None else ff.at(t_now)
+            u = excitation(sparse, F, L, bias)
             if swing is not None:
                 stance = f["sensordata"][:, grf_z_adr] > contact_n  # (n, 4), undelayed contact
-                u = np.where(stance[:, muscle_limb], u, excitation(swing, F, L))
+                u = np.where(stance[:, muscle_limb], u, excitation(swing, F, L, bias))
             u[~alive] = 0.0
             f["ctrl"][:] = u
             if ctrl_hist is not None:
                 ctrl_hist[:, step] = u
+            if sig_hist is not None:
+                sig_hist[0][:, step], sig_hist[1][:, step] = F, L
             if s.assisted:
                 lift, torque = self.assist_wrench(f["qpos"], f["qvel"])
                 lift, torque = np.where(alive, lift, 0.0), np.where(alive, torque, 0.0)
@@ -444,6 +452,7 @@ class _Worker:
                 rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
             if stop_when_all_dead and not alive.any():
                 ctrl_hist = ctrl_hist[:, : step + 1] if ctrl_hist is not None else None
+                sig_hist = tuple(a[:, : step + 1] for a in sig_hist) if sig_hist is not None else None
                 break
         time_simulated = np.where(alive, s.duration, died_at)
         if s.periodicity_start < s.duration:
@@ -466,6 +475,8 @@ class _Worker:
             out["recordings"] = rec.finish(self, s)
         if return_ctrl:
             out["ctrl"], out["state0"] = ctrl_hist, state0
+        if return_signals:
+            out["ctrl"], (out["F"], out["L"]) = ctrl_hist, sig_hist
         return out
 
 

@@ -1,0 +1,152 @@
+"""The feedforward option (NOT the study's controller) and cloning a controller into pure reflexes."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+import horse_mjcf
+from reflexctl.cli import _campaign
+from reflexctl.config import ConfigError, campaign_from_dict
+from reflexctl.optimize import layout_from_campaign, settings_from_campaign
+from reflexctl.reflex import ReflexLayout, excitation, read_parameter_file
+from reflexctl.rollout import _Worker
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RESULT = os.path.join(ROOT, "experiments", "results", "walk_sup_st20")
+TOOL = [sys.executable, os.path.join(ROOT, "tools", "clone_reflexes.py")]
+
+
+@pytest.fixture(scope="module")
+def model():
+    return horse_mjcf.load("17D50M")
+
+
+def test_feedforward_layout_names_and_pattern(model):
+    """K harmonics add 2 K coefficients per shared muscle name and one frequency; the pattern
+    repeats at 1/f, the right side runs half a period behind the left, and zero coefficients
+    leave the reflex excitation untouched."""
+    pure = ReflexLayout.from_model(model)
+    ff = ReflexLayout.from_model(model, feedforward_harmonics=2)
+    assert ff.size == pure.size + 1 + 25 * 4
+    assert "ff.frequency" in ff.names and "glut_med.ff.b2" in ff.names
+    x = ff.mean()
+    rng = np.random.default_rng(3)
+    coef = [i for i, n in enumerate(ff.names) if ".ff." in n]
+    x[coef] = rng.uniform(-0.3, 0.3, len(coef))
+    x[ff.index("ff.frequency")] = 0.8
+    pat = ff.feedforward(x)
+    period = 1 / 0.8
+    left = [i for i, m in enumerate(ff.muscle_names) if m.startswith("l_")]
+    right = [ff.muscle_names.index("r_" + ff.muscle_names[i][2:]) for i in left]
+    for t in (0.0, 0.37, 1.1):
+        np.testing.assert_allclose(pat.at(t + period), pat.at(t), atol=1e-12)
+        np.testing.assert_allclose(pat.at(t + period / 2)[:, left], pat.at(t)[:, right], atol=1e-12)
+    assert np.abs(pat.at(0.2)).max() > 0.05
+    a = ff.mean()
+    F, L = rng.uniform(0, 1, (1, ff._M)), rng.uniform(0.8, 1.2, (1, ff._M))
+    zero = ff.feedforward(a).at(0.5)
+    assert np.all(zero == 0.0)
+    xp, _, _ = pure.from_dict(ff.to_dict(a))
+    np.testing.assert_array_equal(excitation(ff.gains(a), F, L, zero), excitation(pure.gains(xp), F, L))
+    assert pure.feedforward(pure.mean()) is None
+
+
+def test_feedforward_rollout_with_zero_pattern_is_the_pure_rollout():
+    """A rollout with the option on and all coefficients 0 costs exactly what the pure one does;
+    a nonzero pattern changes it."""
+    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    vals = read_parameter_file(os.path.join(RESULT, "best.yaml"))
+    costs = []
+    for k in (0, 1):
+        ck = c.with_value("controller.feedforward_harmonics", k)
+        lay = layout_from_campaign(ck)
+        x, _, _ = lay.from_dict(vals)
+        s = settings_from_campaign(ck)
+        import dataclasses
+
+        w = _Worker(dataclasses.replace(s, duration=1.0), lay)
+        costs.append(w.run(x[None])["cost"][0])
+        if k:
+            x[lay.index("glut_med.ff.a1")] = 0.3
+            moved = w.run(x[None])["cost"][0]
+    assert costs[0] == costs[1]
+    assert moved != costs[1]
+
+
+@pytest.mark.parametrize("value, reason", [(5, "<= 4"), (-1, ">= 0"), (1.5, "integer")])
+def test_feedforward_harmonics_bad_values_are_named(value, reason):
+    with pytest.raises(ConfigError) as info:
+        campaign_from_dict({"name": "x", "controller": {"feedforward_harmonics": value}})
+    errors = dict(info.value.errors)
+    assert "controller.feedforward_harmonics" in errors
+    assert reason in errors["controller.feedforward_harmonics"]
+
+
+def _clone(tmp_path, *args):
+    return subprocess.run(TOOL + list(args), capture_output=True, text=True, timeout=300, cwd=tmp_path)
+
+
+def test_clone_of_a_pure_controller_recovers_its_excitations(tmp_path):
+    """Cloning a pure controller from its own rollout finds gains that reproduce its
+    excitations (the law is linear in the gains; clipped samples cost nothing beyond the clip),
+    writes a complete parameter file for the pure layout and the state at the window start."""
+    out, state = tmp_path / "clone.yaml", tmp_path / "state.yaml"
+    campaign = os.path.join(RESULT, "campaign.yaml")
+    proc = _clone(tmp_path, RESULT, campaign, str(out), "--start", "1", "--end", "3", "--state", str(state))
+    assert proc.returncode == 0, proc.stderr
+    doc = yaml.safe_load(out.read_text())
+    for limb, fit in doc["clone"]["fit"].items():
+        assert fit["rms"] < 2e-3 and fit["r2"] > 0.999, (limb, fit)
+    lay = layout_from_campaign(_campaign(campaign))
+    _, missing, unused = lay.from_dict(doc["parameters"])
+    assert not missing and not unused
+    st = yaml.safe_load(state.read_text())
+    assert 0.99 < st["source"]["time"] <= 1.0 + 1e-9 and st["qpos"]["root_x"] == 0.0
+
+
+def test_clone_of_a_feedforward_controller_fits_the_pattern(tmp_path):
+    """A reflex controller plus a feedforward pattern has excitations that a pure controller can
+    only approximate: the fit is imperfect but the file is a valid pure parameter file; a pure
+    campaign that still has the option on is refused and nothing is written."""
+    c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
+    c["controller"].update(feedforward_harmonics=1, init_file=None)
+    c["simulation"]["duration"] = 3.0
+    c["measures"]["weights"].update(periodicity=0.0)
+    src_c = tmp_path / "ff.yaml"
+    src_c.write_text(yaml.safe_dump(c))
+    lay = layout_from_campaign(_campaign(str(src_c)))
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(RESULT, "best.yaml")))
+    x[lay.index("ff.frequency")] = 1.4
+    x[lay.index("iliopsoas.ff.a1")] = 0.1
+    src = tmp_path / "src.yaml"
+    lay.write_file(src, x)
+    out = tmp_path / "clone.yaml"
+    proc = _clone(tmp_path, str(src), os.path.join(RESULT, "campaign.yaml"), str(out), "--campaign", str(src_c),
+                  "--start", "0.5", "--end", "1.5")
+    assert proc.returncode == 0, proc.stderr
+    fit = yaml.safe_load(out.read_text())["clone"]["fit"]
+    assert max(f["rms"] for f in fit.values()) > 1e-3
+    assert min(f["r2"] for f in fit.values()) > 0.3
+    bad = tmp_path / "bad.yaml"
+    proc = _clone(tmp_path, str(src), str(src_c), str(bad), "--campaign", str(src_c), "--start", "0.5", "--end", "1.0")
+    assert proc.returncode == 2 and "controller" in proc.stderr and not bad.exists()
+
+
+def test_clone_refuses_a_source_that_falls_in_the_window(tmp_path):
+    c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
+    c["controller"]["init_file"] = None
+    c["simulation"]["initial_state"]["forward_speed"] = 0.0
+    camp = tmp_path / "c.yaml"
+    camp.write_text(yaml.safe_dump(c))
+    lay = layout_from_campaign(_campaign(str(camp)))
+    x = lay.mean()
+    x[[i for i, n in enumerate(lay.names) if n.endswith(".C0")]] = 0.0  # limp: falls within a second
+    src = tmp_path / "limp.yaml"
+    lay.write_file(src, x)
+    out = tmp_path / "clone.yaml"
+    proc = _clone(tmp_path, str(src), str(camp), str(out), "--campaign", str(camp), "--start", "0", "--end", "3")
+    assert proc.returncode == 2 and "falls" in proc.stderr and not out.exists()

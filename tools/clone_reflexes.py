@@ -1,0 +1,188 @@
+"""Fold a controller's excitations along its own rollout into pure reflex gains (behavioural cloning).
+
+    python tools/clone_reflexes.py SOURCE PURE_CAMPAIGN OUT [--campaign C] [--start T0] [--end T1]
+                                   [--ridge R] [--state STATE.yaml]
+
+SOURCE is a run folder (best.yaml + campaign.yaml) or a parameter file with --campaign; its
+controller may be any form, typically one that is NOT the study's (``feedforward_harmonics`` or
+``gait_state``) but reaches a walk. It is replayed to T1 s (exit 2, nothing written, if it falls
+before), recording at every control step the delayed normalised forces F and fibre lengths L the
+controller read and the excitation u it applied. The pure layout of PURE_CAMPAIGN (constant gains:
+no feedforward, no gait state, no length offset) is linear in its gains, so for every muscle the
+gains that best reproduce u from F and L over [T0, T1] are a bounded least-squares fit:
+
+    min (1/n) sum (C0 + KF F + KL L - u)^2 + R |theta - theta_ref|^2,   theta within its bounds,
+
+shared gains (symmetric layouts) fitted to both sides' samples at once, theta_ref the source's
+value of the same name (else the layout default). A sample where u sits at the clip (0 or 1)
+costs nothing while the fit lies beyond it (clip(fit) = u): the loss is convex and solved by
+active-set refits. OUT is a parameter file for PURE_CAMPAIGN
+(``init.*`` copied from the source where the names match, else the campaign's defaults) with a
+``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
+state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+from scipy.optimize import lsq_linear  # noqa: E402
+
+from horse_mjcf import LIMB_ORDER  # noqa: E402
+from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
+from reflexctl.reflex import ReflexLayout, read_parameter_file  # noqa: E402
+from reflexctl.results import atomic_write  # noqa: E402
+from reflexctl.rollout import _Worker, build_model  # noqa: E402
+
+MAX_REFITS = 30  # active-set passes of the censored fit
+
+
+def design(layout: ReflexLayout, F: np.ndarray, L: np.ndarray) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Per group of muscles sharing parameters: (muscles (G,), parameter indices (C,), X (T*G, C)),
+    rows muscle-major (all T samples of the first muscle, then the next), F and L (T, M)."""
+    slots = layout.gain_slots()
+    signal = {"C0": None, "KF": F, "KL": L}
+    touches: dict[int, set] = {}  # parameter -> target muscles
+    for kind, (t, _, k) in slots.items():
+        for ti, ki in zip(t, k):
+            touches.setdefault(int(ki), set()).add(int(ti))
+    groups: list[set] = []  # muscles linked by shared parameters
+    for muscles in touches.values():
+        merged = [g for g in groups if g & muscles]
+        for g in merged:
+            groups.remove(g)
+            muscles = muscles | g
+        groups.append(set(muscles))
+    T = F.shape[0]
+    out = []
+    for g in sorted(groups, key=min):
+        muscles = np.array(sorted(g))
+        params = np.array(sorted(k for k, ts in touches.items() if ts & g))
+        col = {int(k): c for c, k in enumerate(params)}
+        X = np.zeros((T * len(muscles), len(params)))
+        row_of = {int(m): r for r, m in enumerate(muscles)}
+        for kind, (t, s, k) in slots.items():
+            for ti, si, ki in zip(t, s, k):
+                if int(ti) not in row_of:
+                    continue
+                rows = slice(row_of[int(ti)] * T, (row_of[int(ti)] + 1) * T)
+                X[rows, col[int(ki)]] += 1.0 if signal[kind] is None else signal[kind][:, si]
+        out.append((muscles, params, X))
+    return out
+
+
+def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray, ref: np.ndarray,
+              ridge: float) -> tuple[np.ndarray, np.ndarray]:
+    """Bounded least-squares gains (P,) reproducing u (T, M) from F, L (T, M); also the fitted
+    excitation (T, M), clipped to [0, 1]. ref (P,): the ridge's reference values."""
+    if layout.length_offset != "none" or layout.gait_state or layout.feedforward_harmonics:
+        raise ValueError("the pure layout must have no length offset, gait state or feedforward")
+    lo, hi = layout.bounds()
+    theta = np.clip(ref, lo, hi).astype(float)
+    T = u.shape[0]
+    fitted = np.zeros_like(u)
+    for muscles, params, X in design(layout, F, L):
+        y = u[:, muscles].T.reshape(-1)
+        ridge_rows = np.sqrt(ridge) * np.eye(len(params))
+        active = np.ones(len(y), dtype=bool)
+        for _ in range(MAX_REFITS):
+            n = max(int(active.sum()), 1)
+            A = np.vstack([X[active] / np.sqrt(n), ridge_rows])
+            b = np.concatenate([y[active] / np.sqrt(n), np.sqrt(ridge) * theta[params]])
+            sol = lsq_linear(A, b, bounds=(lo[params], hi[params]), method="bvls").x
+            pred = X @ sol
+            # a sample at the clip costs nothing while the fit is beyond it (clip(pred) == u)
+            now = ~(((y <= 0.0) & (pred <= 0.0)) | ((y >= 1.0) & (pred >= 1.0)))
+            if np.array_equal(now, active):
+                break
+            active = now
+        theta[params] = sol
+        fitted[:, muscles] = np.clip(pred, 0.0, 1.0).reshape(len(muscles), T).T
+    return theta, fitted
+
+
+def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
+    """limb -> {'rms': excitation RMS error, 'r2': 1 - SSE / SS about each muscle's mean}."""
+    out = {}
+    limb = np.array(layout.muscle_limb)
+    for i, name in enumerate(LIMB_ORDER):
+        cols = limb == i
+        err = fitted[:, cols] - u[:, cols]
+        ss = ((u[:, cols] - u[:, cols].mean(axis=0)) ** 2).sum()
+        out[name] = {"rms": float(np.sqrt((err ** 2).mean())), "r2": float(1 - (err ** 2).sum() / ss) if ss > 0 else 1.0}
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("source")
+    p.add_argument("pure_campaign")
+    p.add_argument("out")
+    p.add_argument("--campaign", help="the source's campaign (default: the run folder's campaign.yaml)")
+    p.add_argument("--start", type=float, default=2.0, help="window start, s (default 2)")
+    p.add_argument("--end", type=float, default=None, help="window end, s (default: the source campaign's duration)")
+    p.add_argument("--ridge", type=float, default=1e-4, help="pull toward the source's gains (default 1e-4)")
+    p.add_argument("--state", help="also write the source's state at --start to this state file")
+    a = p.parse_args(argv)
+    try:
+        params_path, camp_path = _params_of(a.source)
+        camp_path = a.campaign or camp_path
+        if camp_path is None:
+            raise ValueError(f"{a.source}: a parameter file needs --campaign")
+        src_c, pure_c = _campaign(camp_path), _campaign(a.pure_campaign)
+        end = src_c.simulation.duration if a.end is None else a.end
+        if not 0.0 <= a.start < end:
+            raise ValueError(f"--start {a.start} must be >= 0 and before the window end {end}")
+        if a.ridge < 0:
+            raise ValueError(f"--ridge {a.ridge} must be >= 0")
+        src_layout, pure = layout_from_campaign(src_c), layout_from_campaign(pure_c)
+        if pure.length_offset != "none" or pure.gait_state or pure.feedforward_harmonics:
+            raise ValueError(f"{a.pure_campaign}: controller: the pure campaign must have length_offset none, "
+                             "gait_state false and feedforward_harmonics 0")
+        if src_layout.muscle_names != pure.muscle_names:
+            raise ValueError(f"{a.pure_campaign}: model.variant: its muscles differ from the source's")
+        values = read_parameter_file(params_path)
+        x, _, _ = src_layout.from_dict(values)
+    except (ValueError, FileNotFoundError) as err:
+        print(err, file=sys.stderr)
+        return 2
+    settings = dataclasses.replace(settings_from_campaign(src_c), duration=end)
+    worker = _Worker(settings, src_layout)
+    out = worker.run(x[None], record=a.state is not None, return_signals=True)
+    if out["fell"][0]:
+        print(f"{params_path}: the source falls at {out['time_simulated'][0]:.3f} s, before {end} s; nothing written",
+              file=sys.stderr)
+        return 2
+    dtc = settings.dt * settings.control_steps
+    t = np.arange(out["ctrl"].shape[1]) * dtc  # time each control step's excitation was computed
+    window = (t >= a.start - 1e-9) & (t < end - 1e-9)
+    F, L, u = out["F"][0, window], out["L"][0, window], out["ctrl"][0, window]
+    ref, _, _ = pure.from_dict(values)
+    theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge)
+    fit = limb_fit(pure, u, fitted)
+    doc_extra = {"clone": {"source": str(Path(params_path).resolve()), "source_campaign": str(Path(camp_path).resolve()),
+                           "window_s": [float(a.start), float(end)], "ridge": float(a.ridge), "fit": fit}}
+    if a.state:
+        from save_state import state_at  # tools/ sibling
+
+        model = build_model(settings)
+        st = state_at(out["recordings"][0], model, a.start)
+        doc = {"source": {"parameters": str(Path(params_path).resolve()), "campaign": str(Path(camp_path).resolve()),
+                          "time": st.pop("time")}, **st}
+        atomic_write(a.state, yaml.safe_dump(doc, sort_keys=False))
+    pure.write_file(a.out, theta, extra=doc_extra)
+    for limb, f in fit.items():
+        print(f"{limb}: excitation RMS error {f['rms']:.4f}, R^2 {f['r2']:.3f}")
+    print(f"wrote {a.out}" + (f" and {a.state}" if a.state else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
