@@ -77,7 +77,7 @@ HEIGHT_REFERENCES = ("initial", "stand")  # termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0}
+     "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0, "feedforward": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -897,6 +897,16 @@ def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -
                          f"got {start:g}")
 
 
+def _check_feedforward_weight(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """A weighted feedforward term needs the feedforward option on."""
+    ctrl, meas = values.get("controller"), values.get("measures")
+    if not isinstance(ctrl, ControllerConfig) or not isinstance(meas, MeasuresConfig):
+        return
+    if meas.weights.get("feedforward", 0.0) > 0 and ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "measures.weights.feedforward"),
+                     "must be 0 unless controller.feedforward_harmonics > 0 (there is no pattern to penalise)")
+
+
 _CROSS_CHECKS: dict[type, Callable[[dict[str, Any], str, _Problems], None]] = {
     SimulationConfig: _check_control_dt,
     MeasuresConfig: _check_periodicity_lags,
@@ -991,6 +1001,7 @@ def _validate(
         problems.add("controller.optimize_initial_velocities",
                      "needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
     _check_term_windows(values, "", problems)
+    _check_feedforward_weight(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

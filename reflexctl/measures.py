@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist",
-               "antiphase")
+               "antiphase", "feedforward")
 
 
 def cost_of_transport(
@@ -513,6 +513,7 @@ class MeasureAccumulator:
         periodicity: ArrayLike | None = None,
         assist: ArrayLike | None = None,
         antiphase: ArrayLike | None = None,
+        feedforward: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -529,6 +530,8 @@ class MeasureAccumulator:
             periodicity: the :func:`periodicity_term` per simulation, (N,), or None.
             assist: mean training-aid load per body weight over the duration, (N,), or None.
             antiphase: the :func:`antiphase_term` per simulation, (N,), or None.
+            feedforward: mean |feedforward excitation| (over muscles and the time alive) of the
+                non-study feedforward option, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -542,7 +545,8 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity", "assist", "antiphase": as given (only when given);
+                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward": as given
+                    (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
                 "time_simulated": time alive, s;
@@ -572,7 +576,7 @@ class MeasureAccumulator:
             "effort": effort_integral / duration,
         }
         for name, given in (("stepping", stepping), ("alternation", alternation), ("periodicity", periodicity),
-                            ("assist", assist), ("antiphase", antiphase)):  # shaping terms
+                            ("assist", assist), ("antiphase", antiphase), ("feedforward", feedforward)):
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

@@ -401,6 +401,7 @@ class _Worker:
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
         assist_integral = np.zeros(n)  # s x body weights
+        ff_integral = np.zeros(n)  # s x mean |feedforward excitation| over muscles
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -413,6 +414,8 @@ class _Worker:
                 stance = f["sensordata"][:, grf_z_adr] > contact_n  # (n, 4), undelayed contact
                 u = np.where(stance[:, muscle_limb], u, excitation(swing, F, L, bias))
             u[~alive] = 0.0
+            if bias is not None:
+                ff_integral += np.where(alive, np.abs(bias).mean(axis=1), 0.0) * s.dt * s.control_steps
             f["ctrl"][:] = u
             if ctrl_hist is not None:
                 ctrl_hist[:, step] = u
@@ -468,6 +471,7 @@ class _Worker:
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
                          alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
                          periodicity=periodic, assist=assist_integral / s.duration, antiphase=antiphase,
+                         feedforward=np.divide(ff_integral, time_simulated, out=np.zeros(n), where=time_simulated > 0),
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -77,6 +77,32 @@ def test_feedforward_rollout_with_zero_pattern_is_the_pure_rollout():
     assert moved != costs[1]
 
 
+def test_feedforward_term_is_the_mean_pattern_size():
+    """The feedforward cost term is the mean |pattern| over muscles and the time alive: 0 for
+    zero coefficients; one cosine of amplitude a on 2 of 50 muscles over whole periods gives
+    a x 2/50 x 2/pi."""
+    import dataclasses
+
+    c = _campaign(os.path.join(RESULT, "campaign.yaml")).with_value("controller.feedforward_harmonics", 1)
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(RESULT, "best.yaml")))
+    w = _Worker(dataclasses.replace(settings_from_campaign(c), duration=2.0), lay)
+    assert w.run(x[None])["terms"]["feedforward"][0] == 0.0
+    x[lay.index("ff.frequency")] = 1.0
+    x[lay.index("glut_med.ff.a1")] = 0.2
+    out = w.run(x[None])
+    assert not out["fell"][0]
+    assert out["terms"]["feedforward"][0] == pytest.approx(0.2 * 2 / 50 * 2 / np.pi, rel=0.02)
+
+
+def test_feedforward_weight_needs_the_option():
+    with pytest.raises(ConfigError) as info:
+        campaign_from_dict({"name": "x", "measures": {"weights": {"feedforward": 10.0}}})
+    assert "measures.weights.feedforward" in dict(info.value.errors)
+    campaign_from_dict({"name": "x", "controller": {"feedforward_harmonics": 1},
+                        "measures": {"weights": {"feedforward": 10.0}}})
+
+
 @pytest.mark.parametrize("value, reason", [(5, "<= 4"), (-1, ">= 0"), (1.5, "integer")])
 def test_feedforward_harmonics_bad_values_are_named(value, reason):
     with pytest.raises(ConfigError) as info:

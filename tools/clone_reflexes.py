@@ -17,9 +17,11 @@ shared gains (symmetric layouts) fitted to both sides' samples at once, theta_re
 value of the same name (else the layout default). A sample where u sits at the clip (0 or 1)
 costs nothing while the fit lies beyond it (clip(fit) = u): the loss is convex and solved by
 active-set refits. OUT is a parameter file for PURE_CAMPAIGN
-(``init.*`` copied from the source where the names match, else the campaign's defaults) with a
+(``init.*`` copied from the source where the names match, else the campaign's defaults; always
+the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
 ``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
-state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride.
+state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride
+(write it with any pure campaign, point the pure campaign's state_file at it, then clone again).
 """
 from __future__ import annotations
 
@@ -103,7 +105,7 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
             if np.array_equal(now, active):
                 break
             active = now
-        theta[params] = sol
+        theta[params] = np.clip(sol, lo[params], hi[params])  # bvls may step a rounding error outside
         fitted[:, muscles] = np.clip(pred, 0.0, 1.0).reshape(len(muscles), T).T
     return theta, fitted
 
@@ -164,6 +166,8 @@ def main(argv: list[str] | None = None) -> int:
     t = np.arange(out["ctrl"].shape[1]) * dtc  # time each control step's excitation was computed
     window = (t >= a.start - 1e-9) & (t < end - 1e-9)
     F, L, u = out["F"][0, window], out["L"][0, window], out["ctrl"][0, window]
+    if pure_c.simulation.initial_state.state_file is not None:  # init.* are deltas to that state: the campaign's
+        values = {k: v for k, v in values.items() if not k.startswith("init.")}
     ref, _, _ = pure.from_dict(values)
     theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge)
     fit = limb_fit(pure, u, fitted)
