@@ -14,14 +14,21 @@ from .measures import WEIGHT_KEYS
 EXIT_INPUT = 2
 
 
-def _campaign(path: str | None):
+def model_names() -> tuple[list[str], list[str]]:
+    """Muscle and limb-joint names a campaign is checked against (the 19D50M superset: the same
+    muscles as 17D50M, plus the MTP joints)."""
     import horse_mjcf
 
-    from .config import campaign_from_dict, load_campaign
-
-    m = horse_mjcf.load("19D50M")  # the superset: same muscles, plus the MTP joints
+    m = horse_mjcf.load("19D50M")
     muscles = [m.actuator(i).name for i in range(m.nu)]
     joints = [m.joint(j).name for j in range(m.njnt) if not m.joint(j).name.startswith("root_")]
+    return muscles, joints
+
+
+def _campaign(path: str | None):
+    from .config import campaign_from_dict, load_campaign
+
+    muscles, joints = model_names()
     if path is None:
         return campaign_from_dict({"name": "evaluate"}, muscles=muscles, joints=joints)
     return load_campaign(path, muscles=muscles, joints=joints)

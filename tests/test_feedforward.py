@@ -176,3 +176,32 @@ def test_clone_refuses_a_source_that_falls_in_the_window(tmp_path):
     out = tmp_path / "clone.yaml"
     proc = _clone(tmp_path, str(src), str(camp), str(out), "--campaign", str(camp), "--start", "0", "--end", "3")
     assert proc.returncode == 2 and "falls" in proc.stderr and not out.exists()
+
+
+def test_clone_into_a_campaign_that_names_the_files_it_writes(tmp_path):
+    """The pure campaign may already name the clone as its init_file and the saved state as its
+    state_file before either exists; afterwards it loads and replays from the state, its init.*
+    parameters being the campaign's defaults (deltas to the state). A campaign error is printed
+    with the file and field, not as a traceback."""
+    from reflexctl.cli import evaluate_file
+
+    c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
+    c["simulation"]["initial_state"].update(state_file="state.yaml", forward_speed=0.0, joint_offsets={},
+                                            ground_contact=False, stance_at_rest=False)
+    c["controller"].update(init_file="clone.yaml")
+    c["simulation"]["duration"] = 1.0
+    c["measures"]["weights"].update(periodicity=0.0)
+    camp = tmp_path / "pure.yaml"
+    camp.write_text(yaml.safe_dump(c))
+    proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "clone.yaml"), "--start", "1", "--end", "2",
+                  "--state", str(tmp_path / "state.yaml"))
+    assert proc.returncode == 0, proc.stderr
+    doc = yaml.safe_load((tmp_path / "clone.yaml").read_text())["parameters"]
+    assert doc["init.l_wrist"] == 0.0 and doc["init.forward_speed"] == 0.0
+    metrics, _, _ = evaluate_file(str(tmp_path / "clone.yaml"), str(camp), 0.3, record=False)
+    assert metrics["missing_parameters"] == 0 and not metrics["fell"]
+    c["controller"]["symmetric"] = "sometimes"
+    camp.write_text(yaml.safe_dump(c))
+    proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "again.yaml"), "--start", "1", "--end", "2")
+    assert proc.returncode == 2 and "controller.symmetric" in proc.stderr and "Traceback" not in proc.stderr
+    assert not (tmp_path / "again.yaml").exists()

@@ -21,7 +21,8 @@ active-set refits. OUT is a parameter file for PURE_CAMPAIGN
 the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
 ``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
 state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride
-(write it with any pure campaign, point the pure campaign's state_file at it, then clone again).
+(the pure campaign may already name OUT as its ``controller.init_file`` and the state as its
+``state_file``: the fit is validated without them).
 """
 from __future__ import annotations
 
@@ -37,7 +38,8 @@ import yaml  # noqa: E402
 from scipy.optimize import lsq_linear  # noqa: E402
 
 from horse_mjcf import LIMB_ORDER  # noqa: E402
-from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.cli import _campaign, _params_of, model_names  # noqa: E402
+from reflexctl.config import ConfigError, campaign_from_dict, format_errors  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
 from reflexctl.reflex import ReflexLayout, read_parameter_file  # noqa: E402
 from reflexctl.results import atomic_write  # noqa: E402
@@ -122,6 +124,25 @@ def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     return out
 
 
+def pure_campaign(path: str):
+    """The pure campaign validated without its controller.init_file and initial_state.state_file
+    (which this tool writes, so they may not exist yet; the fit needs neither), and whether it
+    starts from a state file."""
+    with open(path, encoding="utf-8") as fh:
+        raw = yaml.safe_load(fh)
+    if not isinstance(raw, dict):
+        return _campaign(path), False  # let the loader name the problem
+    ctrl = raw.get("controller") if isinstance(raw.get("controller"), dict) else {}
+    init = (raw.get("simulation") or {}).get("initial_state") if isinstance(raw.get("simulation"), dict) else None
+    from_state = isinstance(init, dict) and init.get("state_file") is not None
+    raw = {**raw, "controller": {k: v for k, v in ctrl.items() if k != "init_file"}}
+    if isinstance(init, dict):
+        raw["simulation"] = {**raw["simulation"], "initial_state": {k: v for k, v in init.items() if k != "state_file"}}
+    muscles, joints = model_names()
+    return (campaign_from_dict(raw, file=str(path), base_dir=Path(path).resolve().parent, muscles=muscles,
+                               joints=joints), from_state)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("source")
@@ -138,7 +159,8 @@ def main(argv: list[str] | None = None) -> int:
         camp_path = a.campaign or camp_path
         if camp_path is None:
             raise ValueError(f"{a.source}: a parameter file needs --campaign")
-        src_c, pure_c = _campaign(camp_path), _campaign(a.pure_campaign)
+        src_c = _campaign(camp_path)
+        pure_c, pure_from_state = pure_campaign(a.pure_campaign)
         end = src_c.simulation.duration if a.end is None else a.end
         if not 0.0 <= a.start < end:
             raise ValueError(f"--start {a.start} must be >= 0 and before the window end {end}")
@@ -152,8 +174,8 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"{a.pure_campaign}: model.variant: its muscles differ from the source's")
         values = read_parameter_file(params_path)
         x, _, _ = src_layout.from_dict(values)
-    except (ValueError, FileNotFoundError) as err:
-        print(err, file=sys.stderr)
+    except (ValueError, FileNotFoundError, ConfigError) as err:
+        print(format_errors(err) if isinstance(err, ConfigError) else err, file=sys.stderr)
         return 2
     settings = dataclasses.replace(settings_from_campaign(src_c), duration=end)
     worker = _Worker(settings, src_layout)
@@ -166,7 +188,7 @@ def main(argv: list[str] | None = None) -> int:
     t = np.arange(out["ctrl"].shape[1]) * dtc  # time each control step's excitation was computed
     window = (t >= a.start - 1e-9) & (t < end - 1e-9)
     F, L, u = out["F"][0, window], out["L"][0, window], out["ctrl"][0, window]
-    if pure_c.simulation.initial_state.state_file is not None:  # init.* are deltas to that state: the campaign's
+    if pure_from_state:  # init.* are deltas to that state: the campaign's
         values = {k: v for k, v in values.items() if not k.startswith("init.")}
     ref, _, _ = pure.from_dict(values)
     theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge)
