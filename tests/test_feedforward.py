@@ -156,6 +156,17 @@ def test_clone_of_a_feedforward_controller_fits_the_pattern(tmp_path):
     assert proc.returncode == 0, proc.stderr
     fit = yaml.safe_load(out.read_text())["clone"]["fit"]
     assert max(f["rms"] for f in fit.values()) > 1e-3
+    # the DAgger labels: the source's law at its own signals and times gives back what it sent
+    import dataclasses
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("clone_reflexes", os.path.join(ROOT, "tools", "clone_reflexes.py"))
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    s = dataclasses.replace(settings_from_campaign(_campaign(str(src_c))), duration=0.5)
+    run = _Worker(s, lay).run(x[None], return_signals=True)
+    t = np.arange(run["ctrl"].shape[1]) * s.control_dt
+    np.testing.assert_allclose(tool.source_excitation(lay, x, run["F"][0], run["L"][0], t), run["ctrl"][0], atol=1e-12)
     assert min(f["r2"] for f in fit.values()) > 0.3
     bad = tmp_path / "bad.yaml"
     proc = _clone(tmp_path, str(src), str(src_c), str(bad), "--campaign", str(src_c), "--start", "0.5", "--end", "1.0")
@@ -200,6 +211,12 @@ def test_clone_into_a_campaign_that_names_the_files_it_writes(tmp_path):
     assert doc["init.l_wrist"] == 0.0 and doc["init.forward_speed"] == 0.0
     metrics, _, _ = evaluate_file(str(tmp_path / "clone.yaml"), str(camp), 0.3, record=False)
     assert metrics["missing_parameters"] == 0 and not metrics["fell"]
+    # dataset aggregation: the clone of a pure controller lives its window at once, so one round
+    proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "dag.yaml"), "--start", "1", "--end", "2",
+                  "--state", str(tmp_path / "state.yaml"), "--dagger", "3")
+    assert proc.returncode == 0, proc.stderr
+    log = yaml.safe_load((tmp_path / "dag.yaml").read_text())["clone"]["dagger"]
+    assert log == ["round 0: the clone lives 1.00 s of 1 s (200 samples fitted)"]
     c["controller"]["symmetric"] = "sometimes"
     camp.write_text(yaml.safe_dump(c))
     proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "again.yaml"), "--start", "1", "--end", "2")

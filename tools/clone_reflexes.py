@@ -20,7 +20,12 @@ active-set refits. OUT is a parameter file for PURE_CAMPAIGN
 (``init.*`` copied from the source where the names match, else the campaign's defaults; always
 the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
 ``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
-state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride
+state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride.
+--dagger N then rolls the clone out from the pure campaign's start (for window length T1 - T0 when
+that is a state file), labels the forces and lengths it meets with the source's excitation there
+(its pattern read at the matching source time), refits on all data, N times, and keeps the clone
+that lived longest (dataset aggregation, Ross et al. 2011): a fit to the source's own trajectory
+alone says nothing about the states the clone drifts into
 (the pure campaign may already name OUT as its ``controller.init_file`` and the state as its
 ``state_file``: the fit is validated without them).
 """
@@ -41,7 +46,7 @@ from horse_mjcf import LIMB_ORDER  # noqa: E402
 from reflexctl.cli import _campaign, _params_of, model_names  # noqa: E402
 from reflexctl.config import ConfigError, campaign_from_dict, format_errors  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
-from reflexctl.reflex import ReflexLayout, read_parameter_file  # noqa: E402
+from reflexctl.reflex import ReflexLayout, excitation, read_parameter_file  # noqa: E402
 from reflexctl.results import atomic_write  # noqa: E402
 from reflexctl.rollout import _Worker, build_model  # noqa: E402
 
@@ -112,6 +117,41 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
     return theta, fitted
 
 
+def source_excitation(layout: ReflexLayout, x: np.ndarray, F: np.ndarray, L: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """What the source controller (parameters x (P,)) sends, (T, M), given the signals F, L (T, M)
+    at its own times t (T,) s (its feedforward pattern, if any, read at t)."""
+    gains = layout.gains(x[None])
+    ff = layout.feedforward(x[None])
+    bias = None if ff is None else np.concatenate([ff.at(float(ti)) for ti in t])
+    return excitation(gains, F, L, bias)
+
+
+def dagger(pure: ReflexLayout, settings, src_layout: ReflexLayout, x_src: np.ndarray, data: list, theta: np.ndarray,
+           ref: np.ndarray, ridge: float, rounds: int, t_offset: float) -> tuple[np.ndarray, list]:
+    """Dataset aggregation (Ross, Gordon & Bagnell 2011): roll the clone out in closed loop, label
+    the signals it meets with what the source would send there (at source time t + t_offset),
+    add them to the data and refit; ``rounds`` times. Returns the clone that lived longest (the
+    first fit included) and one line per round."""
+    worker = _Worker(settings, pure)
+    dtc = settings.dt * settings.control_steps
+    best, best_t, log = theta, -1.0, []
+    for r in range(rounds + 1):
+        out = worker.run(theta[None], return_signals=True)
+        lived = float(out["time_simulated"][0])
+        log.append(f"round {r}: the clone lives {lived:.2f} s of {settings.duration:g} s"
+                   f" ({sum(len(d[0]) for d in data)} samples fitted)")
+        if lived > best_t:
+            best, best_t = theta, lived
+        if r == rounds or lived >= settings.duration:
+            break
+        n = out["ctrl"].shape[1]
+        F, L = out["F"][0, :n], out["L"][0, :n]
+        t = np.arange(n) * dtc + t_offset
+        data.append((F, L, source_excitation(src_layout, x_src, F, L, t)))
+        theta, _ = fit_gains(pure, *(np.concatenate([d[k] for d in data]) for k in range(3)), ref, ridge)
+    return best, log
+
+
 def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     """limb -> {'rms': excitation RMS error, 'r2': 1 - SSE / SS about each muscle's mean}."""
     out = {}
@@ -124,10 +164,10 @@ def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     return out
 
 
-def pure_campaign(path: str):
-    """The pure campaign validated without its controller.init_file and initial_state.state_file
-    (which this tool writes, so they may not exist yet; the fit needs neither), and whether it
-    starts from a state file."""
+def pure_campaign(path: str, keep_state: bool = False):
+    """The pure campaign validated without its controller.init_file and (unless keep_state)
+    initial_state.state_file, which this tool writes, so they may not exist yet (the fit needs
+    neither); and whether it starts from a state file."""
     with open(path, encoding="utf-8") as fh:
         raw = yaml.safe_load(fh)
     if not isinstance(raw, dict):
@@ -136,7 +176,7 @@ def pure_campaign(path: str):
     init = (raw.get("simulation") or {}).get("initial_state") if isinstance(raw.get("simulation"), dict) else None
     from_state = isinstance(init, dict) and init.get("state_file") is not None
     raw = {**raw, "controller": {k: v for k, v in ctrl.items() if k != "init_file"}}
-    if isinstance(init, dict):
+    if isinstance(init, dict) and not keep_state:
         raw["simulation"] = {**raw["simulation"], "initial_state": {k: v for k, v in init.items() if k != "state_file"}}
     muscles, joints = model_names()
     return (campaign_from_dict(raw, file=str(path), base_dir=Path(path).resolve().parent, muscles=muscles,
@@ -153,6 +193,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--end", type=float, default=None, help="window end, s (default: the source campaign's duration)")
     p.add_argument("--ridge", type=float, default=1e-4, help="pull toward the source's gains (default 1e-4)")
     p.add_argument("--state", help="also write the source's state at --start to this state file")
+    p.add_argument("--dagger", type=int, default=0, metavar="N",
+                   help="N rounds of dataset aggregation: the clone's own closed-loop signals, labelled by the source")
     a = p.parse_args(argv)
     try:
         params_path, camp_path = _params_of(a.source)
@@ -166,12 +208,16 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--start {a.start} must be >= 0 and before the window end {end}")
         if a.ridge < 0:
             raise ValueError(f"--ridge {a.ridge} must be >= 0")
+        if a.dagger < 0:
+            raise ValueError(f"--dagger {a.dagger} must be >= 0")
         src_layout, pure = layout_from_campaign(src_c), layout_from_campaign(pure_c)
         if pure.length_offset != "none" or pure.gait_state or pure.feedforward_harmonics:
             raise ValueError(f"{a.pure_campaign}: controller: the pure campaign must have length_offset none, "
                              "gait_state false and feedforward_harmonics 0")
         if src_layout.muscle_names != pure.muscle_names:
             raise ValueError(f"{a.pure_campaign}: model.variant: its muscles differ from the source's")
+        if a.dagger and src_layout.gait_state:
+            raise ValueError(f"{camp_path}: controller.gait_state: --dagger cannot label with a gait-state source")
         values = read_parameter_file(params_path)
         x, _, _ = src_layout.from_dict(values)
     except (ValueError, FileNotFoundError, ConfigError) as err:
@@ -203,6 +249,19 @@ def main(argv: list[str] | None = None) -> int:
         doc = {"source": {"parameters": str(Path(params_path).resolve()), "campaign": str(Path(camp_path).resolve()),
                           "time": st.pop("time")}, **st}
         atomic_write(a.state, yaml.safe_dump(doc, sort_keys=False))
+    if a.dagger:
+        try:
+            full, _ = pure_campaign(a.pure_campaign, keep_state=True)
+        except ConfigError as err:
+            print(format_errors(err), file=sys.stderr)
+            return 2
+        pure_settings = settings_from_campaign(full)
+        if pure_from_state:
+            pure_settings = dataclasses.replace(pure_settings, duration=end - a.start)
+        theta, log = dagger(pure, pure_settings, src_layout, x, [(F, L, u)], theta, ref, a.ridge, a.dagger,
+                            a.start if pure_from_state else 0.0)
+        print("\n".join(log))
+        doc_extra["clone"]["dagger"] = log
     pure.write_file(a.out, theta, extra=doc_extra)
     for limb, f in fit.items():
         print(f"{limb}: excitation RMS error {f['rms']:.4f}, R^2 {f['r2']:.3f}")
