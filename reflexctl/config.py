@@ -535,7 +535,9 @@ class ControllerConfig:
     limb's ground contact; that is NOT the study's constant-gain controller (default false).
     feedforward_harmonics: K > 0 adds a periodic pattern of K harmonics per muscle (parameters
     ``<muscle>.ff.a<k>`` / ``.ff.b<k>`` and ``ff.frequency``, Hz; right side half a stride behind)
-    to the reflex sum; NOT the study's controller either (default 0: off).
+    to the reflex sum; NOT the study's controller either (default 0: off). feedforward_scale
+    multiplies that pattern (default 1; 0 gives exactly the pure controller): a sweep over it,
+    each step from the previous best, fades the pattern out.
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -556,6 +558,7 @@ class ControllerConfig:
     optimize_initial_velocities: bool = _leaf(False, _boolean)
     gait_state: bool = _leaf(False, _boolean)
     feedforward_harmonics: int = _leaf(0, _integer(ge=0, le=4))
+    feedforward_scale: float = _leaf(1.0, _number(ge=0.0))
 
 
 @dataclass(frozen=True)

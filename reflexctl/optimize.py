@@ -82,7 +82,8 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    optimize_initial_velocities=c.controller.optimize_initial_velocities,
                                    joint_velocities=dict(init.joint_velocities),
                                    gait_state=c.controller.gait_state,
-                                   feedforward_harmonics=c.controller.feedforward_harmonics)
+                                   feedforward_harmonics=c.controller.feedforward_harmonics,
+                                   feedforward_scale=c.controller.feedforward_scale)
 
 
 @dataclass

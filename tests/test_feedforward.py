@@ -77,6 +77,30 @@ def test_feedforward_rollout_with_zero_pattern_is_the_pure_rollout():
     assert moved != costs[1]
 
 
+def test_feedforward_scale_fades_the_pattern_to_the_pure_controller():
+    """controller.feedforward_scale multiplies the pattern; at 0 a rollout with nonzero
+    coefficients costs exactly what the pure controller with the same gains does."""
+    import dataclasses
+
+    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    vals = read_parameter_file(os.path.join(RESULT, "best.yaml"))
+    pure_lay = layout_from_campaign(c)
+    xp, _, _ = pure_lay.from_dict(vals)
+    short = dataclasses.replace(settings_from_campaign(c), duration=1.0)
+    pure_cost = _Worker(short, pure_lay).run(xp[None])["cost"][0]
+    costs, pats = [], []
+    for scale in (1.0, 0.5, 0.0):
+        ck = c.with_value("controller.feedforward_harmonics", 1).with_value("controller.feedforward_scale", scale)
+        lay = layout_from_campaign(ck)
+        x, _, _ = lay.from_dict(vals)
+        x[lay.index("ff.frequency")] = 1.0
+        x[[i for i, n in enumerate(lay.names) if n.endswith(".ff.a1")]] = 0.2
+        pats.append(lay.feedforward(x))
+        costs.append(_Worker(short, lay).run(x[None])["cost"][0])
+    np.testing.assert_allclose(pats[1].at(0.3), 0.5 * pats[0].at(0.3), atol=1e-15)
+    assert pats[2] is None and costs[2] == pure_cost and costs[0] != pure_cost
+
+
 def test_feedforward_term_is_the_mean_pattern_size():
     """The feedforward cost term is the mean |pattern| over muscles and the time alive: 0 for
     zero coefficients; one cosine of amplitude a on 2 of 50 muscles over whole periods gives
@@ -103,13 +127,16 @@ def test_feedforward_weight_needs_the_option():
                         "measures": {"weights": {"feedforward": 10.0}}})
 
 
-@pytest.mark.parametrize("value, reason", [(5, "<= 4"), (-1, ">= 0"), (1.5, "integer")])
-def test_feedforward_harmonics_bad_values_are_named(value, reason):
+@pytest.mark.parametrize("key, value, reason", [("feedforward_harmonics", 5, "<= 4"),
+                                                ("feedforward_harmonics", -1, ">= 0"),
+                                                ("feedforward_harmonics", 1.5, "integer"),
+                                                ("feedforward_scale", -0.1, ">= 0")])
+def test_feedforward_bad_values_are_named(key, value, reason):
     with pytest.raises(ConfigError) as info:
-        campaign_from_dict({"name": "x", "controller": {"feedforward_harmonics": value}})
+        campaign_from_dict({"name": "x", "controller": {key: value}})
     errors = dict(info.value.errors)
-    assert "controller.feedforward_harmonics" in errors
-    assert reason in errors["controller.feedforward_harmonics"]
+    assert f"controller.{key}" in errors
+    assert reason in errors[f"controller.{key}"]
 
 
 def _clone(tmp_path, *args):
