@@ -24,7 +24,7 @@ state at T0 for ``simulation.initial_state.state_file``, so the pure controller 
 --dagger N then rolls the clone out from the pure campaign's start (for window length T1 - T0 when
 that is a state file), labels the forces and lengths it meets with the source's excitation there
 (its pattern read at the matching source time), refits on all data, N times, and keeps the clone
-that lived longest (dataset aggregation, Ross et al. 2011): a fit to the source's own trajectory
+that lived longest (its fit to the source's own window is what OUT reports) (dataset aggregation, Ross et al. 2011): a fit to the source's own trajectory
 alone says nothing about the states the clone drifts into
 (the pure campaign may already name OUT as its ``controller.init_file`` and the state as its
 ``state_file``: the fit is validated without them).
@@ -262,6 +262,7 @@ def main(argv: list[str] | None = None) -> int:
                             a.start if pure_from_state else 0.0)
         print("\n".join(log))
         doc_extra["clone"]["dagger"] = log
+        fit = doc_extra["clone"]["fit"] = limb_fit(pure, u, excitation(pure.gains(theta[None]), F, L))
     pure.write_file(a.out, theta, extra=doc_extra)
     for limb, f in fit.items():
         print(f"{limb}: excitation RMS error {f['rms']:.4f}, R^2 {f['r2']:.3f}")
