@@ -21,8 +21,8 @@ active-set refits. OUT is a parameter file for PURE_CAMPAIGN
 the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
 ``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
 state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride.
---dagger N then rolls the clone out from the pure campaign's start (for window length T1 - T0 when
-that is a state file), labels the forces and lengths it meets with the source's excitation there
+--dagger N then rolls the clone out from the state --state saves (else the pure campaign's own
+start; for the window length T1 - T0 when the campaign starts from a state file), labels the forces and lengths it meets with the source's excitation there
 (its pattern read at the matching source time), refits on all data, N times, and keeps the clone
 that lived longest (its fit to the source's own window is what OUT reports) (dataset aggregation, Ross et al. 2011): a fit to the source's own trajectory
 alone says nothing about the states the clone drifts into
@@ -241,21 +241,28 @@ def main(argv: list[str] | None = None) -> int:
     fit = limb_fit(pure, u, fitted)
     doc_extra = {"clone": {"source": str(Path(params_path).resolve()), "source_campaign": str(Path(camp_path).resolve()),
                            "window_s": [float(a.start), float(end)], "ridge": float(a.ridge), "fit": fit}}
+    model = build_model(settings)
+    state_doc = None
     if a.state:
         from save_state import state_at  # tools/ sibling
 
-        model = build_model(settings)
         st = state_at(out["recordings"][0], model, a.start)
-        doc = {"source": {"parameters": str(Path(params_path).resolve()), "campaign": str(Path(camp_path).resolve()),
-                          "time": st.pop("time")}, **st}
-        atomic_write(a.state, yaml.safe_dump(doc, sort_keys=False))
+        state_doc = {"source": {"parameters": str(Path(params_path).resolve()),
+                                "campaign": str(Path(camp_path).resolve()), "time": st.pop("time")}, **st}
     if a.dagger:
-        try:
-            full, _ = pure_campaign(a.pure_campaign, keep_state=True)
-        except ConfigError as err:
-            print(format_errors(err), file=sys.stderr)
-            return 2
-        pure_settings = settings_from_campaign(full)
+        pure_settings = settings_from_campaign(pure_c)
+        if state_doc is not None:  # start where the window starts: the state --state saves
+            qpos, qvel = np.zeros(model.nq), np.zeros(model.nv)
+            for j in range(model.njnt):
+                name = model.joint(j).name
+                qpos[model.jnt_qposadr[j]], qvel[model.jnt_dofadr[j]] = state_doc["qpos"][name], state_doc["qvel"][name]
+            pure_settings = dataclasses.replace(pure_settings, state_qpos=tuple(qpos), state_qvel=tuple(qvel))
+        elif pure_from_state:  # the campaign's own state file, which must exist then
+            try:
+                pure_settings = settings_from_campaign(pure_campaign(a.pure_campaign, keep_state=True)[0])
+            except ConfigError as err:
+                print(format_errors(err), file=sys.stderr)
+                return 2
         if pure_from_state:
             pure_settings = dataclasses.replace(pure_settings, duration=end - a.start)
         theta, log = dagger(pure, pure_settings, src_layout, x, [(F, L, u)], theta, ref, a.ridge, a.dagger,
@@ -263,6 +270,8 @@ def main(argv: list[str] | None = None) -> int:
         print("\n".join(log))
         doc_extra["clone"]["dagger"] = log
         fit = doc_extra["clone"]["fit"] = limb_fit(pure, u, excitation(pure.gains(theta[None]), F, L))
+    if state_doc is not None:  # files last, once everything has worked
+        atomic_write(a.state, yaml.safe_dump(state_doc, sort_keys=False))
     pure.write_file(a.out, theta, extra=doc_extra)
     for limb, f in fit.items():
         print(f"{limb}: excitation RMS error {f['rms']:.4f}, R^2 {f['r2']:.3f}")
