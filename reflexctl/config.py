@@ -77,7 +77,8 @@ HEIGHT_REFERENCES = ("initial", "stand")  # termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0, "feedforward": 0.0}
+     "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0, "feedforward": 0.0,
+     "pitch": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -200,7 +201,7 @@ def _join(prefix: str, key: str) -> str:
     return f"{prefix}.{key}" if prefix else key
 
 
-def _hint(name: str, candidates: Sequence[str], *, list_max: int = 10) -> str:
+def _hint(name: str, candidates: Sequence[str], *, list_max: int = 12) -> str:
     """'; did you mean ...?' for a close candidate, else the list of choices when short."""
     lowered = {c.lower(): c for c in candidates}
     match = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
@@ -537,7 +538,9 @@ class ControllerConfig:
     ``<muscle>.ff.a<k>`` / ``.ff.b<k>`` and ``ff.frequency``, Hz; right side half a stride behind)
     to the reflex sum; NOT the study's controller either (default 0: off). feedforward_scale
     multiplies that pattern (default 1; 0 gives exactly the pure controller): a sweep over it,
-    each step from the previous best, fades the pattern out.
+    each step from the previous best, fades the pattern out. feedforward_fore_scale and
+    feedforward_hind_scale (default 1) multiply it further on the forelimb / hindlimb muscles
+    only, so one girdle's pattern can be faded before the other's.
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -559,6 +562,8 @@ class ControllerConfig:
     gait_state: bool = _leaf(False, _boolean)
     feedforward_harmonics: int = _leaf(0, _integer(ge=0, le=4))
     feedforward_scale: float = _leaf(1.0, _number(ge=0.0))
+    feedforward_fore_scale: float = _leaf(1.0, _number(ge=0.0))
+    feedforward_hind_scale: float = _leaf(1.0, _number(ge=0.0))
 
 
 @dataclass(frozen=True)

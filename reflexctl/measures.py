@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist",
-               "antiphase", "feedforward")
+               "antiphase", "feedforward", "pitch")
 
 
 def cost_of_transport(
@@ -246,6 +246,22 @@ class GirdlePhaseMeter:
         self.sum += x
         self.sum_sq += x * x
         self.sum_cross += np.stack([x[:, a] * x[:, b] for a, b in GIRDLES], axis=1)
+
+
+def pitch_term(square_integral: ArrayLike, time_alive: ArrayLike, duration: float, max_pitch: float) -> np.ndarray:
+    """RMS deviation of the trunk's pitch from the stand's, rad, per simulation (N,).
+
+    square_integral: integral of (pitch - stand pitch)^2 over the time alive, rad^2 s, (N,).
+    The time after a fall counts at the termination limit max_pitch (rad), so falling never
+    lowers the term: sqrt((integral + (duration - time_alive) max_pitch^2) / duration).
+    Horses walk with the trunk within a few degrees of level; a rocking trunk moves both
+    hooves of a girdle together.
+    """
+    if duration <= 0 or max_pitch <= 0:
+        raise ValueError("duration and max_pitch must be > 0")
+    sq = np.asarray(square_integral, dtype=float)
+    missing = np.clip(duration - np.asarray(time_alive, dtype=float), 0.0, duration)
+    return np.sqrt((sq + missing * max_pitch**2) / duration)
 
 
 def antiphase_term(meter: GirdlePhaseMeter, time_alive: ArrayLike, duration: float,
@@ -514,6 +530,7 @@ class MeasureAccumulator:
         assist: ArrayLike | None = None,
         antiphase: ArrayLike | None = None,
         feedforward: ArrayLike | None = None,
+        pitch: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -532,6 +549,7 @@ class MeasureAccumulator:
             antiphase: the :func:`antiphase_term` per simulation, (N,), or None.
             feedforward: mean |feedforward excitation| (over muscles and the time alive) of the
                 non-study feedforward option, (N,), or None.
+            pitch: the :func:`pitch_term` per simulation, rad, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -545,7 +563,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward": as given
+                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward", "pitch": as given
                     (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
@@ -576,7 +594,8 @@ class MeasureAccumulator:
             "effort": effort_integral / duration,
         }
         for name, given in (("stepping", stepping), ("alternation", alternation), ("periodicity", periodicity),
-                            ("assist", assist), ("antiphase", antiphase), ("feedforward", feedforward)):
+                            ("assist", assist), ("antiphase", antiphase), ("feedforward", feedforward),
+                            ("pitch", pitch)):
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

@@ -83,7 +83,9 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    joint_velocities=dict(init.joint_velocities),
                                    gait_state=c.controller.gait_state,
                                    feedforward_harmonics=c.controller.feedforward_harmonics,
-                                   feedforward_scale=c.controller.feedforward_scale)
+                                   feedforward_scale=c.controller.feedforward_scale,
+                                   feedforward_fore_scale=c.controller.feedforward_fore_scale,
+                                   feedforward_hind_scale=c.controller.feedforward_hind_scale)
 
 
 @dataclass

@@ -149,6 +149,8 @@ class ReflexLayout:
     feedforward_harmonics: int = 0
     feedforward_scale: float = 1.0  # multiplies the pattern; 0 gives exactly the pure controller
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
+    feedforward_fore_scale: float = 1.0  # further factor on the forelimb muscles' pattern
+    feedforward_hind_scale: float = 1.0  # ... and on the hindlimb muscles'
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
@@ -160,7 +162,8 @@ class ReflexLayout:
                    forward_speed: float = 0.0, pitch: float = 0.0,
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
                    joint_velocities: dict | None = None, gait_state: bool = False,
-                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0) -> "ReflexLayout":
+                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
+                   feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -168,8 +171,10 @@ class ReflexLayout:
         limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
         if int(feedforward_harmonics) != feedforward_harmonics or feedforward_harmonics < 0:
             raise ValueError(f"feedforward_harmonics must be a whole number >= 0, got {feedforward_harmonics!r}")
-        if not feedforward_scale >= 0:
-            raise ValueError(f"feedforward_scale must be >= 0, got {feedforward_scale!r}")
+        for key, value in (("feedforward_scale", feedforward_scale), ("feedforward_fore_scale", feedforward_fore_scale),
+                           ("feedforward_hind_scale", feedforward_hind_scale)):
+            if not value >= 0:
+                raise ValueError(f"{key} must be >= 0, got {value!r}")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -180,7 +185,7 @@ class ReflexLayout:
         layout = cls(muscles, pathways, (), symmetric, length_offset,
                      limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
-                     muscle_limbs(model), fixed)
+                     muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale), fixed)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -331,19 +336,26 @@ class ReflexLayout:
             mats[kind] = a
         return ReflexGains(c0, mats["KF"], mats["KL"], mats.get("L0"), self.length_offset == "rectified")
 
+    def feedforward_factors(self) -> np.ndarray:
+        """(M,) factor on each muscle's pattern: feedforward_scale x the fore or hind scale of its limb."""
+        fore = np.array([LIMB_ORDER[k].endswith("F") for k in self.muscle_limb], dtype=bool)
+        girdle = np.where(fore, self.feedforward_fore_scale, self.feedforward_hind_scale)
+        return self.feedforward_scale * girdle
+
     def feedforward(self, params: np.ndarray) -> "FeedforwardPattern | None":
-        """The (N, P) rows' periodic patterns (x feedforward_scale), or None for a layout without the
-        option or with scale 0 (the pure controller then, bit for bit)."""
+        """The (N, P) rows' periodic patterns (x feedforward_factors), or None for a layout without the
+        option or with every factor 0 (the pure controller then, bit for bit)."""
         K = self.feedforward_harmonics
-        if not K or self.feedforward_scale == 0.0:
+        factors = self.feedforward_factors() if K else None
+        if not K or not factors.any():
             return None
         x = np.atleast_2d(np.asarray(params, dtype=float))
         idx = lambda c, k: [self._index[f"{self._pname(m)}.ff.{c}{k}"] for m in self.muscle_names]
         a = np.stack([x[:, idx("a", k)] for k in range(1, K + 1)], axis=2)
         b = np.stack([x[:, idx("b", k)] for k in range(1, K + 1)], axis=2)
         phase = np.array([np.pi if m.startswith("r_") else 0.0 for m in self.muscle_names])
-        if self.feedforward_scale != 1.0:
-            a, b = a * self.feedforward_scale, b * self.feedforward_scale
+        if (factors != 1.0).any():
+            a, b = a * factors[None, :, None], b * factors[None, :, None]
         return FeedforwardPattern(x[:, self._index["ff.frequency"]].copy(), a, b, phase)
 
     def initial_state(self, params: np.ndarray) -> InitialState:

@@ -37,7 +37,7 @@ from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
 from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter,
                        StepCounter, alternation_term, antiphase_term, joint_limit_torque, mirror_permutation,
-                       periodicity_term, stepping_term)
+                       periodicity_term, pitch_term, stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
@@ -402,6 +402,7 @@ class _Worker:
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
         assist_integral = np.zeros(n)  # s x body weights
         ff_integral = np.zeros(n)  # s x mean |feedforward excitation| over muscles
+        pitch_sq_integral = np.zeros(n)  # rad^2 s, trunk pitch from the stand's
         alive = np.ones(n, dtype=bool)
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
@@ -449,6 +450,7 @@ class _Worker:
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
             phase.update(alive, t_now, f["xpos"][:, self.hoof_body, 0] - com[:, :1])
+            pitch_sq_integral += np.where(alive, (qpos[:, self.pitch_adr] - self.assist_ref[1]) ** 2, 0.0) * acc.dt
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:
@@ -472,6 +474,7 @@ class _Worker:
                          alternation=alternation_term(alone.alone, s.duration, s.alternation_fraction),
                          periodicity=periodic, assist=assist_integral / s.duration, antiphase=antiphase,
                          feedforward=np.divide(ff_integral, time_simulated, out=np.zeros(n), where=time_simulated > 0),
+                         pitch=pitch_term(pitch_sq_integral, time_simulated, s.duration, s.max_pitch),
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -62,7 +62,7 @@ def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
                                   "alternation": 0.0, "periodicity": 0.0, "assist": 0.0,
-                                  "antiphase": 0.0, "feedforward": 0.0}
+                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():

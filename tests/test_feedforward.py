@@ -101,6 +101,30 @@ def test_feedforward_scale_fades_the_pattern_to_the_pure_controller():
     assert pats[2] is None and costs[2] == pure_cost and costs[0] != pure_cost
 
 
+def test_girdle_scales_fade_one_girdle_only(model):
+    """feedforward_hind_scale / _fore_scale multiply only that girdle's muscles' pattern (on top of
+    feedforward_scale); both at 0 give no pattern at all, as scale 0 does."""
+    from horse_mjcf import LIMB_ORDER
+
+    full = ReflexLayout.from_model(model, feedforward_harmonics=2)
+    x = full.mean()
+    rng = np.random.default_rng(5)
+    coef = [i for i, n in enumerate(full.names) if ".ff." in n]
+    x[coef] = rng.uniform(-0.3, 0.3, len(coef))
+    fore = np.array([LIMB_ORDER[k].endswith("F") for k in full.muscle_limb])
+    assert 0 < fore.sum() < len(fore)
+    base = full.feedforward(x).at(0.37)
+    no_hind = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_hind_scale=0.0).feedforward(x).at(0.37)
+    np.testing.assert_array_equal(no_hind[:, fore], base[:, fore])
+    assert not no_hind[:, ~fore].any() and base[:, ~fore].any()
+    half_fore = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_scale=0.5,
+                                        feedforward_fore_scale=0.5).feedforward(x).at(0.37)
+    np.testing.assert_allclose(half_fore[:, fore], 0.25 * base[:, fore], atol=1e-15)
+    np.testing.assert_allclose(half_fore[:, ~fore], 0.5 * base[:, ~fore], atol=1e-15)
+    assert ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_fore_scale=0.0,
+                                   feedforward_hind_scale=0.0).feedforward(x) is None
+
+
 def test_feedforward_term_is_the_mean_pattern_size():
     """The feedforward cost term is the mean |pattern| over muscles and the time alive: 0 for
     zero coefficients; one cosine of amplitude a on 2 of 50 muscles over whole periods gives
@@ -130,7 +154,9 @@ def test_feedforward_weight_needs_the_option():
 @pytest.mark.parametrize("key, value, reason", [("feedforward_harmonics", 5, "<= 4"),
                                                 ("feedforward_harmonics", -1, ">= 0"),
                                                 ("feedforward_harmonics", 1.5, "integer"),
-                                                ("feedforward_scale", -0.1, ">= 0")])
+                                                ("feedforward_scale", -0.1, ">= 0"),
+                                                ("feedforward_hind_scale", -1.0, ">= 0"),
+                                                ("feedforward_fore_scale", "half", "number")])
 def test_feedforward_bad_values_are_named(key, value, reason):
     with pytest.raises(ConfigError) as info:
         campaign_from_dict({"name": "x", "controller": {key: value}})
@@ -249,3 +275,27 @@ def test_clone_into_a_campaign_that_names_the_files_it_writes(tmp_path):
     proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "again.yaml"), "--start", "1", "--end", "2")
     assert proc.returncode == 2 and "controller.symmetric" in proc.stderr and "Traceback" not in proc.stderr
     assert not (tmp_path / "again.yaml").exists()
+
+
+def test_pitch_term_of_a_rollout_is_the_recorded_trunk_pitch_rms():
+    """The rollout's pitch term equals the RMS of the recorded trunk pitch about the stand's
+    (the committed walk_sup_st20 controller, 1 s, no fall), and a pitch weight prices it."""
+    import dataclasses
+
+    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(RESULT, "best.yaml")))
+    base = dataclasses.replace(settings_from_campaign(c), duration=1.0)
+    w = _Worker(base, lay)
+    out = w.run(x[None], record=True)
+    assert not out["fell"][0]
+    rec = out["recordings"][0]
+    stand = horse_mjcf.load("17D50M")
+    import mujoco
+
+    d = mujoco.MjData(stand)
+    mujoco.mj_resetDataKeyframe(stand, d, stand.key("stand").id)
+    dev = rec.qpos[:, 2] - d.qpos[2]
+    assert 0.0 < out["terms"]["pitch"][0] == pytest.approx(np.sqrt(np.mean(dev**2)), rel=0.02)
+    priced = _Worker(dataclasses.replace(base, weights={**base.weights, "pitch": 100.0}), lay).run(x[None])
+    assert priced["cost"][0] == pytest.approx(out["cost"][0] + 100.0 * out["terms"]["pitch"][0])

@@ -11,6 +11,7 @@ from reflexctl.measures import (
     StepCounter,
     mirror_permutation,
     periodicity_term,
+    pitch_term,
     alternation_term,
     row_sum,
     stepping_term,
@@ -368,3 +369,17 @@ def test_antiphase_velocity_signal_ignores_slow_drift_that_the_position_signal_r
     assert scores["position"] < 0.5 < 0.9 < scores["velocity"]
     with pytest.raises(ValueError, match="signal"):
         GirdlePhaseMeter(1, 1.0, "acceleration")
+
+
+def test_pitch_term_is_the_rms_deviation_and_falls_count_at_the_limit():
+    """A trunk held 0.1 rad off the stand's pitch for the whole run scores 0.1 rad; one that
+    falls half way scores the limit for the missing half, so falling never lowers the term."""
+    T, lim = 4.0, 0.7
+    held = pitch_term(np.array([0.1**2 * T]), np.array([T]), T, lim)
+    fell = pitch_term(np.array([0.1**2 * T / 2]), np.array([T / 2]), T, lim)
+    assert held[0] == pytest.approx(0.1)
+    assert fell[0] == pytest.approx(np.sqrt((0.01 + lim**2) / 2))
+    assert fell[0] > held[0]
+    assert pitch_term(np.zeros(1), np.zeros(1), T, lim)[0] == pytest.approx(lim)
+    with pytest.raises(ValueError):
+        pitch_term(np.zeros(1), np.zeros(1), 0.0, lim)
