@@ -134,6 +134,36 @@ def test_sweep_continues_from_previous_best(tmp_path):
     assert third["controller"]["init_file"] is None  # each seed starts its own sequence
 
 
+def test_rerunning_an_interrupted_sweep_resumes_every_stage(tmp_path):
+    """Running a sweep campaign again continues it: finished stages return at once, the stage
+    that was interrupted goes on from its checkpoint, later stages start from its best, and the
+    result equals an uninterrupted sweep."""
+    from reflexctl.optimize import run_campaign
+
+    doc = {"name": "sw", "simulation": {"duration": 0.2},
+           "optimizer": {"population": 4, "max_generations": 3, "seed": 5},
+           "sweep": {"field": "measures.target_speed", "values": [0.0, 0.5, 1.0]}, "workers": 1}
+    c = campaign_from_dict(doc, base_dir=tmp_path)
+    whole = run_campaign(c, out=tmp_path / "whole", progress=False)
+    part = run_campaign(c, out=tmp_path / "part", progress=False)
+    # interrupt: stage 2 stopped after 1 of 3 generations, stage 3 never started
+    import shutil
+
+    shutil.rmtree(part[1])
+    shutil.rmtree(part[2])
+    stage2 = c.expand_runs()[1][1].with_value("controller.init_file", str(part[0] / "best.yaml")) \
+        .with_value("controller.init_use", "best")
+    Optimization(stage2, part[1], progress=False).run(max_generations=1)
+    done_before = (part[0] / "history.csv").read_text()
+    again = run_campaign(c, out=tmp_path / "part", progress=False)
+    assert [d.name for d in again] == [d.name for d in whole]
+    assert (part[0] / "history.csv").read_text() == done_before  # finished: not rerun
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    for a, b in zip(whole, again):
+        assert strip(read_history(a / "history.csv")) == strip(read_history(b / "history.csv"))
+        assert (a / "best.yaml").read_text().split("mean:")[0] == (b / "best.yaml").read_text().split("mean:")[0]
+
+
 def test_parameter_outside_bounds_exits_2(tmp_path, capsys):
     p = tmp_path / "p.yaml"
     p.write_text("parameters: {glut_med.KL: -1.0}\n")  # monosynaptic length gains are excitatory
