@@ -205,3 +205,33 @@ def test_split_sides_controller_drives_the_model_as_the_symmetric_one(tmp_path):
     proc = subprocess.run(tool + [str(out), os.path.join(run, "campaign.yaml"), str(again)],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0 and "asym.yaml: parameters.l_" in proc.stderr and not again.exists()
+
+
+def test_girdle_sync_sees_the_forelimb_lock_and_mirror_symmetry():
+    """tools/girdle_sync.py: the committed walk_sup_st20 controller (shared gains, asymmetric
+    start) locks its forelimbs within ~2 s while its hind limbs stay apart and the trunk rocks;
+    with the left-right mirror start the shared-gain rollout stays exactly symmetric."""
+    sync = _tool("girdle_sync")
+    result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    c = _campaign(os.path.join(result, "campaign.yaml")).with_value("simulation.duration", 4.0)
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(result, "best.yaml")))
+    w = _Worker(settings_from_campaign(c), lay)
+    rows = sync.girdle_sync(w.run(x[None], record=True)["recordings"][0], w.model)
+    assert [r["start"] for r in rows] == [0.0, 1.0, 2.0, 3.0]
+    assert rows[0]["fore_asymmetry"] > 3.0 and all(r["fore_asymmetry"] < 0.2 for r in rows[2:])
+    assert all(r["hind_asymmetry"] > 2.0 for r in rows[2:])
+    assert all(r["pitch_sd"] > 3.0 for r in rows)
+    mirror = x.copy()  # right-side initial offsets and velocities copied from the left
+    for i, n in enumerate(lay.names):
+        if n.startswith("init.r_"):
+            mirror[i] = x[lay.index("init.l_" + n[len("init.r_"):])]
+    rows = sync.girdle_sync(w.run(mirror[None], record=True)["recordings"][0], w.model)
+    assert all(r["fore_asymmetry"] < 1e-6 and r["hind_asymmetry"] < 1e-6 for r in rows)
+
+
+def test_girdle_sync_refuses_a_bad_window(tmp_path):
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "girdle_sync.py"),
+                           os.path.join(EXPERIMENTS, "results", "walk_sup_st20"), "--window", "0"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "--window" in proc.stderr
