@@ -4,7 +4,8 @@
 # ground together (pitch swinging -28 to +13 deg, fore and hind girdles in turn: a bound), which
 # is how the forelimbs lock in phase within the first stride. So first teach the hybrid to walk
 # level (pitch term, RMS trunk pitch from the stand's, weight 400), then fade the pattern out
-# (walk_ff10_pitch_anneal). Seed 902.
+# (walk_ff10_pitch_anneal). init std x 0.3: at x 1 (seed 902) every sample of 11 generations
+# was worse than the start (median 466 against 235). Seed 903.
 name: walk_ff10_pitch
 simulation:
   duration: 10.0
@@ -24,7 +25,7 @@ controller:
   feedforward_harmonics: 2
   init_file: results/walk_ff10_best/best.yaml
   init_use: best
-  init_std_scale: 1.0
+  init_std_scale: 0.3
   optimize_initial_state: true
   optimize_initial_velocities: true
 measures:
@@ -39,6 +40,6 @@ optimizer:
   sigma0: 1.0
   max_generations: 4000
   progress_window: 300
-  seed: 902
+  seed: 903
   diagonal: true   # sep-CMA-ES
 output: ../runs

@@ -640,6 +640,13 @@ class OptimizerConfig:
     diagonal: sep-CMA-ES (Ros & Hansen 2008; pycma ``CMA_diagonal``), a diagonal covariance
     that adapts in O(n) rather than O(n^2) generations, for a few hundred free parameters
     and short budgets; false (default) is full CMA-ES as in SCONE.
+    robust_starts: K > 1 rolls every candidate out from K initial states, the campaign's own
+    and K - 1 perturbed ones (init.forward_speed + N(0, robust_speed_sd) m/s, init.pitch and
+    init.<joint> + N(0, robust_angle_sd) rad, init.<joint>.vel + N(0, robust_velocity_sd)
+    rad/s; drawn once from robust_seed, the same for every candidate and generation), and
+    scores it by the mean over the K of every term and the cost, so a gait has to absorb small
+    perturbations rather than survive by luck from one start. Needs
+    controller.optimize_initial_state. ``reflexctl evaluate`` replays the campaign's own start.
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
@@ -651,6 +658,11 @@ class OptimizerConfig:
     target_fitness: float | None = _leaf(None, _number(nullable=True))
     flat_fitness_tol: float = _leaf(1.0e-9, _number(ge=0.0))
     seed: int = _leaf(123, _integer(ge=0), sweep=False)
+    robust_starts: int = _leaf(1, _integer(ge=1, le=64))
+    robust_speed_sd: float = _leaf(0.05, _number(ge=0.0))  # m/s
+    robust_angle_sd: float = _leaf(0.02, _number(ge=0.0))  # rad
+    robust_velocity_sd: float = _leaf(0.1, _number(ge=0.0))  # rad/s
+    robust_seed: int = _leaf(0, _integer(ge=0))
 
     def population_size(self, n_params: int) -> int:
         """CMA-ES lambda: the configured population, else 4 + floor(3 ln n_params)."""
@@ -915,6 +927,17 @@ def _check_feedforward_weight(values: dict[str, Any], key: str, problems: _Probl
                      "must be 0 unless controller.feedforward_harmonics > 0 (there is no pattern to penalise)")
 
 
+def _check_robust_starts(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """Perturbed starts perturb the init.* parameters: they need optimize_initial_state."""
+    ctrl, opt = values.get("controller"), values.get("optimizer")
+    if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig):
+        return
+    if opt.robust_starts > 1 and not ctrl.optimize_initial_state:
+        problems.add(_join(key, "optimizer.robust_starts"),
+                     "must be 1 unless controller.optimize_initial_state is true (the starts are perturbed "
+                     "through the init.* parameters)")
+
+
 _CROSS_CHECKS: dict[type, Callable[[dict[str, Any], str, _Problems], None]] = {
     SimulationConfig: _check_control_dt,
     MeasuresConfig: _check_periodicity_lags,
@@ -1010,6 +1033,7 @@ def _validate(
                      "needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
     _check_term_windows(values, "", problems)
     _check_feedforward_weight(values, "", problems)
+    _check_robust_starts(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

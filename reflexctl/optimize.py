@@ -35,7 +35,7 @@ import horse_mjcf
 from . import results
 from .config import Campaign, ConfigError, campaign_from_dict
 from .reflex import ReflexLayout, read_parameter_file, read_state_file
-from .rollout import Evaluator, SimulationSettings
+from .rollout import EvaluationResult, Evaluator, SimulationSettings
 
 
 def settings_from_campaign(c: Campaign) -> SimulationSettings:
@@ -132,6 +132,38 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
     return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
 
 
+def start_perturbations(c: Campaign, layout: ReflexLayout) -> np.ndarray:
+    """(K, P) offsets added to each candidate's parameters for its K starts (optimizer.robust_starts):
+    row 0 zero (the campaign's own start), the others normal draws on the init.* parameters only
+    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed."""
+    o = c.optimizer
+    sd = np.zeros(layout.size)
+    for i, n in enumerate(layout.names):
+        if n == "init.forward_speed":
+            sd[i] = o.robust_speed_sd
+        elif n.startswith("init.") and n.endswith(".vel"):
+            sd[i] = o.robust_velocity_sd
+        elif n.startswith("init."):
+            sd[i] = o.robust_angle_sd
+    d = np.random.default_rng(o.robust_seed).standard_normal((o.robust_starts, layout.size)) * sd
+    d[0] = 0.0
+    return d
+
+
+def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets: np.ndarray) -> EvaluationResult:
+    """Each (N, P) candidate from every start of the (K, P) offsets (bounds clipped); cost, terms
+    and time alive are means over the K, fell is true when any start fell. K = 1 with a zero row
+    is a plain evaluation."""
+    n, k = x.shape[0], offsets.shape[0]
+    if k == 1 and not offsets.any():
+        return ev.evaluate(x)
+    rows = layout.clip((x[:, None, :] + offsets[None, :, :]).reshape(n * k, -1))
+    r = ev.evaluate(rows)
+    mean = lambda a: np.asarray(a, dtype=float).reshape(n, k).mean(axis=1)  # noqa: E731
+    return EvaluationResult(mean(r.cost), {t: mean(v) for t, v in r.terms.items()},
+                            np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated))
+
+
 class _Stop:
     requested = False
 
@@ -162,6 +194,7 @@ class Optimization:
         self.settings = settings_from_campaign(campaign)
         self.workers = workers or campaign.worker_count()
         self.progress = progress
+        self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
 
     # -------------------------------------------------------------- folder
     def _write_metadata(self) -> None:
@@ -266,11 +299,11 @@ class Optimization:
                     t0 = time.perf_counter()
                     z = np.array(es.ask())
                     x = self._x(z)
-                    res = ev.evaluate(x)
+                    res = evaluate_robust(ev, self.layout, x, self.offsets)
                     costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
                     es.tell(list(z), list(costs))
                     st["generation"] += 1
-                    st["evaluations"] += len(z)
+                    st["evaluations"] += len(z) * len(self.offsets)
                     dt = time.perf_counter() - t0
                     st["wall_s"] += dt
                     k = int(np.argmin(costs))
@@ -284,7 +317,7 @@ class Optimization:
                         "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
                         "median": float(np.median(costs)), "sigma": float(es.sigma),
                         **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
-                        "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) / dt, 3)})
+                        "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) * len(self.offsets) / dt, 3)})
                     st["stop"] = self._stop_reason(st, costs, limit)
                     st["rng"] = np.random.get_state()
                     if improved:

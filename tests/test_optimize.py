@@ -258,3 +258,40 @@ def test_resume_accepts_a_checkpoint_from_before_a_new_schema_field(tmp_path):
     (run / "campaign.yaml").write_text(yaml.safe_dump(saved))
     with pytest.raises(ResumeError, match="different campaign"):
         Optimization(c, run, progress=False).run(max_generations=3)
+
+
+def test_robust_starts_score_the_mean_over_perturbed_starts(tmp_path):
+    """optimizer.robust_starts K: each candidate's cost is the mean of K rollouts, from the
+    campaign's start and K - 1 starts perturbed on the init.* parameters only (fixed by
+    robust_seed); K = 1 is the plain run bit for bit."""
+    from reflexctl.optimize import evaluate_robust, layout_from_campaign, settings_from_campaign, start_perturbations
+    from reflexctl.rollout import Evaluator
+
+    base = _campaign(tmp_path, max_generations=2)
+    robust = base.with_value("optimizer.robust_starts", 3).with_value("optimizer.robust_speed_sd", 0.2)
+    lay = layout_from_campaign(robust)
+    d = start_perturbations(robust, lay)
+    assert d.shape == (3, lay.size) and not d[0].any()
+    init = np.array([n.startswith("init.") for n in lay.names])
+    assert d[1:, init].any() and not d[:, ~init].any()
+    assert np.array_equal(d, start_perturbations(robust, lay))  # fixed by the seed
+    assert not np.array_equal(d, start_perturbations(robust.with_value("optimizer.robust_seed", 1), lay))
+    run = Optimization(robust, tmp_path / "robust", progress=False).run()
+    x = run["best_x"][None]
+    with Evaluator(settings_from_campaign(robust), lay, workers=1) as ev:
+        each = ev.evaluate(lay.clip(x + d)).cost
+        agg = evaluate_robust(ev, lay, x, d)
+    assert agg.cost[0] == pytest.approx(each.mean()) == pytest.approx(run["best_cost"])
+    assert np.ptp(each) > 0  # the starts differ
+    assert run["evaluations"] == 2 * 3 * robust.optimizer.population  # rollouts: K per candidate
+    plain = Optimization(base, tmp_path / "plain", progress=False).run()
+    again = Optimization(base.with_value("optimizer.robust_starts", 1), tmp_path / "one", progress=False).run()
+    assert plain["best_cost"] == again["best_cost"] and (plain["best_x"] == again["best_x"]).all()
+
+
+def test_robust_starts_need_initial_state_parameters():
+    with pytest.raises(Exception) as info:
+        campaign_from_dict({"name": "x", "controller": {"optimize_initial_state": False},
+                            "optimizer": {"robust_starts": 2}})
+    assert "optimizer.robust_starts" in str(info.value)
+    campaign_from_dict({"name": "x", "optimizer": {"robust_starts": 2}})
