@@ -235,3 +235,27 @@ def test_girdle_sync_refuses_a_bad_window(tmp_path):
                            os.path.join(EXPERIMENTS, "results", "walk_sup_st20"), "--window", "0"],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "--window" in proc.stderr
+
+
+def test_robustness_tells_a_stable_stand_from_a_lucky_walk():
+    """tools/robustness.py: the committed upright stand survives parameter noise; walk_sup_st20's 20 s walk lives its nominal 10 s but falls when every parameter
+    moves by 1e-3 (session 9's finding)."""
+    rob = _tool("robustness")
+    stand = _campaign(os.path.join(EXPERIMENTS, "stand_upright.yaml")).with_value("simulation.duration", 2.0)
+    out = rob.robustness_rows(stand, os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml"), 3, 1e-3, 1, 0)
+    assert [len(out[k]["fell"]) for k in ("nominal", "parameters", "starts")] == [1, 3, 0]
+    assert not any(out[k]["fell"].any() for k in out)
+    walk = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 10.0)
+    out = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 2, 1e-3, 1, 0)
+    assert not out["nominal"]["fell"][0] and out["parameters"]["fell"].all()
+    assert len(out["starts"]["fell"]) == 0
+
+
+@pytest.mark.parametrize("args, name", [(["--eps", "-1"], "--eps"), (["--starts", "0"], "--starts"),
+                                        (["--duration", "0"], "--duration")])
+def test_robustness_refuses_bad_arguments(args, name):
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "robustness.py"),
+                           os.path.join(EXPERIMENTS, "results", "walk_sup_st20")] + args,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and name in proc.stderr

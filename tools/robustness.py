@@ -1,0 +1,96 @@
+"""Does a controller walk because it is stable, or because its one start was lucky?
+
+    python tools/robustness.py RUN_DIR|PARAMS [--campaign C] [--duration T] [--draws N]
+                               [--eps E] [--starts K] [--seed S]
+
+Replays the parameter file (a run folder's best.yaml and campaign.yaml by default) as it is, then
+N times with every parameter moved by N(0, E) in its own units (clipped to its bounds), and from
+the K - 1 perturbed starts of the campaign's optimizer.robust_* settings (K from --starts, default
+4; the spreads and seed are the campaign's). Prints each rollout's time alive, speed and cost, and
+the share that lived the whole duration. Session 9: every best of sessions 6-8 fell in most draws
+at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.config import ConfigError  # noqa: E402
+from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_perturbations  # noqa: E402
+from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E402
+from reflexctl.rollout import Evaluator  # noqa: E402
+
+
+def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: int, seed: int) -> dict:
+    """{'nominal': (1,), 'parameters': (draws,), 'starts': (starts - 1,)} dicts of arrays
+    time_simulated (s), mean_speed (m/s), cost, fell (bool) for the three kinds of rollout."""
+    if draws < 0 or eps < 0 or starts < 1:
+        raise ValueError("draws and eps must be >= 0 and starts >= 1")
+    c = campaign.with_value("optimizer.robust_starts", int(starts))
+    layout = layout_from_campaign(c)
+    values = read_parameter_file(params_path)
+    layout.check_bounds(values, params_path)
+    x, _, _ = layout.from_dict(values)
+    rng = np.random.default_rng(seed)
+    noisy = layout.clip(x[None] + eps * rng.standard_normal((draws, layout.size))) if draws else np.zeros((0, x.size))
+    started = layout.clip(x[None] + start_perturbations(c, layout)[1:])
+    rows = np.vstack([x[None], noisy, started])
+    with Evaluator(settings_from_campaign(c), layout, workers=1) as ev:
+        r = ev.evaluate(rows)
+    cols = {"time_simulated": r.time_simulated, "mean_speed": r.terms["mean_speed"] if "mean_speed" in r.terms
+            else np.divide(r.terms["distance"], r.time_simulated, out=np.zeros(len(rows)), where=r.time_simulated > 0),
+            "cost": r.cost, "fell": np.asarray(r.fell, dtype=bool)}
+    cut = {"nominal": slice(0, 1), "parameters": slice(1, 1 + draws), "starts": slice(1 + draws, len(rows))}
+    return {k: {name: np.asarray(v)[s] for name, v in cols.items()} for k, s in cut.items()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("target")
+    p.add_argument("--campaign")
+    p.add_argument("--duration", type=float)
+    p.add_argument("--draws", type=int, default=6)
+    p.add_argument("--eps", type=float, default=1e-3)
+    p.add_argument("--starts", type=int, default=4)
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    for name, ok in (("--draws", a.draws >= 0), ("--eps", a.eps >= 0), ("--starts", a.starts >= 1),
+                     ("--duration", a.duration is None or a.duration > 0)):
+        if not ok:
+            print(f"{name}: out of range ({getattr(a, name[2:])})", file=sys.stderr)
+            return 2
+    try:
+        params, camp = _params_of(a.target)
+        c = _campaign(a.campaign or camp)
+        if a.duration is not None:
+            c = c.with_value("simulation.duration", a.duration)
+        if a.starts > 1 and not c.controller.optimize_initial_state:
+            print(f"--starts: the campaign has no init.* parameters to perturb "
+                  f"(controller.optimize_initial_state is false); use --starts 1", file=sys.stderr)
+            return 2
+        out = robustness_rows(c, str(params), a.draws, a.eps, a.starts, a.seed)
+    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
+        print(err, file=sys.stderr)
+        return 2
+    T = c.simulation.duration
+    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_*")
+    total = alive_total = 0
+    for kind, r in out.items():
+        for t, v, cost in zip(r["time_simulated"], r["mean_speed"], r["cost"]):
+            print(f"  {kind:10s} alive {t:6.2f} s  {v:5.2f} m/s  cost {cost:9.2f}")
+        total += len(r["fell"])
+        alive_total += int((~r["fell"]).sum())
+    perturbed = np.concatenate([out["parameters"]["fell"], out["starts"]["fell"]])
+    print(f"lived the whole {T:g} s: {alive_total} of {total} "
+          f"({int((~perturbed).sum())} of {len(perturbed)} perturbed)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
