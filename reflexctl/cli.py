@@ -100,6 +100,16 @@ def cmd_evaluate(a) -> int:
     return 0
 
 
+def replay_target_parser(description: str) -> argparse.ArgumentParser:
+    """An argument parser with the arguments every replaying tool takes: TARGET (a run folder or
+    a parameter file), --campaign (defaults to the run folder's campaign.yaml) and --duration (s)."""
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("target", help="run folder (best.yaml + campaign.yaml) or parameter file")
+    p.add_argument("--campaign")
+    p.add_argument("--duration", type=float)
+    return p
+
+
 def _params_of(target: str) -> tuple[Path, str | None]:
     p = Path(target)
     if p.is_dir():

@@ -12,7 +12,6 @@ difference falls to 0 within ~2 s.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -20,7 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import _campaign, _params_of, evaluate_file  # noqa: E402
+from reflexctl.cli import _campaign, _params_of, evaluate_file, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import settings_from_campaign  # noqa: E402
 from reflexctl.recording import LIMBS  # noqa: E402
@@ -71,10 +70,7 @@ def girdle_sync(rec, model, window: float = 1.0, stand_pitch: float = 0.0) -> li
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("target")
-    p.add_argument("--campaign")
-    p.add_argument("--duration", type=float)
+    p = replay_target_parser(__doc__.split("\n\n")[0])
     p.add_argument("--window", type=float, default=1.0)
     a = p.parse_args(argv)
     if a.window <= 0:

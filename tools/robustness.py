@@ -12,7 +12,6 @@ at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -20,7 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.cli import _campaign, _params_of, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_perturbations  # noqa: E402
 from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E402
@@ -51,10 +50,7 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("target")
-    p.add_argument("--campaign")
-    p.add_argument("--duration", type=float)
+    p = replay_target_parser(__doc__.split("\n\n")[0])
     p.add_argument("--draws", type=int, default=6)
     p.add_argument("--eps", type=float, default=1e-3)
     p.add_argument("--starts", type=int, default=4)
