@@ -235,6 +235,7 @@ class _Worker:
         self.stand_com_z = float(stand.subtree_com[0, 2])
         self.weight = self.energetics.body_mass * float(-m.opt.gravity[2])  # N
         self.assist_ref = (float(stand.qpos[self.root_z_adr]), float(stand.qpos[self.pitch_adr]))  # m, rad
+        self.stand_pitch = self.assist_ref[1]  # rad, the pitch term's reference
         self.torso = m.body("torso").id
         self.assist_dofs = (m.jnt_dofadr[m.joint("root_z").id], m.jnt_dofadr[self.model.joint("root_pitch").id])
 
@@ -450,7 +451,7 @@ class _Worker:
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
             phase.update(alive, t_now, f["xpos"][:, self.hoof_body, 0] - com[:, :1])
-            pitch_sq_integral += np.where(alive, (qpos[:, self.pitch_adr] - self.assist_ref[1]) ** 2, 0.0) * acc.dt
+            pitch_sq_integral += np.where(alive, (qpos[:, self.pitch_adr] - self.stand_pitch) ** 2, 0.0) * acc.dt
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
             if rec is not None:

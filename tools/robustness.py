@@ -42,9 +42,8 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
     rows = np.vstack([x[None], noisy, started])
     with Evaluator(settings_from_campaign(c), layout, workers=1) as ev:
         r = ev.evaluate(rows)
-    cols = {"time_simulated": r.time_simulated, "mean_speed": r.terms["mean_speed"] if "mean_speed" in r.terms
-            else np.divide(r.terms["distance"], r.time_simulated, out=np.zeros(len(rows)), where=r.time_simulated > 0),
-            "cost": r.cost, "fell": np.asarray(r.fell, dtype=bool)}
+    cols = {"time_simulated": r.time_simulated, "mean_speed": r.terms["mean_speed"], "cost": r.cost,
+            "fell": np.asarray(r.fell, dtype=bool)}
     cut = {"nominal": slice(0, 1), "parameters": slice(1, 1 + draws), "starts": slice(1 + draws, len(rows))}
     return {k: {name: np.asarray(v)[s] for name, v in cols.items()} for k, s in cut.items()}
 
