@@ -78,7 +78,7 @@ SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
      "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0, "feedforward": 0.0,
-     "pitch": 0.0}
+     "pitch": 0.0, "split": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -595,7 +595,11 @@ class MeasuresConfig:
     hooves stand) relative to the COM (the product of their stds floored at antiphase_floor^2),
     scored (1 + r) / 2 and averaged over girdles, the window after a fall scoring 1: 0 in exact
     antiphase (walk, trot, pace, tölt), 1 in phase (bound, pronk), 0.5 for hooves that do not
-    move.
+    move. split (weight 0 by default) grades a left-right lock on a log scale, so that it has a
+    slope where antiphase is flat (r = 1): over [split_start, duration] s, per girdle the mean of
+    log max(|v_L - v_R|, split_floor) (hoof fore-aft velocities relative to the COM, m/s), mapped
+    linearly from 1 at log split_floor to 0 at log split_target and averaged over girdles, the
+    window after a fall scoring 1.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -619,6 +623,9 @@ class MeasuresConfig:
     antiphase_start: float = _leaf(1.0, _number(ge=0.0))  # s, start of the antiphase window
     antiphase_signal: str = _leaf("velocity", _choice(ANTIPHASE_SIGNALS))  # hoof velocity or position
     antiphase_floor: float = _leaf(0.05, _number(gt=0.0))  # m/s (velocity) or m (position): std for full weight
+    split_start: float = _leaf(1.0, _number(ge=0.0))  # s, start of the split window
+    split_floor: float = _leaf(1e-6, _number(gt=0.0))  # m/s: left-right difference floored here (scores 1)
+    split_target: float = _leaf(0.3, _number(gt=0.0))  # m/s: log-average difference that scores 0
     speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
 
     @property
@@ -895,13 +902,16 @@ def _check_control_dt(values: dict[str, Any], key: str, problems: _Problems) -> 
 
 
 def _check_periodicity_lags(values: dict[str, Any], key: str, problems: _Problems) -> None:
-    """periodicity_min_lag <= periodicity_max_lag <= periodicity_start."""
+    """periodicity_min_lag <= periodicity_max_lag <= periodicity_start; split_floor < split_target."""
     lo, hi, start = (values.get(f"periodicity_{k}") for k in ("min_lag", "max_lag", "start"))
     if lo is not None and hi is not None and lo > hi:
         problems.add(_join(key, "periodicity_min_lag"), f"must be <= periodicity_max_lag ({hi:g} s), got {lo:g}")
     if hi is not None and start is not None and hi > start:
         problems.add(_join(key, "periodicity_max_lag"),
                      f"must be <= periodicity_start ({start:g} s): the lagged sample must lie in the run, got {hi:g}")
+    floor, target = values.get("split_floor"), values.get("split_target")
+    if floor is not None and target is not None and target <= floor:
+        problems.add(_join(key, "split_target"), f"must be > split_floor ({floor:g} m/s), got {target:g}")
 
 
 def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -> None:
@@ -909,7 +919,7 @@ def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -
     sim, meas = values.get("simulation"), values.get("measures")
     if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
         return
-    for term in ("periodicity", "antiphase"):
+    for term in ("periodicity", "antiphase", "split"):
         start = getattr(meas, f"{term}_start")
         if meas.weights.get(term, 0.0) > 0 and start >= sim.duration:
             problems.add(_join(key, f"measures.{term}_start"),

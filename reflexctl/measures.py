@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist",
-               "antiphase", "feedforward", "pitch")
+               "antiphase", "feedforward", "pitch", "split")
 
 
 def cost_of_transport(
@@ -246,6 +246,64 @@ class GirdlePhaseMeter:
         self.sum += x
         self.sum_sq += x * x
         self.sum_cross += np.stack([x[:, a] * x[:, b] for a, b in GIRDLES], axis=1)
+
+
+class GirdleSplitMeter:
+    """Accumulates, per simulation and girdle, the mean log of how far the left and right hooves'
+    fore-aft velocities (relative to the COM, finite difference between samples, m/s) differ, over
+    a window starting at ``start`` s, for :func:`split_term`. |difference| is floored at ``floor``
+    m/s before the log, so two hooves that move exactly as one give log(floor), not -inf. Only
+    live simulations are updated; every sample has the same weight (equal spacing)."""
+
+    def __init__(self, n: int, start: float, floor: float) -> None:
+        if start < 0 or floor <= 0:
+            raise ValueError("start must be >= 0 and floor > 0")
+        self.start, self.floor = float(start), float(floor)
+        self.count = np.zeros(n)
+        self.log_sum = np.zeros((n, len(GIRDLES)))
+        self._last: tuple[float, np.ndarray] | None = None  # (t, rel_x) of the previous sample
+
+    def update(self, alive: ArrayLike, t: float, rel_x: ArrayLike) -> None:
+        """One sample at time t (s): alive (N,) bool, rel_x (N, 4) hoof x minus COM x, m."""
+        rel_x = np.asarray(rel_x, dtype=float)
+        last, self._last = self._last, (float(t), rel_x.copy())
+        if last is None or t <= last[0] or t < self.start:
+            return
+        v = (rel_x - last[1]) / (t - last[0])
+        w = np.asarray(alive, dtype=bool)
+        diff = np.stack([np.abs(v[:, a] - v[:, b]) for a, b in GIRDLES], axis=1)
+        logs = np.log(np.maximum(np.where(w[:, None], diff, self.floor), self.floor))  # a dead row's NaN never enters
+        self.count += w
+        self.log_sum += np.where(w[:, None], logs, 0.0)
+
+
+def split_term(meter: GirdleSplitMeter, time_alive: ArrayLike, duration: float, target: float) -> np.ndarray:
+    """Shaping term for breaking a left-right lock, dimensionless in [0, 1], per simulation (N,):
+    1 when the two hooves of each girdle move exactly as one (a bound, or a lock), 0 when their
+    fore-aft velocities differ by at least ``target`` m/s on the log-average (a walk, trot or
+    pace: a stride's hoof swing makes them differ by ~1 m/s).
+
+    Per girdle, s_g = clip((log target - mean log max(|v_L - v_R|, floor)) / (log target - log
+    floor), 0, 1); the term is f x mean_g s_g + (1 - f), f the share of the window lived. Unlike
+    :func:`antiphase_term` (a correlation, flat at r = 1, so no nearby controller of a locked
+    one scores better), it grades on a log scale how small the left-right difference has
+    become: the difference of a lock decays like exp(lambda t), and the log-average follows
+    lambda, so CMA-ES sees a slope towards a controller whose in-phase motion is unstable.
+
+    Args:
+        meter: the accumulated window sums.
+        time_alive: simulated time before a fall (duration when none), s, (N,).
+        duration: intended simulation duration, s (> meter.start).
+        target: left-right velocity difference, m/s (> meter.floor), for full credit.
+    """
+    if duration <= meter.start or target <= meter.floor:
+        raise ValueError("duration must be > the window start and target > the meter's floor")
+    mean_log = meter.log_sum / np.maximum(meter.count, 1.0)[:, None]
+    span = np.log(target) - np.log(meter.floor)
+    per_girdle = np.clip((np.log(target) - mean_log) / span, 0.0, 1.0)
+    f = np.clip((np.asarray(time_alive, dtype=float) - meter.start) / (duration - meter.start), 0.0, 1.0)
+    f = np.where(meter.count >= 1, f, 0.0)
+    return f * per_girdle.mean(axis=1) + (1.0 - f)
 
 
 def pitch_term(square_integral: ArrayLike, time_alive: ArrayLike, duration: float, max_pitch: float) -> np.ndarray:
@@ -531,6 +589,7 @@ class MeasureAccumulator:
         antiphase: ArrayLike | None = None,
         feedforward: ArrayLike | None = None,
         pitch: ArrayLike | None = None,
+        split: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -550,6 +609,7 @@ class MeasureAccumulator:
             feedforward: mean |feedforward excitation| (over muscles and the time alive) of the
                 non-study feedforward option, (N,), or None.
             pitch: the :func:`pitch_term` per simulation, rad, (N,), or None.
+            split: the :func:`split_term` per simulation, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -563,7 +623,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward", "pitch": as given
+                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward", "pitch", "split": as given
                     (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
@@ -595,7 +655,7 @@ class MeasureAccumulator:
         }
         for name, given in (("stepping", stepping), ("alternation", alternation), ("periodicity", periodicity),
                             ("assist", assist), ("antiphase", antiphase), ("feedforward", feedforward),
-                            ("pitch", pitch)):
+                            ("pitch", pitch), ("split", split)):
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

@@ -60,6 +60,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         periodicity_start=c.measures.periodicity_start, periodicity_scale=c.measures.periodicity_scale,
         periodicity_mirror=c.measures.periodicity_mirror, antiphase_start=c.measures.antiphase_start,
         antiphase_signal=c.measures.antiphase_signal, antiphase_floor=c.measures.antiphase_floor,
+        split_start=c.measures.split_start, split_floor=c.measures.split_floor, split_target=c.measures.split_target,
         speed_from=c.measures.speed_from,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,

@@ -35,9 +35,9 @@ from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 
 from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
-from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, MeasureAccumulator, PeriodicityMeter,
-                       StepCounter, alternation_term, antiphase_term, joint_limit_torque, mirror_permutation,
-                       periodicity_term, pitch_term, stepping_term)
+from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, GirdleSplitMeter, MeasureAccumulator,
+                       PeriodicityMeter, StepCounter, alternation_term, antiphase_term, joint_limit_torque,
+                       mirror_permutation, periodicity_term, pitch_term, split_term, stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
 
@@ -86,6 +86,9 @@ class SimulationSettings:
     antiphase_start: float = 1.0  # s: the antiphase window runs from here to the end
     antiphase_signal: str = "velocity"  # hoof fore-aft "velocity" or "position" relative to the COM
     antiphase_floor: float = 0.05  # m/s (velocity) or m (position): signal std below which a swing counts as small
+    split_start: float = 1.0  # s: the split window runs from here to the end
+    split_floor: float = 1e-6  # m/s: left-right hoof velocity difference floored here before the log
+    split_target: float = 0.3  # m/s: log-average left-right difference that scores 0
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
@@ -104,6 +107,8 @@ class SimulationSettings:
             raise ValueError(f"speed_from must be one of {SPEED_SOURCES}, got {self.speed_from!r}")
         if self.antiphase_signal not in ANTIPHASE_SIGNALS:
             raise ValueError(f"antiphase_signal must be one of {ANTIPHASE_SIGNALS}, got {self.antiphase_signal!r}")
+        if not 0 < self.split_floor < self.split_target:
+            raise ValueError(f"need 0 < split_floor < split_target, got {self.split_floor!r}, {self.split_target!r}")
 
     @property
     def assisted(self) -> bool:
@@ -398,6 +403,7 @@ class _Worker:
         contact_n = s.contact_threshold_bw * self.weight
         alone = AlternationMeter(n, contact_n)
         phase = GirdlePhaseMeter(n, s.antiphase_start, s.antiphase_signal)
+        split = GirdleSplitMeter(n, s.split_start, s.split_floor)
         p_every = max(1, int(round(PERIODICITY_SAMPLE_DT / (s.dt * s.control_steps))))
         period = PeriodicityMeter(n, s.n_control // p_every + 1, len(self.period_qadr) + len(self.period_dadr), p_every)
         period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
@@ -450,7 +456,9 @@ class _Worker:
                        np.where(alive[:, None], tau, 0.0), u)
             steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
-            phase.update(alive, t_now, f["xpos"][:, self.hoof_body, 0] - com[:, :1])
+            rel_hoof_x = f["xpos"][:, self.hoof_body, 0] - com[:, :1]
+            phase.update(alive, t_now, rel_hoof_x)
+            split.update(alive, t_now, rel_hoof_x)
             pitch_sq_integral += np.where(alive, (qpos[:, self.pitch_adr] - self.stand_pitch) ** 2, 0.0) * acc.dt
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
@@ -469,6 +477,8 @@ class _Worker:
             periodic = np.ones(n)
         antiphase = (antiphase_term(phase, time_simulated, s.duration, s.antiphase_floor)
                      if s.antiphase_start < s.duration else np.ones(n))  # likewise
+        split_score = (split_term(split, time_simulated, s.duration, s.split_target)
+                       if s.split_start < s.duration else np.ones(n))  # likewise
         res = acc.result(com0[:, 0], last_com[:, 0], s.duration, self.energetics.body_mass, s.weights,
                          effort_exponent=s.effort_exponent,
                          stepping=stepping_term(steps.steps, s.step_rate * s.duration),
@@ -476,6 +486,7 @@ class _Worker:
                          periodicity=periodic, assist=assist_integral / s.duration, antiphase=antiphase,
                          feedforward=np.divide(ff_integral, time_simulated, out=np.zeros(n), where=time_simulated > 0),
                          pitch=pitch_term(pitch_sq_integral, time_simulated, s.duration, s.max_pitch),
+                         split=split_score,
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -62,7 +62,7 @@ def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
                                   "alternation": 0.0, "periodicity": 0.0, "assist": 0.0,
-                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0}
+                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0, "split": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -226,7 +226,11 @@ def test_impossible_values(data, key, text):
       "must be < simulation.duration"),
      ({"antiphase_start": 5.0, "weights": {"antiphase": 10.0}}, 4.0, "measures.antiphase_start",
       "when the antiphase weight is > 0"),
-     ({"antiphase_floor": 0.0}, 4.0, "measures.antiphase_floor", "must be > 0")],
+     ({"antiphase_floor": 0.0}, 4.0, "measures.antiphase_floor", "must be > 0"),
+     ({"split_start": 4.0, "weights": {"split": 10.0}}, 4.0, "measures.split_start",
+      "when the split weight is > 0"),
+     ({"split_floor": 0.5, "split_target": 0.3}, 4.0, "measures.split_target", "must be > split_floor"),
+     ({"split_floor": 0.0}, 4.0, "measures.split_floor", "must be > 0")],
 )
 def test_periodicity_and_antiphase_windows_must_fit(measures, duration, key, text):
     errors = errors_of({"name": "x", "simulation": {"duration": duration}, "measures": measures})

@@ -299,3 +299,28 @@ def test_pitch_term_of_a_rollout_is_the_recorded_trunk_pitch_rms():
     assert 0.0 < out["terms"]["pitch"][0] == pytest.approx(np.sqrt(np.mean(dev**2)), rel=0.02)
     priced = _Worker(dataclasses.replace(base, weights={**base.weights, "pitch": 100.0}), lay).run(x[None])
     assert priced["cost"][0] == pytest.approx(out["cost"][0] + 100.0 * out["terms"]["pitch"][0])
+
+
+def test_split_term_of_a_rollout_follows_the_recorded_hooves_and_sees_the_forelimb_lock():
+    """The rollout's split term equals the log-average left-right hoof velocity difference of
+    its recording (the committed walk_sup_st20 controller, 3 s, window from 2 s), and it sees
+    session 9's lock: the forelimbs' difference is orders of magnitude below the hind limbs'."""
+    import dataclasses
+
+    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(RESULT, "best.yaml")))
+    base = dataclasses.replace(settings_from_campaign(c), duration=3.0, split_start=2.0, split_floor=1e-7,
+                               split_target=0.3)
+    out = _Worker(base, lay).run(x[None], record=True)
+    assert not out["fell"][0]
+    rec = out["recordings"][0]
+    rel = rec.hoof_pos[:, :, 0] - rec.com[:, :1]
+    v = np.diff(rel, axis=0) / np.diff(rec.time)[:, None]
+    inside = rec.time[1:] >= 2.0
+    mean_log = {g: np.mean(np.log(np.maximum(np.abs(v[inside, a] - v[inside, b]), 1e-7)))
+                for g, (a, b) in (("hind", (0, 3)), ("fore", (1, 2)))}
+    span = np.log(0.3) - np.log(1e-7)
+    expected = np.mean([np.clip((np.log(0.3) - m) / span, 0, 1) for m in mean_log.values()])
+    assert out["terms"]["split"][0] == pytest.approx(expected, abs=1e-6)
+    assert mean_log["fore"] < mean_log["hind"] - np.log(100.0)

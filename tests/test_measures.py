@@ -7,6 +7,8 @@ from reflexctl.measures import (
     AlternationMeter,
     GirdlePhaseMeter,
     antiphase_term,
+    split_term,
+    GirdleSplitMeter,
     PeriodicityMeter,
     StepCounter,
     mirror_permutation,
@@ -369,6 +371,53 @@ def test_antiphase_velocity_signal_ignores_slow_drift_that_the_position_signal_r
     assert scores["position"] < 0.5 < 0.9 < scores["velocity"]
     with pytest.raises(ValueError, match="signal"):
         GirdlePhaseMeter(1, 1.0, "acceleration")
+
+
+def test_split_term_grades_a_lock_on_a_log_scale_where_antiphase_is_flat():
+    """Synthetic traces (6 s at 5 ms, window from 1 s): a walk (each girdle in antiphase, hoof
+    velocity differences ~2.5 m/s) scores 0; an exact bound scores 1; bounds whose left-right
+    difference is a small fore-aft jitter of 1e-2, 1e-4 and 1e-6 of the stride score in that
+    order, (log 0.3 - mean log |v_L - v_R|) / (log 0.3 - log 1e-7) each, while the antiphase term sees
+    all three as the same bound (within 1e-3 of 1); a walk that falls halfway through the
+    window scores 0.5; samples before the window and a dead row's NaN never enter."""
+    dt, duration, start, floor, target = 0.005, 6.0, 1.0, 1e-7, 0.3
+    times = np.arange(dt, duration + dt / 2, dt)
+    walk = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5))
+    bound = _hoof_swings(times, (0.0, 0.25, 0.25, 0.0))
+    eps = (1e-2, 1e-4, 1e-6)
+    jitters = [bound + e * 0.4 * np.sin(2 * np.pi * 1.3 * times)[:, None] * np.array([1.0, 1.0, 0.0, 0.0])
+               for e in eps]
+    traces = [walk, bound, *jitters, walk]
+    meter, phase = GirdleSplitMeter(len(traces), start, floor), GirdlePhaseMeter(len(traces), start)
+    died = 3.5
+    for i, t in enumerate(times):
+        x = np.stack([tr[i] for tr in traces])
+        if t < start - 0.5:
+            x[:, 0] += 5.0 * np.sin(t)  # garbage well before the window
+        alive = np.ones(len(traces), dtype=bool)
+        alive[-1] = t < died
+        if not alive[-1]:
+            x[-1] = np.nan
+        meter.update(alive, t, x)
+        phase.update(alive, t, x)
+    time_alive = np.array([duration] * 5 + [died])
+    term = split_term(meter, time_alive, duration, target)
+    assert term[0] == pytest.approx(0.0, abs=1e-2)
+    assert term[1] == pytest.approx(1.0)
+    assert term[2] < term[3] < term[4] < 1.0
+    span = np.log(target) - np.log(floor)
+    for k, e in enumerate(eps):
+        mean_log = np.log(e * 0.4 * 2 * np.pi * 1.3) - np.log(2.0)  # the mean of log |A cos| is log A - log 2
+        assert term[2 + k] == pytest.approx((np.log(target) - mean_log) / span, abs=0.01)
+    assert term[5] == pytest.approx(0.5 * term[0] + 0.5, abs=1e-2)
+    anti = antiphase_term(phase, time_alive, duration, 0.05)
+    assert np.all(np.abs(anti[1:5] - 1.0) < 1e-3)
+    with pytest.raises(ValueError):
+        split_term(meter, time_alive, start, target)
+    with pytest.raises(ValueError):
+        split_term(meter, time_alive, duration, floor / 2)
+    with pytest.raises(ValueError):
+        GirdleSplitMeter(1, 1.0, 0.0)
 
 
 def test_pitch_term_is_the_rms_deviation_and_falls_count_at_the_limit():
