@@ -98,6 +98,6 @@ optimizer:
   robust_velocity_sd: 0.1
   robust_seed: 0
 workers: null
-output: /work/main/runs
+output: ../../../runs
 sweep: null
 seeds: null
