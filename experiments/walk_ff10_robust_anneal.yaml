@@ -1,6 +1,6 @@
 # Issue 6, session 9: fade the pattern out of the robust hybrid walk. From walk_ff10_robust seed
 # 911's best at generation 11 (results/walk_ff10_robust_gen11/best.yaml: all 4 starts alive
-# 10 s, both girdles alternating, left-right joint difference 11-18 deg, pitch SD ~8 deg;
+# 10 s, left-right joint difference 11-18 deg (session 10: its footfalls are a bound), pitch SD ~8 deg;
 # alive 20 s when run longer), controller.feedforward_scale 0.6 -> 0.35 -> 0.2 -> 0.1 -> 0,
 # 15 generations a step, each from the previous best, still scored over 4 starts with the pitch
 # term. At scale 0 the controller is the study's pure one. Seed 913.
