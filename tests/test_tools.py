@@ -259,3 +259,27 @@ def test_robustness_refuses_bad_arguments(args, name):
                            os.path.join(EXPERIMENTS, "results", "walk_sup_st20")] + args,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and name in proc.stderr
+
+
+def test_lock_probe_pushes_a_locked_forelimb_pair_apart_and_it_comes_back(tmp_path):
+    """tools/lock_probe.py: from walk_sup_st20's state at 3 s (forelimbs locked), a 2 deg
+    left-right push of the forelimb joints shrinks by 4 x and to within 0.3 deg of the unpushed replay in 4 s
+    (the lock attracts); a girdle name it does not know exits 2."""
+    result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    state = tmp_path / "state.yaml"
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"), result, "--time", "3.0",
+                           "--out", str(state)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    probe = _tool("lock_probe")
+    c = _campaign(os.path.join(result, "campaign.yaml")).with_value("simulation.duration", 4.0)
+    out = probe.lock_probe(c, os.path.join(result, "best.yaml"), str(state), "fore", [0.0, 2.0], 0.5)
+    still, pushed = (r["rows"] for r in out)
+    assert all(r["time_simulated"] == 4.0 for r in out)
+    assert pushed[0]["fore_asymmetry"] > 1.0 > 0.1 > still[0]["fore_asymmetry"]
+    assert pushed[-1]["fore_asymmetry"] < pushed[0]["fore_asymmetry"] / 4
+    assert abs(pushed[-1]["fore_asymmetry"] - still[-1]["fore_asymmetry"]) < 0.3
+    with pytest.raises(ValueError, match="girdle"):
+        probe.lock_probe(c, os.path.join(result, "best.yaml"), str(state), "tail", [1.0], 0.5)
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "lock_probe.py"), result, "--state", str(state),
+                           "--window", "0"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "--window" in proc.stderr
