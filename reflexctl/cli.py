@@ -7,9 +7,13 @@ import json
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import results
 from .measures import WEIGHT_KEYS
+
+if TYPE_CHECKING:
+    from .config import Campaign
 
 EXIT_INPUT = 2
 
@@ -108,6 +112,27 @@ def replay_target_parser(description: str) -> argparse.ArgumentParser:
     p.add_argument("--campaign")
     p.add_argument("--duration", type=float)
     return p
+
+
+def ranges_ok(a: argparse.Namespace, checks: dict[str, bool]) -> bool:
+    """False (after printing "--name: out of range (value)" to stderr) at the first failed check;
+    checks maps an option ("--draws") to whether its value is acceptable. --duration is always
+    checked (None or > 0)."""
+    for name, ok in {**checks, "--duration": a.duration is None or a.duration > 0}.items():
+        if not ok:
+            print(f"{name}: out of range ({getattr(a, name[2:])})", file=sys.stderr)
+            return False
+    return True
+
+
+def replay_target(a: argparse.Namespace) -> tuple[Path, Campaign]:
+    """(parameter file, campaign) of a replay_target_parser's arguments: the run folder's (or
+    --campaign's) campaign, the default one when there is neither, with --duration applied."""
+    params, camp = _params_of(a.target)
+    c = _campaign(a.campaign or camp)
+    if a.duration is not None:
+        c = c.with_value("simulation.duration", a.duration)
+    return params, c
 
 
 def _params_of(target: str) -> tuple[Path, str | None]:

@@ -26,7 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import girdle_sync  # noqa: E402
 
-from reflexctl.cli import _campaign, _params_of, replay_target_parser  # noqa: E402
+from reflexctl.cli import ranges_ok, replay_target, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
 from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E402
@@ -73,16 +73,10 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError:
         print(f"--push: comma-separated degrees, got {a.push!r}", file=sys.stderr)
         return 2
-    for name, ok in (("--window", a.window > 0), ("--push", all(x >= 0 for x in pushes) and pushes),
-                     ("--duration", a.duration is None or a.duration > 0)):
-        if not ok:
-            print(f"{name}: out of range ({getattr(a, name[2:])})", file=sys.stderr)
-            return 2
+    if not ranges_ok(a, {"--window": a.window > 0, "--push": bool(pushes) and min(pushes) >= 0}):
+        return 2
     try:
-        params, camp = _params_of(a.target)
-        c = _campaign(a.campaign or camp)
-        if a.duration is not None:
-            c = c.with_value("simulation.duration", a.duration)
+        params, c = replay_target(a)
         if not c.controller.optimize_initial_state:
             print("the campaign has no init.* parameters to push (controller.optimize_initial_state is false)",
                   file=sys.stderr)

@@ -19,7 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import _campaign, _params_of, replay_target_parser  # noqa: E402
+from reflexctl.cli import ranges_ok, replay_target, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_perturbations  # noqa: E402
 from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E402
@@ -55,16 +55,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--starts", type=int, default=4)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args(argv)
-    for name, ok in (("--draws", a.draws >= 0), ("--eps", a.eps >= 0), ("--starts", a.starts >= 1),
-                     ("--duration", a.duration is None or a.duration > 0)):
-        if not ok:
-            print(f"{name}: out of range ({getattr(a, name[2:])})", file=sys.stderr)
-            return 2
+    if not ranges_ok(a, {"--draws": a.draws >= 0, "--eps": a.eps >= 0, "--starts": a.starts >= 1}):
+        return 2
     try:
-        params, camp = _params_of(a.target)
-        c = _campaign(a.campaign or camp)
-        if a.duration is not None:
-            c = c.with_value("simulation.duration", a.duration)
+        params, c = replay_target(a)
         if a.starts > 1 and not c.controller.optimize_initial_state:
             print(f"--starts: the campaign has no init.* parameters to perturb "
                   f"(controller.optimize_initial_state is false); use --starts 1", file=sys.stderr)
