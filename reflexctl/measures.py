@@ -204,6 +204,22 @@ GIRDLES = ((0, 3), (1, 2))  # (left, right) limb indices in LIMB_ORDER (LH, LF, 
 ANTIPHASE_SIGNALS = ("velocity", "position")
 
 
+class FiniteDifference:
+    """Velocity of a sampled signal by backward differences: ``update(t, x)`` returns
+    (x - x_prev) / (t - t_prev), or None for the first sample and for a sample not later than the
+    previous one. Shapes as given (here (N, 4) hoof positions, m -> m/s)."""
+
+    def __init__(self) -> None:
+        self._last: tuple[float, np.ndarray] | None = None  # (t, x) of the previous sample
+
+    def update(self, t: float, x: ArrayLike) -> np.ndarray | None:
+        x = np.asarray(x, dtype=float)
+        last, self._last = self._last, (float(t), x.copy())
+        if last is None or t <= last[0]:
+            return None
+        return (x - last[1]) / (t - last[0])
+
+
 class GirdlePhaseMeter:
     """Accumulates, per simulation, the moments of each hoof's fore-aft signal relative to the
     body's centre of mass over a window starting at ``start`` s, for :func:`antiphase_term`.
@@ -226,16 +242,15 @@ class GirdlePhaseMeter:
         self.sum = np.zeros((n, 4))
         self.sum_sq = np.zeros((n, 4))
         self.sum_cross = np.zeros((n, len(GIRDLES)))
-        self._last: tuple[float, np.ndarray] | None = None  # (t, rel_x) of the previous sample
+        self._velocity = FiniteDifference()
 
     def update(self, alive: ArrayLike, t: float, rel_x: ArrayLike) -> None:
         """One sample at time t (s): alive (N,) bool, rel_x (N, 4) hoof x minus COM x, m."""
         rel_x = np.asarray(rel_x, dtype=float)
         if self.signal == "velocity":
-            last, self._last = self._last, (float(t), rel_x.copy())
-            if last is None or t <= last[0]:
+            value = self._velocity.update(t, rel_x)
+            if value is None:
                 return
-            value = (rel_x - last[1]) / (t - last[0])
         else:
             value = rel_x
         if t < self.start:
@@ -261,15 +276,13 @@ class GirdleSplitMeter:
         self.start, self.floor = float(start), float(floor)
         self.count = np.zeros(n)
         self.log_sum = np.zeros((n, len(GIRDLES)))
-        self._last: tuple[float, np.ndarray] | None = None  # (t, rel_x) of the previous sample
+        self._velocity = FiniteDifference()
 
     def update(self, alive: ArrayLike, t: float, rel_x: ArrayLike) -> None:
         """One sample at time t (s): alive (N,) bool, rel_x (N, 4) hoof x minus COM x, m."""
-        rel_x = np.asarray(rel_x, dtype=float)
-        last, self._last = self._last, (float(t), rel_x.copy())
-        if last is None or t <= last[0] or t < self.start:
+        v = self._velocity.update(t, rel_x)
+        if v is None or t < self.start:
             return
-        v = (rel_x - last[1]) / (t - last[0])
         w = np.asarray(alive, dtype=bool)
         diff = np.stack([np.abs(v[:, a] - v[:, b]) for a, b in GIRDLES], axis=1)
         logs = np.log(np.maximum(np.where(w[:, None], diff, self.floor), self.floor))  # a dead row's NaN never enters
