@@ -12,7 +12,8 @@ import mujoco
 
 from .variants import HOOF_BODY, LIMB_ORDER, MODELS_DIR, VARIANTS, check_variant
 
-__all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep", "add_reciprocal_apparatus"]
+__all__ = ["VARIANTS", "LIMB_ORDER", "load", "spec", "model_path", "set_timestep", "add_reciprocal_apparatus",
+           "scale_muscle_strength"]
 
 
 def model_path(variant: str = "17D50M") -> Path:
@@ -39,6 +40,13 @@ def add_reciprocal_apparatus(spec: mujoco.MjSpec, ratio: float | None = None, st
     from .build import add_reciprocal_apparatus as _add
 
     return _add(spec, ratio, stiffness, slack_deg)
+
+
+def scale_muscle_strength(spec: mujoco.MjSpec, factor: float) -> mujoco.MjSpec:
+    """Multiply every muscle's F0 by ``factor``, in place; NOT the study's model (see build)."""
+    from .build import scale_muscle_strength as _scale
+
+    return _scale(spec, factor)
 
 
 def load(variant: str = "17D50M") -> mujoco.MjModel:

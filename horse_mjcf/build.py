@@ -408,6 +408,24 @@ def add_reciprocal_apparatus(spec: mujoco.MjSpec, ratio: float | None = None, st
     return spec
 
 
+def scale_muscle_strength(spec: mujoco.MjSpec, factor: float) -> mujoco.MjSpec:
+    """Multiply every muscle's peak isometric force F0 (active and passive alike) by ``factor``, in place.
+
+    NOT the study's model: its F0 = m sigma / (rho L0) with sigma 0.3 MPa, which is factor 1.
+    A factor k stands for a specific tension of k x 0.3 MPa (or PCSAs k x larger) with the
+    masses, L0, paths and activation dynamics unchanged; normalised force F / F0 and every
+    reflex signal keep their meaning. For testing whether single-limb support capacity
+    (horse_mjcf.info: 0.92 BW fore, 0.83 BW hind at full activation) limits the gaits.
+    """
+    if not (factor > 0.0 and math.isfinite(factor)):
+        raise ValueError(f"muscle strength factor must be a finite number > 0, got {factor!r}")
+    for act in spec.actuators:
+        if act.gaintype == mujoco.mjtGain.mjGAIN_MUSCLE:
+            act.gainprm[2] *= factor
+            act.biasprm[2] *= factor
+    return spec
+
+
 def rigid_horse(spec: mujoco.MjSpec) -> mujoco.MjSpec:
     """A copy of a horse spec with every limb joint welded at 'stand' (root kept, no keyframes)."""
     rigid = mujoco.MjSpec.from_string(spec.to_xml())

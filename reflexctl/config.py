@@ -437,10 +437,14 @@ class ModelConfig:
 
     reciprocal_apparatus: couple each hind stifle and hock by a passive tendon spring (the
     peroneus tertius / SDF link; joints.yaml reciprocal_*), not in the study's model.
+    muscle_strength: every muscle's F0 (active and passive) times this factor
+    (horse_mjcf.scale_muscle_strength); 1 is the study's sigma = 0.3 MPa, anything else is
+    not the study's model.
     """
 
     variant: str = _leaf("17D50M", _choice(lambda context: context.variants))
     reciprocal_apparatus: bool = _leaf(False, _boolean)
+    muscle_strength: float = _leaf(1.0, _number(gt=0.0, le=10.0))
 
 
 @dataclass(frozen=True)

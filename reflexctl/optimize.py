@@ -47,6 +47,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         qpos, qvel = tuple(qpos), tuple(qvel)
     return SimulationSettings(
         variant=c.model.variant, reciprocal_apparatus=c.model.reciprocal_apparatus,
+        muscle_strength=c.model.muscle_strength,
         duration=c.simulation.duration, dt=c.simulation.dt,
         control_dt=c.simulation.control_dt, min_com_height=c.simulation.termination.min_com_height,
         height_reference=c.simulation.termination.height_reference,

@@ -53,6 +53,7 @@ class SimulationSettings:
 
     variant: str = "17D50M"
     reciprocal_apparatus: bool = False  # couple each hind stifle and hock (horse_mjcf.add_reciprocal_apparatus)
+    muscle_strength: float = 1.0  # F0 factor (horse_mjcf.scale_muscle_strength); 1 = the study's model
     duration: float = 10.0
     dt: float = 0.001
     control_dt: float = 0.005
@@ -136,6 +137,8 @@ def build_model(settings: SimulationSettings) -> mujoco.MjModel:
     spec = horse_mjcf.spec(settings.variant)
     if settings.reciprocal_apparatus:
         horse_mjcf.add_reciprocal_apparatus(spec)
+    if settings.muscle_strength != 1.0:
+        horse_mjcf.scale_muscle_strength(spec, settings.muscle_strength)
     overrides = {}
     for muscle, delay in settings.delay_overrides.items():
         overrides[f"{muscle}_len_delayed"] = delay

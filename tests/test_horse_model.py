@@ -325,3 +325,27 @@ def test_reciprocal_apparatus_links_stifle_and_hock():
         expected = k * (0.3 - slack) if linked else 0.0
         assert -d.qfrc_passive[ankle.dofadr[0]] == pytest.approx(expected, rel=1e-6, abs=1e-9)
         assert -d.qfrc_passive[knee.dofadr[0]] == pytest.approx(expected, rel=1e-6, abs=1e-9)
+
+
+def test_muscle_strength_scales_force_and_support_capacity():
+    """horse_mjcf.scale_muscle_strength multiplies every muscle's F0, active and passive, leaves
+    everything else alone, and scales the coupled single-limb support capacity by the same
+    factor (the LP is linear in F0); a factor <= 0 is refused."""
+    from horse_mjcf.info import coupled_support_capacity
+
+    base = horse_mjcf.load("17D50M")
+    spec = horse_mjcf.spec("17D50M")
+    horse_mjcf.scale_muscle_strength(spec, 1.5)
+    strong = spec.compile()
+    np.testing.assert_allclose(strong.actuator_gainprm[:, 2], 1.5 * base.actuator_gainprm[:, 2])
+    np.testing.assert_allclose(strong.actuator_biasprm[:, 2], 1.5 * base.actuator_biasprm[:, 2])
+    np.testing.assert_array_equal(strong.actuator_lengthrange, base.actuator_lengthrange)
+    np.testing.assert_array_equal(np.delete(strong.actuator_gainprm, 2, axis=1), np.delete(base.actuator_gainprm, 2, axis=1))
+    np.testing.assert_array_equal(model_l0_f0(strong)[0], model_l0_f0(base)[0])
+    assert strong.body_subtreemass[0] == base.body_subtreemass[0]
+    for limb, free in (("LH", ()), ("LF", ("l_wrist",))):
+        assert coupled_support_capacity(strong, limb, free)[0] == pytest.approx(
+            1.5 * coupled_support_capacity(base, limb, free)[0], rel=1e-6)
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="muscle strength"):
+            horse_mjcf.scale_muscle_strength(horse_mjcf.spec("17D50M"), bad)

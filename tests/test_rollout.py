@@ -347,6 +347,21 @@ def test_reciprocal_apparatus_is_read_from_the_campaign():
     assert "l_reciprocal" not in {build_model(SETTINGS).tendon(i).name for i in range(build_model(SETTINGS).ntendon)}
 
 
+def test_muscle_strength_is_read_from_the_campaign_and_checked():
+    """model.muscle_strength reaches the rollout's model (F0 x factor; 1 leaves the study's model
+    as it is) and a value <= 0 stops the campaign with the field named."""
+    from reflexctl.config import ConfigError, campaign_from_dict
+    from reflexctl.optimize import settings_from_campaign
+
+    base = build_model(SETTINGS).actuator_gainprm[:, 2]
+    s = settings_from_campaign(campaign_from_dict({"name": "x", "model": {"muscle_strength": 2.0}}))
+    np.testing.assert_allclose(build_model(s).actuator_gainprm[:, 2], 2.0 * base)
+    one = settings_from_campaign(campaign_from_dict({"name": "x"}))
+    np.testing.assert_array_equal(build_model(one).actuator_gainprm[:, 2], base)
+    with pytest.raises(ConfigError, match=r"model\.muscle_strength: must be > 0"):
+        campaign_from_dict({"name": "x", "model": {"muscle_strength": 0}})
+
+
 # ------------------------------------------------------------------------------ gait-state option
 def test_muscle_limbs():
     from reflexctl.reflex import LIMB_ORDER, muscle_limbs

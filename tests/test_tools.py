@@ -12,7 +12,7 @@ import yaml
 from reflexctl.cli import _campaign
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign
 from reflexctl.reflex import excitation, read_parameter_file
-from reflexctl.rollout import _Worker
+from reflexctl.rollout import _Worker, build_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXPERIMENTS = os.path.join(ROOT, "experiments")
@@ -283,3 +283,43 @@ def test_lock_probe_pushes_a_locked_forelimb_pair_apart_and_it_comes_back(tmp_pa
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "lock_probe.py"), result, "--state", str(state),
                            "--window", "0"], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "--window" in proc.stderr
+
+
+def test_dominant_frequency_of_a_known_signal():
+    """tools/limb_loads.py's spectral peak and RMS on a sampled sine."""
+    loads = _tool("limb_loads")
+    t = np.arange(0.0, 8.0, 0.005)
+    f, rms = loads.dominant_frequency(0.3 + 0.1 * np.sin(2 * np.pi * 1.375 * t), 0.005)
+    assert f == pytest.approx(1.375, abs=0.13) and rms == pytest.approx(0.1 / np.sqrt(2), rel=1e-2)
+    with pytest.raises(ValueError):
+        loads.dominant_frequency(np.zeros(3), 0.005)
+
+
+def test_limb_loads_of_the_committed_walk():
+    """tools/limb_loads.py on walk_sup_st20's first 5 s: the triceps long head stays saturated
+    most of the time, the trunk rocks at ~1.4 Hz, every limb carries its load in [0, capacity]
+    most of the time, and the capacities double on a model with doubled muscle strength."""
+    loads = _tool("limb_loads")
+    result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    c = _campaign(os.path.join(result, "campaign.yaml")).with_value("simulation.duration", 5.0)
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(result, "best.yaml")))
+    w = _Worker(settings_from_campaign(c), lay)
+    out = loads.limb_loads(w.run(x[None], record=True)["recordings"][0], skip=1.0)
+    assert out["muscles"]["l_triceps_long"]["saturated"] > 0.5
+    assert 1.2 < out["pitch"][0] < 1.7 and out["pitch"][1] > 3.0
+    cap = loads.support_capacities(w.model)
+    for limb, row in out["limbs"].items():
+        assert 0.3 < row["duty"] < 1.0 and 0 < row["p95"] < cap[limb] <= 1.0
+    strong = build_model(settings_from_campaign(c.with_value("model.muscle_strength", 2.0)))
+    for limb, bw in loads.support_capacities(strong).items():
+        assert bw == pytest.approx(2 * cap[limb], rel=1e-6)
+    with pytest.raises(ValueError, match="fewer than 4 samples"):
+        loads.limb_loads(w.run(x[None], record=True)["recordings"][0], skip=60.0)
+
+
+def test_limb_loads_refuses_bad_arguments():
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "limb_loads.py"),
+                           os.path.join(EXPERIMENTS, "results", "walk_sup_st20"), "--skip", "-1"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "--skip" in proc.stderr
