@@ -1,7 +1,7 @@
 # Issue 6, session 11: NOT the study's controller until scale 0. A quick test of whether the new
 # stand lineage fades into a pure gait or locks like the walk_sup_st lineage did: walk_ff5_stand_k10's
-# best (5 s at 1.46 m/s, alternating), controller.feedforward_scale 0.6 -> 0.35 -> 0.15 -> 0,
-# 40 generations a step, each from the previous best, 5 s, one start. Seed 1113.
+# best (5 s at 1.46 m/s, alternating), controller.feedforward_scale 0.9 -> 0.8 -> ... -> 0.4 (a first try with 0.6 -> 0.35 -> 0.15 -> 0 fell at 2.9 s at 0.6),
+# 40 generations a step, each from the previous best, 5 s, one start. Seed 1114.
 name: walk_stand5_fade
 simulation:
   duration: 5.0
@@ -36,9 +36,9 @@ optimizer:
   sigma0: 1.0
   max_generations: 40
   progress_window: 300
-  seed: 1113
+  seed: 1114
   diagonal: true   # sep-CMA-ES
 output: ../runs
 sweep:
   field: controller.feedforward_scale
-  values: [0.6, 0.35, 0.15, 0.0]
+  values: [0.9, 0.8, 0.7, 0.6, 0.5, 0.4]
