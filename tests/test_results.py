@@ -49,3 +49,19 @@ def test_committed_asymmetric_20_s_locomotion_lives_20_s_and_is_faster():
     assert min(metrics["strides"].values()) >= 12
     committed = json.loads((run / "metrics.json").read_text())
     assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)
+
+
+def test_committed_hybrid_walk_walks_20_s_at_target_speed():
+    """walk_stand10_robust (seed 1112; NOT the study's controller: reflexes plus a feedforward
+    pattern, `controller.feedforward_harmonics`): the stand lineage's hybrid, scored over 4 starts
+    on 10 s, walks 20 s when run longer: no fall, mean speed within 10 % of its 1.4 m/s target,
+    >= 12 strides per limb, footfalls the classifier names a walk, and the cost it was committed
+    with. What issue 6 asks of the pure controller, shown here for the scaffold it fades from."""
+    run = RESULTS / "walk_stand10_robust_best"
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert abs(metrics["mean_speed"] - 1.4) <= 0.14
+    assert min(metrics["strides"].values()) >= 12 and metrics["gait"] == "walk"
+    assert metrics["terms"]["feedforward"] > 0.1  # the pattern is there: not the pure controller
+    committed = json.loads((run / "metrics.json").read_text())
+    assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)
