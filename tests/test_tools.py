@@ -25,6 +25,15 @@ def _tool(name: str):
     return module
 
 
+def _committed_worker(result: str, duration: float):
+    """(campaign with ``duration``, layout, rollout worker, parameter vector) of a committed result."""
+    folder = os.path.join(EXPERIMENTS, "results", result)
+    c = _campaign(os.path.join(folder, "campaign.yaml")).with_value("simulation.duration", duration)
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(folder, "best.yaml")))
+    return c, lay, _Worker(settings_from_campaign(c), lay), x
+
+
 SEED_BASE = os.path.join(EXPERIMENTS, "results", "stand_upright", "best.yaml")
 SEED_CAMPAIGN = os.path.join(EXPERIMENTS, "stand_upright.yaml")
 
@@ -212,11 +221,7 @@ def test_girdle_sync_sees_the_forelimb_lock_and_mirror_symmetry():
     start) locks its forelimbs within ~2 s while its hind limbs stay apart and the trunk rocks;
     with the left-right mirror start the shared-gain rollout stays exactly symmetric."""
     sync = _tool("girdle_sync")
-    result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
-    c = _campaign(os.path.join(result, "campaign.yaml")).with_value("simulation.duration", 4.0)
-    lay = layout_from_campaign(c)
-    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(result, "best.yaml")))
-    w = _Worker(settings_from_campaign(c), lay)
+    _, lay, w, x = _committed_worker("walk_sup_st20", 4.0)
     rows = sync.girdle_sync(w.run(x[None], record=True)["recordings"][0], w.model)
     assert [r["start"] for r in rows] == [0.0, 1.0, 2.0, 3.0]
     assert rows[0]["fore_asymmetry"] > 3.0 and all(r["fore_asymmetry"] < 0.2 for r in rows[2:])
@@ -300,11 +305,7 @@ def test_limb_loads_of_the_committed_walk():
     most of the time, the trunk rocks at ~1.4 Hz, every limb carries its load in [0, capacity]
     most of the time, and the capacities double on a model with doubled muscle strength."""
     loads = _tool("limb_loads")
-    result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
-    c = _campaign(os.path.join(result, "campaign.yaml")).with_value("simulation.duration", 5.0)
-    lay = layout_from_campaign(c)
-    x, _, _ = lay.from_dict(read_parameter_file(os.path.join(result, "best.yaml")))
-    w = _Worker(settings_from_campaign(c), lay)
+    c, lay, w, x = _committed_worker("walk_sup_st20", 5.0)
     out = loads.limb_loads(w.run(x[None], record=True)["recordings"][0], skip=1.0)
     assert out["muscles"]["l_triceps_long"]["saturated"] > 0.5
     assert 1.2 < out["pitch"][0] < 1.7 and out["pitch"][1] > 3.0
