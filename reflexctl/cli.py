@@ -56,17 +56,19 @@ def cmd_optimize(a) -> int:
     return 0
 
 
-def evaluate_file(params_path: str, campaign_path: str | None, duration: float | None, workers: int | None = 1,
-                  record: bool = True):
-    """Evaluate one parameter file; returns (metrics dict, Recording or None, gait report or None)."""
+def evaluate_file(params_path: str, campaign_path: str | Campaign | None, duration: float | None,
+                  workers: int | None = 1, record: bool = True):
+    """Evaluate one parameter file under a campaign (its path, an already loaded Campaign, or None
+    for the default one); returns (metrics dict, Recording or None, gait report or None)."""
     import numpy as np
 
     from . import gait
+    from .config import Campaign
     from .optimize import layout_from_campaign, settings_from_campaign
     from .reflex import read_parameter_file
     from .rollout import Evaluator
 
-    c = _campaign(campaign_path)
+    c = campaign_path if isinstance(campaign_path, Campaign) else _campaign(campaign_path)
     if duration is not None:
         c = c.with_value("simulation.duration", duration)
     layout = layout_from_campaign(c)

@@ -324,3 +324,15 @@ def test_limb_loads_refuses_bad_arguments():
                            os.path.join(EXPERIMENTS, "results", "walk_sup_st20"), "--skip", "-1"],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "--skip" in proc.stderr
+
+
+def test_evaluate_file_takes_a_loaded_campaign_as_its_path():
+    """reflexctl.cli.evaluate_file (what the replay tools call) gives the same metrics for an
+    already loaded Campaign as for the file it came from, duration override included."""
+    from reflexctl.cli import evaluate_file
+
+    folder = os.path.join(EXPERIMENTS, "results", "stand_upright")
+    params, path = os.path.join(folder, "best.yaml"), os.path.join(folder, "campaign.yaml")
+    by_path, _, _ = evaluate_file(params, path, 1.0, record=False)
+    by_campaign, _, _ = evaluate_file(params, _campaign(path), 1.0, record=False)
+    assert by_path == by_campaign and by_path["time_simulated"] == 1.0

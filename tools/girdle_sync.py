@@ -19,7 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import _campaign, _params_of, evaluate_file, replay_target_parser  # noqa: E402
+from reflexctl.cli import evaluate_file, ranges_ok, replay_target, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import settings_from_campaign  # noqa: E402
 from reflexctl.recording import LIMBS  # noqa: E402
@@ -73,20 +73,15 @@ def main(argv: list[str] | None = None) -> int:
     p = replay_target_parser(__doc__.split("\n\n")[0])
     p.add_argument("--window", type=float, default=1.0)
     a = p.parse_args(argv)
-    if a.window <= 0:
-        print(f"--window: must be > 0, got {a.window}", file=sys.stderr)
+    if not ranges_ok(a, {"--window": a.window > 0}):
         return 2
     try:
-        params, camp = _params_of(a.target)
-        camp = a.campaign or camp
-        metrics, rec, _ = evaluate_file(str(params), camp, a.duration)
-    except ConfigError as err:
+        params, c = replay_target(a)
+        metrics, rec, _ = evaluate_file(str(params), c, None)
+    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
         print(err, file=sys.stderr)
         return 2
-    except (ParameterFileError, FileNotFoundError) as err:
-        print(err, file=sys.stderr)
-        return 2
-    model = build_model(settings_from_campaign(_campaign(camp)))
+    model = build_model(settings_from_campaign(c))
     import mujoco
 
     d = mujoco.MjData(model)

@@ -23,7 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import _campaign, _params_of, evaluate_file, ranges_ok, replay_target_parser  # noqa: E402
+from reflexctl.cli import evaluate_file, ranges_ok, replay_target, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import settings_from_campaign  # noqa: E402
 from reflexctl.recording import LIMBS  # noqa: E402
@@ -88,10 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     if not ranges_ok(a, {"--skip": a.skip >= 0, "--top": a.top >= 1}):
         return 2
     try:
-        params, camp = _params_of(a.target)
-        camp = a.campaign or camp
-        c = _campaign(camp)
-        metrics, rec, _ = evaluate_file(str(params), camp, a.duration)
+        params, c = replay_target(a)
+        metrics, rec, _ = evaluate_file(str(params), c, None)
         loads = limb_loads(rec, a.skip)
     except (ConfigError, ParameterFileError, FileNotFoundError, ValueError) as err:
         print(err, file=sys.stderr)
