@@ -42,7 +42,7 @@ import numbers
 import operator
 import os
 import re
-from dataclasses import Field, dataclass, field, fields
+from dataclasses import Field, dataclass, field, fields, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Callable, Mapping, Sequence
@@ -695,13 +695,20 @@ def _sweep_field(value: Any, key: str, problems: _Problems) -> str:
 
 @dataclass(frozen=True)
 class SweepConfig:
-    """Runs in sequence at each value of one scalar field (dotted path)."""
+    """Runs in sequence at each value of one scalar field (dotted path), each stage from the
+    previous stage's best.
+
+    stop_unless_target: end a seed's sequence after the first stage whose best did not reach
+    optimizer.target_fitness (a continuation such as a fade would otherwise start every later
+    stage from a failed best). Rerunning with a larger ``--generations`` continues that stage.
+    """
 
     field: str = _required(_sweep_field)
     # Repeats are found after normalisation (1 and 1.0 are one float value).
     values: tuple[Any, ...] = _required(
         _unique_list(_scalar, what="values", nullable=False, distinct=False)
     )
+    stop_unless_target: bool = _leaf(False, _boolean)
 
 
 @dataclass(frozen=True)
@@ -941,6 +948,16 @@ def _check_feedforward_weight(values: dict[str, Any], key: str, problems: _Probl
                      "must be 0 unless controller.feedforward_harmonics > 0 (there is no pattern to penalise)")
 
 
+def _check_sweep_target(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """A sweep that stops unless its stages reach the target fitness needs one."""
+    sweep, opt = values.get("sweep"), values.get("optimizer")
+    if not isinstance(sweep, SweepConfig) or not isinstance(opt, OptimizerConfig):
+        return
+    if sweep.stop_unless_target and opt.target_fitness is None:
+        problems.add(_join(key, "sweep.stop_unless_target"),
+                     "needs optimizer.target_fitness (the cost a stage's best must reach for the sweep to go on)")
+
+
 def _check_robust_starts(values: dict[str, Any], key: str, problems: _Problems) -> None:
     """Perturbed starts perturb the init.* parameters: they need optimize_initial_state."""
     ctrl, opt = values.get("controller"), values.get("optimizer")
@@ -1025,7 +1042,7 @@ def _check_sweep_values(
     for i, value in enumerate(normalised):
         if value in normalised[:i]:
             problems.add(f"sweep.values[{i}]", f"{sweep.values[i]!r} repeats an earlier value")
-    return SweepConfig(field=sweep.field, values=tuple(normalised))
+    return replace(sweep, values=tuple(normalised))
 
 
 def _validate(
@@ -1048,6 +1065,7 @@ def _validate(
     _check_term_windows(values, "", problems)
     _check_feedforward_weight(values, "", problems)
     _check_robust_starts(values, "", problems)
+    _check_sweep_target(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

@@ -377,9 +377,12 @@ def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | 
     runs = campaign.expand_runs()
     dirs = []
     previous_best: dict[int, Path] = {}
+    missed: set[int] = set()  # seeds whose sequence stopped at a stage short of the target
     for name, c in runs:
         run_dir = (Path(resume) if resume is not None and len(runs) == 1 else base / name)
         seed = c.optimizer.seed
+        if seed in missed:
+            continue
         if campaign.sweep is not None and seed in previous_best:
             c = c.with_value("controller.init_file", str(previous_best[seed]))
             c = c.with_value("controller.init_use", "best")
@@ -394,4 +397,10 @@ def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | 
             break
         print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
               file=sys.stderr)
+        target = c.optimizer.target_fitness
+        if campaign.sweep is not None and campaign.sweep.stop_unless_target and not st["best_cost"] <= target:
+            missed.add(seed)
+            print(f"{name}: best {st['best_cost']:.4g} did not reach optimizer.target_fitness {target:g}; "
+                  f"the sweep stops here for seed {seed} (sweep.stop_unless_target; rerun with a larger "
+                  f"--generations to continue this stage)", file=sys.stderr)
     return dirs

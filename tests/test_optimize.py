@@ -100,6 +100,8 @@ def test_smoke_campaign_via_cli(tmp_path, capsys):
     ({"name": "x", "controller": {"delay_overrides": {"l_nope": 0.01}}}, "controller.delay_overrides.l_nope"),
     ({"name": "x", "controller": {"init_file": "missing.yaml"}}, "controller.init_file"),
     ({"name": "x", "optimiser": {}}, "optimiser"),
+    ({"name": "x", "sweep": {"field": "measures.target_speed", "values": [1.0], "stop_unless_target": True}},
+     "sweep.stop_unless_target"),
 ])
 def test_bad_campaign_exits_2_and_writes_nothing(tmp_path, capsys, doc, key):
     path = tmp_path / "bad.yaml"
@@ -132,6 +134,23 @@ def test_sweep_continues_from_previous_best(tmp_path):
     assert second["measures"]["target_speed"] == 0.5
     third = yaml.safe_load((dirs[2] / "campaign.yaml").read_text())
     assert third["controller"]["init_file"] is None  # each seed starts its own sequence
+
+
+@pytest.mark.parametrize("target, stages", [(-1.0e9, 1), (1.0e9, 3)])
+def test_sweep_stops_after_a_stage_that_misses_the_target(tmp_path, target, stages):
+    """With sweep.stop_unless_target a seed's sequence ends at the first stage whose best is above
+    optimizer.target_fitness; the other seed still runs its own sequence."""
+    from reflexctl.optimize import run_campaign
+
+    c = campaign_from_dict({"name": "sw", "simulation": {"duration": 0.2},
+                            "optimizer": {"population": 4, "max_generations": 1, "target_fitness": target},
+                            "sweep": {"field": "measures.target_speed", "values": [0.0, 0.5, 1.0],
+                                      "stop_unless_target": True},
+                            "seeds": [3, 4], "workers": 1}, base_dir=tmp_path)
+    dirs = run_campaign(c, out=tmp_path, progress=False)
+    assert [d.name for d in dirs] == [f"sw_target_speed-{v}_seed-{s}" for s in (3, 4)
+                                      for v in ("0.0", "0.5", "1.0")[:stages]]
+    assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == sorted(d.name for d in dirs)
 
 
 def test_rerunning_an_interrupted_sweep_resumes_every_stage(tmp_path):
