@@ -189,8 +189,8 @@ def test_clone_of_a_pure_controller_recovers_its_excitations(tmp_path):
 
 def test_clone_of_a_feedforward_controller_fits_the_pattern(tmp_path):
     """A reflex controller plus a feedforward pattern has excitations that a pure controller can
-    only approximate: the fit is imperfect but the file is a valid pure parameter file; a pure
-    campaign that still has the option on is refused and nothing is written."""
+    only approximate: the fit is imperfect but the file is a valid pure parameter file; a target
+    campaign with a pattern of another number of harmonics is refused and nothing is written."""
     c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
     c["controller"].update(feedforward_harmonics=1, init_file=None)
     c["simulation"]["duration"] = 3.0
@@ -221,9 +221,72 @@ def test_clone_of_a_feedforward_controller_fits_the_pattern(tmp_path):
     t = np.arange(run["ctrl"].shape[1]) * s.control_dt
     np.testing.assert_allclose(tool.source_excitation(lay, x, run["F"][0], run["L"][0], t), run["ctrl"][0], atol=1e-12)
     assert min(f["r2"] for f in fit.values()) > 0.3
-    bad = tmp_path / "bad.yaml"
-    proc = _clone(tmp_path, str(src), str(src_c), str(bad), "--campaign", str(src_c), "--start", "0.5", "--end", "1.0")
-    assert proc.returncode == 2 and "controller" in proc.stderr and not bad.exists()
+    bad, bad_c = tmp_path / "bad.yaml", tmp_path / "ff2.yaml"
+    c["controller"]["feedforward_harmonics"] = 2
+    bad_c.write_text(yaml.safe_dump(c))
+    proc = _clone(tmp_path, str(src), str(bad_c), str(bad), "--campaign", str(src_c), "--start", "0.5", "--end", "1.0")
+    assert proc.returncode == 2 and "controller.feedforward_harmonics" in proc.stderr and not bad.exists()
+
+
+HYBRID = os.path.join(ROOT, "experiments", "results", "walk_stand10_fade_s065")  # 2 harmonics, scale 0.65
+
+
+def _hybrid_target(tmp_path, name="target.yaml", **controller):
+    c = _campaign(os.path.join(HYBRID, "campaign.yaml")).to_dict()
+    c["controller"].update(init_file=None, **controller)
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(c))
+    return str(path)
+
+
+def test_clone_into_a_smaller_pattern_absorbs_the_part_it_loses(tmp_path):
+    """A target campaign that keeps the source's pattern gets the source's pattern coefficients and
+    gains fitted with its own (scaled) pattern before the clip: at the source's scale the source's
+    gains come back exactly; at a smaller scale the fitted gains reproduce the source's excitations
+    better than the source's gains do with the smaller pattern. A different number of harmonics or
+    a start from a state file is refused, and nothing is written."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("clone_reflexes", os.path.join(ROOT, "tools", "clone_reflexes.py"))
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    same = tmp_path / "same.yaml"
+    proc = _clone(tmp_path, HYBRID, _hybrid_target(tmp_path), str(same), "--start", "0.5", "--end", "1.5")
+    assert proc.returncode == 0, proc.stderr
+    for limb, fit in yaml.safe_load(same.read_text())["clone"]["fit"].items():
+        assert fit["rms"] < 2e-3 and fit["r2"] > 0.999, (limb, fit)
+    target = _hybrid_target(tmp_path, "s04_target.yaml", feedforward_scale=0.4)
+    out = tmp_path / "s04.yaml"
+    proc = _clone(tmp_path, HYBRID, target, str(out), "--start", "0.5", "--end", "1.5")
+    assert proc.returncode == 0, proc.stderr
+    src = read_parameter_file(os.path.join(HYBRID, "best.yaml"))
+    got = yaml.safe_load(out.read_text())["parameters"]
+    assert all(got[k] == src[k] for k in src if ".ff." in k or k == "ff.frequency")
+    assert any(got[k] != src[k] for k in src if k.endswith(".C0"))
+    c_src, c_new = _campaign(os.path.join(HYBRID, "campaign.yaml")), _campaign(target)
+    lay_src, lay_new = layout_from_campaign(c_src), layout_from_campaign(c_new)
+    x_src, _, _ = lay_src.from_dict(src)
+    x_new, _, _ = lay_new.from_dict(got)
+    import dataclasses
+
+    s = dataclasses.replace(settings_from_campaign(c_src), duration=1.5)
+    run = _Worker(s, lay_src).run(x_src[None], return_signals=True)
+    n = run["ctrl"].shape[1]
+    t = np.arange(n) * s.control_dt
+    w = t >= 0.5 - 1e-9
+    F, L, u = run["F"][0, :n][w], run["L"][0, :n][w], run["ctrl"][0, :n][w]
+    np.testing.assert_allclose(tool.source_excitation(lay_src, x_src, F, L, t[w]), u, atol=1e-12)
+    rms_kept = np.sqrt(((tool.source_excitation(lay_new, x_src, F, L, t[w]) - u) ** 2).mean())
+    rms_fit = np.sqrt(((tool.source_excitation(lay_new, x_new, F, L, t[w]) - u) ** 2).mean())
+    assert rms_fit < 0.7 * rms_kept, (rms_fit, rms_kept)
+    other = _hybrid_target(tmp_path, "k1.yaml", feedforward_harmonics=1)
+    proc = _clone(tmp_path, HYBRID, other, str(tmp_path / "bad.yaml"), "--start", "0.5", "--end", "1.5")
+    assert proc.returncode == 2 and "controller.feedforward_harmonics" in proc.stderr
+    assert not (tmp_path / "bad.yaml").exists()
+    proc = _clone(tmp_path, HYBRID, target, str(tmp_path / "bad.yaml"), "--start", "0.5", "--end", "1.5",
+                  "--state", str(tmp_path / "st.yaml"))
+    assert proc.returncode == 2 and "state" in proc.stderr
+    assert not (tmp_path / "bad.yaml").exists() and not (tmp_path / "st.yaml").exists()
 
 
 def test_clone_refuses_a_source_that_falls_in_the_window(tmp_path):

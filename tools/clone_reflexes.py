@@ -5,13 +5,19 @@
 
 SOURCE is a run folder (best.yaml + campaign.yaml) or a parameter file with --campaign; its
 controller may be any form, typically one that is NOT the study's (``feedforward_harmonics`` or
-``gait_state``) but reaches a walk. It is replayed to T1 s (exit 2, nothing written, if it falls
+``gait_state``) but reaches a walk. PURE_CAMPAIGN may instead keep the source's feedforward pattern
+(the same ``feedforward_harmonics``) at a smaller ``feedforward_scale``: then the pattern's
+coefficients and frequency are copied from the source and the gains are fitted to reproduce u with
+the campaign's pattern added before the clip, so that they absorb the part of the pattern that the
+smaller scale takes away (one step of a fade, made as a fit rather than left to the optimiser; such
+a campaign must start where the source does, not from a state file, so the two patterns keep
+their phase). It is replayed to T1 s (exit 2, nothing written, if it falls
 before), recording at every control step the delayed normalised forces F and fibre lengths L the
 controller read and the excitation u it applied. The pure layout of PURE_CAMPAIGN (constant gains:
 no feedforward, no gait state, no length offset) is linear in its gains, so for every muscle the
 gains that best reproduce u from F and L over [T0, T1] are a bounded least-squares fit:
 
-    min (1/n) sum (C0 + KF F + KL L - u)^2 + R |theta - theta_ref|^2,   theta within its bounds,
+    min (1/n) sum (C0 + KF F + KL L [+ pattern] - u)^2 + R |theta - theta_ref|^2,   theta within its bounds,
 
 shared gains (symmetric layouts) fitted to both sides' samples at once, theta_ref the source's
 value of the same name (else the layout default). A sample where u sits at the clip (0 or 1)
@@ -88,25 +94,31 @@ def design(layout: ReflexLayout, F: np.ndarray, L: np.ndarray) -> list[tuple[np.
 
 
 def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray, ref: np.ndarray,
-              ridge: float) -> tuple[np.ndarray, np.ndarray]:
-    """Bounded least-squares gains (P,) reproducing u (T, M) from F, L (T, M); also the fitted
-    excitation (T, M), clipped to [0, 1]. ref (P,): the ridge's reference values."""
-    if layout.length_offset != "none" or layout.gait_state or layout.feedforward_harmonics:
-        raise ValueError("the pure layout must have no length offset, gait state or feedforward")
+              ridge: float, bias: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Bounded least-squares gains (P,) reproducing u (T, M) from F, L (T, M), with bias (T, M)
+    (a layout's own feedforward pattern at the samples' times, or None) added before the clip;
+    also the fitted excitation (T, M), clipped to [0, 1]. ref (P,): the ridge's reference values,
+    and the values every parameter that is not a gain keeps."""
+    if layout.length_offset != "none" or layout.gait_state:
+        raise ValueError("the fitted layout must have no length offset or gait state")
+    if layout.feedforward_harmonics and bias is None:
+        raise ValueError("a layout with a feedforward pattern needs that pattern as the bias")
+    bias = np.zeros_like(u) if bias is None else bias
     lo, hi = layout.bounds()
     theta = np.clip(ref, lo, hi).astype(float)
     T = u.shape[0]
     fitted = np.zeros_like(u)
     for muscles, params, X in design(layout, F, L):
         y = u[:, muscles].T.reshape(-1)
+        b = bias[:, muscles].T.reshape(-1)
         ridge_rows = np.sqrt(ridge) * np.eye(len(params))
         active = np.ones(len(y), dtype=bool)
         for _ in range(MAX_REFITS):
             n = max(int(active.sum()), 1)
             A = np.vstack([X[active] / np.sqrt(n), ridge_rows])
-            b = np.concatenate([y[active] / np.sqrt(n), np.sqrt(ridge) * theta[params]])
-            sol = lsq_linear(A, b, bounds=(lo[params], hi[params]), method="bvls").x
-            pred = X @ sol
+            rhs = np.concatenate([(y - b)[active] / np.sqrt(n), np.sqrt(ridge) * theta[params]])
+            sol = lsq_linear(A, rhs, bounds=(lo[params], hi[params]), method="bvls").x
+            pred = X @ sol + b
             # a sample at the clip costs nothing while the fit is beyond it (clip(pred) == u)
             now = ~(((y <= 0.0) & (pred <= 0.0)) | ((y >= 1.0) & (pred >= 1.0)))
             if np.array_equal(now, active):
@@ -117,21 +129,29 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
     return theta, fitted
 
 
+def pattern_at(layout: ReflexLayout, x: np.ndarray, t: np.ndarray) -> np.ndarray | None:
+    """The feedforward pattern of parameters x (P,) at times t (T,) s, (T, M) (zeros for a layout
+    with the option at scale 0), or None for a layout without it."""
+    if not layout.feedforward_harmonics:
+        return None
+    ff = layout.feedforward(x[None])
+    if ff is None:
+        return np.zeros((len(t), len(layout.muscle_names)))
+    return np.concatenate([ff.at(float(ti)) for ti in t])
+
+
 def source_excitation(layout: ReflexLayout, x: np.ndarray, F: np.ndarray, L: np.ndarray, t: np.ndarray) -> np.ndarray:
     """What the source controller (parameters x (P,)) sends, (T, M), given the signals F, L (T, M)
     at its own times t (T,) s (its feedforward pattern, if any, read at t)."""
-    gains = layout.gains(x[None])
-    ff = layout.feedforward(x[None])
-    bias = None if ff is None else np.concatenate([ff.at(float(ti)) for ti in t])
-    return excitation(gains, F, L, bias)
+    return excitation(layout.gains(x[None]), F, L, pattern_at(layout, x, t))
 
 
 def dagger(pure: ReflexLayout, settings, src_layout: ReflexLayout, x_src: np.ndarray, data: list, theta: np.ndarray,
            ref: np.ndarray, ridge: float, rounds: int, t_offset: float) -> tuple[np.ndarray, list]:
     """Dataset aggregation (Ross, Gordon & Bagnell 2011): roll the clone out in closed loop, label
     the signals it meets with what the source would send there (at source time t + t_offset),
-    add them to the data and refit; ``rounds`` times. Returns the clone that lived longest (the
-    first fit included) and one line per round."""
+    add them to the data and refit; ``rounds`` times. data: (F, L, u, t) chunks, t the source
+    times. Returns the clone that lived longest (the first fit included) and one line per round."""
     worker = _Worker(settings, pure)
     dtc = settings.dt * settings.control_steps
     best, best_t, log = theta, -1.0, []
@@ -147,8 +167,9 @@ def dagger(pure: ReflexLayout, settings, src_layout: ReflexLayout, x_src: np.nda
         n = out["ctrl"].shape[1]
         F, L = out["F"][0, :n], out["L"][0, :n]
         t = np.arange(n) * dtc + t_offset
-        data.append((F, L, source_excitation(src_layout, x_src, F, L, t)))
-        theta, _ = fit_gains(pure, *(np.concatenate([d[k] for d in data]) for k in range(3)), ref, ridge)
+        data.append((F, L, source_excitation(src_layout, x_src, F, L, t), t))
+        F_all, L_all, u_all, t_all = (np.concatenate([d[k] for d in data]) for k in range(4))
+        theta, _ = fit_gains(pure, F_all, L_all, u_all, ref, ridge, pattern_at(pure, ref, t_all))
     return best, log
 
 
@@ -211,9 +232,17 @@ def main(argv: list[str] | None = None) -> int:
         if a.dagger < 0:
             raise ValueError(f"--dagger {a.dagger} must be >= 0")
         src_layout, pure = layout_from_campaign(src_c), layout_from_campaign(pure_c)
-        if pure.length_offset != "none" or pure.gait_state or pure.feedforward_harmonics:
-            raise ValueError(f"{a.pure_campaign}: controller: the pure campaign must have length_offset none, "
-                             "gait_state false and feedforward_harmonics 0")
+        if pure.length_offset != "none" or pure.gait_state:
+            raise ValueError(f"{a.pure_campaign}: controller: the pure campaign must have length_offset none "
+                             "and gait_state false")
+        if pure.feedforward_harmonics and pure.feedforward_harmonics != src_layout.feedforward_harmonics:
+            raise ValueError(f"{a.pure_campaign}: controller.feedforward_harmonics: must be 0 (pure) or the "
+                             f"source's ({src_layout.feedforward_harmonics}), whose pattern it keeps, "
+                             f"got {pure.feedforward_harmonics}")
+        if pure.feedforward_harmonics and (pure_from_state or a.state):
+            raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
+                             "source's pattern must start where the source does (no state file, no --state), "
+                             "so that the two patterns keep their phase")
         if src_layout.muscle_names != pure.muscle_names:
             raise ValueError(f"{a.pure_campaign}: model.variant: its muscles differ from the source's")
         if a.dagger and src_layout.gait_state:
@@ -237,7 +266,7 @@ def main(argv: list[str] | None = None) -> int:
     if pure_from_state:  # init.* are deltas to that state: the campaign's
         values = {k: v for k, v in values.items() if not k.startswith("init.")}
     ref, _, _ = pure.from_dict(values)
-    theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge)
+    theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge, pattern_at(pure, ref, t[window]))
     fit = limb_fit(pure, u, fitted)
     doc_extra = {"clone": {"source": str(Path(params_path).resolve()), "source_campaign": str(Path(camp_path).resolve()),
                            "window_s": [float(a.start), float(end)], "ridge": float(a.ridge), "fit": fit}}
@@ -265,11 +294,13 @@ def main(argv: list[str] | None = None) -> int:
                 return 2
         if pure_from_state:
             pure_settings = dataclasses.replace(pure_settings, duration=end - a.start)
-        theta, log = dagger(pure, pure_settings, src_layout, x, [(F, L, u)], theta, ref, a.ridge, a.dagger,
-                            a.start if pure_from_state else 0.0)
+        # the clone's clock starts at the window start when it starts from a state
+        theta, log = dagger(pure, pure_settings, src_layout, x, [(F, L, u, t[window])], theta, ref, a.ridge, a.dagger,
+                            a.start if (pure_from_state or state_doc is not None) else 0.0)
         print("\n".join(log))
         doc_extra["clone"]["dagger"] = log
-        fit = doc_extra["clone"]["fit"] = limb_fit(pure, u, excitation(pure.gains(theta[None]), F, L))
+        fit = doc_extra["clone"]["fit"] = limb_fit(
+            pure, u, excitation(pure.gains(theta[None]), F, L, pattern_at(pure, theta, t[window])))
     if state_doc is not None:  # files last, once everything has worked
         atomic_write(a.state, yaml.safe_dump(state_doc, sort_keys=False))
     pure.write_file(a.out, theta, extra=doc_extra)
