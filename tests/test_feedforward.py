@@ -263,6 +263,8 @@ def test_clone_into_a_smaller_pattern_absorbs_the_part_it_loses(tmp_path):
     got = yaml.safe_load(out.read_text())["parameters"]
     assert all(got[k] == src[k] for k in src if ".ff." in k or k == "ff.frequency")
     assert any(got[k] != src[k] for k in src if k.endswith(".C0"))
+    src_std = yaml.safe_load(open(os.path.join(HYBRID, "best.yaml")))["std"]
+    assert yaml.safe_load(out.read_text())["std"] == src_std  # explored at the source's scale
     c_src, c_new = _campaign(os.path.join(HYBRID, "campaign.yaml")), _campaign(target)
     lay_src, lay_new = layout_from_campaign(c_src), layout_from_campaign(c_new)
     x_src, _, _ = lay_src.from_dict(src)

@@ -25,7 +25,9 @@ costs nothing while the fit lies beyond it (clip(fit) = u): the loss is convex a
 active-set refits. OUT is a parameter file for PURE_CAMPAIGN
 (``init.*`` copied from the source where the names match, else the campaign's defaults; always
 the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
-``clone`` section: the window, the fit's RMS error and R^2 per limb. --state writes the source's
+``clone`` section: the window, the fit's RMS error and R^2 per limb; and the source file's CMA-ES
+``std`` for the names the two share, so an optimisation started from the clone explores at the
+source's scale (times ``controller.init_std_scale``) rather than at the layout's default spreads. --state writes the source's
 state at T0 for ``simulation.initial_state.state_file``, so the pure controller can start mid-stride.
 --dagger N then rolls the clone out from the state --state saves (else the pure campaign's own
 start; for the window length T1 - T0 when the campaign starts from a state file), labels the forces and lengths it meets with the source's excitation there
@@ -270,6 +272,9 @@ def main(argv: list[str] | None = None) -> int:
     fit = limb_fit(pure, u, fitted)
     doc_extra = {"clone": {"source": str(Path(params_path).resolve()), "source_campaign": str(Path(camp_path).resolve()),
                            "window_s": [float(a.start), float(end)], "ridge": float(a.ridge), "fit": fit}}
+    src_doc = yaml.safe_load(Path(params_path).read_text(encoding="utf-8"))
+    if isinstance(src_doc, dict) and isinstance(src_doc.get("std"), dict):
+        doc_extra["std"] = {k: float(v) for k, v in src_doc["std"].items() if k in pure.names}
     model = build_model(settings)
     state_doc = None
     if a.state:
