@@ -1,0 +1,123 @@
+"""Fade a feedforward pattern out in steps, each step made as a fit and then optimised.
+
+    python tools/clone_fade.py CAMPAIGN SOURCE --scales S1 S2 ... [--source-campaign C]
+                               [--start T0] [--dagger N] [--ridge R] [--workers W] [--out DIR]
+
+CAMPAIGN is the stage template: a campaign with the feedforward option (NOT the study's controller
+while the scale is above 0) and ``optimizer.target_fitness`` set; its ``controller.init_file``,
+``controller.feedforward_scale`` and ``sweep`` are replaced at every stage. SOURCE is the
+controller to start from (a run folder, or a parameter file with --source-campaign), at a larger
+scale. For each scale S in turn:
+
+1. ``tools/clone_reflexes.py`` refits the previous best's gains for the pattern at scale S
+   (the part of the pattern that the step takes away is absorbed by the reflexes; --dagger N
+   rounds of dataset aggregation; the clone keeps the source's CMA-ES std), written to
+   ``DIR/<stage>.clone.yaml`` with the stage campaign ``DIR/<stage>.campaign.yaml``;
+2. CMA-ES runs the stage campaign in ``DIR/<stage>/`` (``<stage>`` =
+   ``<name>_feedforward_scale-<S>_seed-<seed>``) until its best reaches target_fitness or it runs
+   out of generations;
+3. a stage that ends above target_fitness ends the fade (later stages would start from a failed
+   best); otherwise its best is the next stage's source.
+
+Running the same command again continues: a stage with a checkpoint resumes from it (finished ones
+return at once; ``--generations`` larger than the campaign's continues a stage that missed), and
+a clone already written is used as it is. Scale 0 is the study's pure controller. DIR defaults to
+the campaign's ``output``. Exit 2 with the file and field named on bad input, before any work.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import yaml  # noqa: E402
+
+import clone_reflexes  # noqa: E402  (tools/ sibling)
+from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.config import ConfigError, format_errors  # noqa: E402
+from reflexctl.optimize import Optimization  # noqa: E402
+from reflexctl.results import atomic_write  # noqa: E402
+
+
+def stage_name(name: str, scale: float, seed: int) -> str:
+    return f"{name}_feedforward_scale-{scale:g}_seed-{seed}"
+
+
+def stage_campaign(template: dict, scale: float, clone: Path, generations: int | None) -> dict:
+    """The template's campaign (as a dict) for one stage: pattern at ``scale``, started from ``clone``."""
+    doc = {**template, "controller": {**template["controller"], "feedforward_scale": float(scale),
+                                      "init_file": str(clone.resolve()), "init_use": "best"}}
+    doc.pop("sweep", None)
+    doc.pop("seeds", None)
+    if generations is not None:
+        doc["optimizer"] = {**doc["optimizer"], "max_generations": int(generations)}
+    return doc
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("campaign")
+    p.add_argument("source")
+    p.add_argument("--scales", type=float, nargs="+", required=True, help="feedforward scales, one stage each")
+    p.add_argument("--source-campaign", help="the source's campaign (default: the run folder's campaign.yaml)")
+    p.add_argument("--start", type=float, default=0.5, help="clone window start, s (default 0.5)")
+    p.add_argument("--dagger", type=int, default=3, help="DAgger rounds of each clone (default 3)")
+    p.add_argument("--ridge", type=float, default=1e-4, help="clone ridge toward the source's gains (default 1e-4)")
+    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--generations", type=int, default=None, help="max generations a stage (default: the campaign's)")
+    p.add_argument("--out", help="folder for the stages (default: the campaign's output)")
+    a = p.parse_args(argv)
+    try:
+        c = _campaign(a.campaign)
+        if not c.controller.feedforward_harmonics:
+            raise ValueError(f"{a.campaign}: controller.feedforward_harmonics: must be > 0 (there is no pattern to fade)")
+        if c.optimizer.target_fitness is None:
+            raise ValueError(f"{a.campaign}: optimizer.target_fitness: must be set (the cost that ends a stage)")
+        bad = [s for s in a.scales if s < 0]
+        if bad or any(b <= s for b, s in zip(a.scales, a.scales[1:])):
+            raise ValueError(f"--scales {a.scales}: must be >= 0 and strictly decreasing")
+        if a.generations is not None and a.generations < 1:
+            raise ValueError(f"--generations {a.generations}: must be >= 1")
+        params, src_camp = _params_of(a.source)
+        src_camp = a.source_campaign or src_camp
+        if src_camp is None:
+            raise ValueError(f"{a.source}: a parameter file needs --source-campaign")
+        _campaign(src_camp)
+    except (ValueError, FileNotFoundError, ConfigError) as err:
+        print(format_errors(err) if isinstance(err, ConfigError) else err, file=sys.stderr)
+        return 2
+    out = Path(a.out) if a.out else c.output
+    out.mkdir(parents=True, exist_ok=True)
+    template = c.to_dict()
+    source, source_campaign = str(params), str(src_camp)
+    for scale in a.scales:
+        name = stage_name(c.name, scale, c.optimizer.seed)
+        clone, camp_path, run_dir = out / f"{name}.clone.yaml", out / f"{name}.campaign.yaml", out / name
+        if not clone.exists():
+            atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
+            rc = clone_reflexes.main([source, str(camp_path), str(clone), "--campaign", source_campaign,
+                                      "--start", str(a.start), "--dagger", str(a.dagger), "--ridge", str(a.ridge)])
+            if rc:
+                print(f"{name}: the clone of {source} failed; the fade stops", file=sys.stderr)
+                return rc
+        atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
+        stage = _campaign(str(camp_path))
+        st = Optimization(stage, run_dir, workers=a.workers).run()
+        print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
+              file=sys.stderr)
+        if not st["stop"]:  # interrupted
+            return 1
+        if not st["best_cost"] <= stage.optimizer.target_fitness:
+            print(f"{name}: best {st['best_cost']:.4g} did not reach optimizer.target_fitness "
+                  f"{stage.optimizer.target_fitness:g}; the fade stops here (rerun with a larger --generations "
+                  f"to continue this stage)", file=sys.stderr)
+            return 1
+        source, source_campaign = str(run_dir / "best.yaml"), str(run_dir / "campaign.yaml")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
