@@ -161,6 +161,14 @@ def test_published_result_evaluates_from_its_own_folder(tmp_path):
     assert doc["controller"]["init_file"] == "../../seeds/init.yaml"
     assert not os.path.isabs(doc["output"])
     assert cli.main(["evaluate", str(pub), "--duration", "0.1"]) == 0
+    # an init file outside the folder that holds the results (a sweep stage's previous run) is copied in
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "publish_result.py"), str(run), "pub",
+                           "--into", str(tmp_path / "exp" / "results")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    pub = tmp_path / "exp" / "results" / "pub"
+    assert yaml.safe_load((pub / "campaign.yaml").read_text())["controller"]["init_file"] == "init.yaml"
+    assert (pub / "init.yaml").read_text() == (tmp_path / "seeds" / "init.yaml").read_text()
+    assert cli.main(["evaluate", str(pub), "--duration", "0.1"]) == 0
 
 
 def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):

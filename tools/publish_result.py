@@ -5,7 +5,9 @@
 Copies best.yaml, history.csv and run.yaml, and writes campaign.yaml with its paths
 (controller.init_file, simulation.initial_state.state_file, output) made relative to the new
 folder, so `reflexctl evaluate / replay / report experiments/results/<name>` work from any
-checkout. --report also runs `reflexctl report` there (metrics.json, report/). The checkpoint
+checkout; an init or state file that lies outside the folder holding the results folder
+(experiments/ by default: a sweep stage starts from the previous stage's run folder in runs/,
+which is not committed) is copied in as init.yaml / state.yaml. --report also runs `reflexctl report` there (metrics.json, report/). The checkpoint
 and recordings are not copied.
 """
 from __future__ import annotations
@@ -30,6 +32,19 @@ def _relative(value, src: Path, dst: Path):
     return os.path.relpath(path.resolve(), dst.resolve())
 
 
+def _kept(value, src: Path, dst: Path, name: str):
+    """A path of the campaign made relative to dst; a file outside dst's grandparent (the folder
+    holding the results folder) copied into dst as name."""
+    if value is None:
+        return None
+    path = Path(value)
+    path = (path if path.is_absolute() else (src / path)).resolve()
+    if path.is_file() and not path.is_relative_to(dst.resolve().parent.parent):
+        shutil.copyfile(path, dst / name)
+        return name
+    return os.path.relpath(path, dst.resolve())
+
+
 def main() -> int:
     p = argparse.ArgumentParser()
     p.add_argument("run_dir")
@@ -49,10 +64,10 @@ def main() -> int:
         shutil.copyfile(src / f, dst / f)
     doc = yaml.safe_load((src / "campaign.yaml").read_text(encoding="utf-8"))
     ctrl = doc.get("controller", {})
-    ctrl["init_file"] = _relative(ctrl.get("init_file"), src, dst)
+    ctrl["init_file"] = _kept(ctrl.get("init_file"), src, dst, "init.yaml")
     init = doc.get("simulation", {}).get("initial_state", {})
     if "state_file" in init:
-        init["state_file"] = _relative(init.get("state_file"), src, dst)
+        init["state_file"] = _kept(init.get("state_file"), src, dst, "state.yaml")
     doc["output"] = _relative(doc.get("output"), src, dst)
     (dst / "campaign.yaml").write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
     print(f"wrote {dst}")

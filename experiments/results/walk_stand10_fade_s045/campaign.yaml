@@ -39,7 +39,7 @@ controller:
   length_offset: none
   delay_overrides: {}
   delay_scale: 1.0
-  init_file: ../../../runs/walk_stand10_fade_s05_feedforward_scale-0.475_seed-1205/best.yaml
+  init_file: init.yaml
   init_use: best
   init_std_scale: 0.5
   free:
