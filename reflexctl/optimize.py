@@ -390,6 +390,8 @@ def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | 
         for note in opt.start.notes:
             print(note, file=sys.stderr)
         st = opt.run()
+        if generations is not None and st["stop"] == "max generations" and st["generation"] < generations:
+            st = opt.run(max_generations=generations)  # an explicit larger limit continues a finished run
         if (run_dir / "best.yaml").exists():
             previous_best[seed] = run_dir / "best.yaml"
         dirs.append(run_dir)

@@ -151,6 +151,10 @@ def test_sweep_stops_after_a_stage_that_misses_the_target(tmp_path, target, stag
     assert [d.name for d in dirs] == [f"sw_target_speed-{v}_seed-{s}" for s in (3, 4)
                                       for v in ("0.0", "0.5", "1.0")[:stages]]
     assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == sorted(d.name for d in dirs)
+    if stages == 1:  # a larger --generations continues the stage that missed (and only it)
+        again = run_campaign(c, out=tmp_path, generations=3, progress=False)
+        assert [d.name for d in again] == [d.name for d in dirs]
+        assert len((dirs[0] / "history.csv").read_text().splitlines()) == 1 + 3
 
 
 def test_rerunning_an_interrupted_sweep_resumes_every_stage(tmp_path):
