@@ -42,7 +42,7 @@ def _kept(value, src: Path, dst: Path, name: str):
     if path.is_file() and not path.is_relative_to(dst.resolve().parent.parent):
         shutil.copyfile(path, dst / name)
         return name
-    return os.path.relpath(path, dst.resolve())
+    return _relative(value, src, dst)
 
 
 def main() -> int:
