@@ -368,6 +368,15 @@ class ResumeError(RuntimeError):
     """A run folder's checkpoint does not belong to the campaign or model being run."""
 
 
+def run_to(opt: "Optimization", generations: int | None = None) -> dict:
+    """Run (or resume) one optimisation; an explicit ``generations`` larger than a finished run's
+    count continues it to that many (a finished checkpoint otherwise returns at once)."""
+    st = opt.run()
+    if generations is not None and st["stop"] == "max generations" and st["generation"] < generations:
+        st = opt.run(max_generations=generations)
+    return st
+
+
 def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | None = None,
                  generations: int | None = None, resume: Path | None = None, progress: bool = True) -> list[Path]:
     """Run every (sweep value x seed) run of a campaign; a sweep continues from the previous best."""
@@ -389,9 +398,7 @@ def run_campaign(campaign: Campaign, *, workers: int | None = None, out: Path | 
         opt = Optimization(c, run_dir, workers=workers, progress=progress)
         for note in opt.start.notes:
             print(note, file=sys.stderr)
-        st = opt.run()
-        if generations is not None and st["stop"] == "max generations" and st["generation"] < generations:
-            st = opt.run(max_generations=generations)  # an explicit larger limit continues a finished run
+        st = run_to(opt, generations)
         if (run_dir / "best.yaml").exists():
             previous_best[seed] = run_dir / "best.yaml"
         dirs.append(run_dir)

@@ -64,6 +64,11 @@ def test_a_stage_that_misses_the_target_ends_the_fade(tmp_path):
     assert proc.returncode == 1 and "did not reach optimizer.target_fitness" in proc.stderr
     assert sorted(p.name for p in (tmp_path / "out").iterdir() if p.is_dir()) == [
         "fade_feedforward_scale-0.5_seed-1118"]
+    # a larger --generations continues the stage that missed, and the fade still stops there
+    proc = _fade(tmp_path, template, source, "--scales", "0.5", "0.3", "--generations", "2")
+    assert proc.returncode == 1, proc.stderr
+    history = tmp_path / "out" / "fade_feedforward_scale-0.5_seed-1118" / "history.csv"
+    assert len(history.read_text().splitlines()) == 1 + 2
 
 
 def test_bad_input_is_refused_before_any_work(tmp_path):

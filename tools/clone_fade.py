@@ -38,7 +38,7 @@ import yaml  # noqa: E402
 import clone_reflexes  # noqa: E402  (tools/ sibling)
 from reflexctl.cli import _campaign, _params_of  # noqa: E402
 from reflexctl.config import ConfigError, format_errors  # noqa: E402
-from reflexctl.optimize import Optimization  # noqa: E402
+from reflexctl.optimize import Optimization, run_to  # noqa: E402
 from reflexctl.results import atomic_write  # noqa: E402
 
 
@@ -96,16 +96,15 @@ def main(argv: list[str] | None = None) -> int:
     for scale in a.scales:
         name = stage_name(c.name, scale, c.optimizer.seed)
         clone, camp_path, run_dir = out / f"{name}.clone.yaml", out / f"{name}.campaign.yaml", out / name
+        atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
         if not clone.exists():
-            atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
             rc = clone_reflexes.main([source, str(camp_path), str(clone), "--campaign", source_campaign,
                                       "--start", str(a.start), "--dagger", str(a.dagger), "--ridge", str(a.ridge)])
             if rc:
                 print(f"{name}: the clone of {source} failed; the fade stops", file=sys.stderr)
                 return rc
-        atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
         stage = _campaign(str(camp_path))
-        st = Optimization(stage, run_dir, workers=a.workers).run()
+        st = run_to(Optimization(stage, run_dir, workers=a.workers), a.generations)
         print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
               file=sys.stderr)
         if not st["stop"]:  # interrupted
