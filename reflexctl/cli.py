@@ -74,6 +74,11 @@ def evaluate_file(params_path: str, campaign_path: str | Campaign | None, durati
     layout = layout_from_campaign(c)
     values = read_parameter_file(params_path)
     layout.check_bounds(values, params_path)
+    doc = results.read_yaml(params_path)
+    found_at = doc.get("feedforward_scale") if isinstance(doc, dict) and isinstance(doc.get("parameters"), dict) else None
+    if isinstance(found_at, (int, float)) and abs(found_at - c.controller.feedforward_scale) > 1e-12:
+        print(f"note: {params_path} was found at feedforward_scale {found_at:g}; evaluating at "
+              f"{c.controller.feedforward_scale:g}", file=sys.stderr)
     x, missing, unused = layout.from_dict(values)
     settings = settings_from_campaign(c)
     with Evaluator(settings, layout, workers=1) as ev:
@@ -142,7 +147,10 @@ def _params_of(target: str) -> tuple[Path, str | None]:
     if p.is_dir():
         if not (p / "best.yaml").exists():
             raise FileNotFoundError(f"{p}: no best.yaml in this run folder")
-        return p / "best.yaml", str(p / "campaign.yaml") if (p / "campaign.yaml").exists() else None
+        for name in ("best_campaign.yaml", "campaign.yaml"):  # a fading run scored best.yaml under the first
+            if (p / name).exists():
+                return p / "best.yaml", str(p / name)
+        return p / "best.yaml", None
     return p, None
 
 

@@ -658,6 +658,12 @@ class OptimizerConfig:
     scores it by the mean over the K of every term and the cost, so a gait has to absorb small
     perturbations rather than survive by luck from one start. Needs
     controller.optimize_initial_state. ``reflexctl evaluate`` replays the campaign's own start.
+    fade_to: a continuous fade of the feedforward pattern within one run (null: off). The run
+    starts at controller.feedforward_scale; every generation whose best cost is at most
+    fade_below moves the scale fade_step lower, down to fade_to, keeping the CMA-ES state
+    (a sweep over feedforward_scale restarts CMA-ES at every step). The best so far is kept per
+    scale (it starts over at each step); target_fitness counts only at fade_to, and the
+    min-progress test only over generations since the last step.
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
@@ -674,6 +680,9 @@ class OptimizerConfig:
     robust_angle_sd: float = _leaf(0.02, _number(ge=0.0))  # rad
     robust_velocity_sd: float = _leaf(0.1, _number(ge=0.0))  # rad/s
     robust_seed: int = _leaf(0, _integer(ge=0))
+    fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
+    fade_step: float = _leaf(0.005, _number(gt=0.0))
+    fade_below: float | None = _leaf(None, _number(nullable=True))
 
     def population_size(self, n_params: int) -> int:
         """CMA-ES lambda: the configured population, else 4 + floor(3 ln n_params)."""
@@ -958,6 +967,24 @@ def _check_sweep_target(values: dict[str, Any], key: str, problems: _Problems) -
                      "needs optimizer.target_fitness (the cost a stage's best must reach for the sweep to go on)")
 
 
+def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
+    """A fade needs a pattern to fade, a scale above its end and a cost that triggers each step."""
+    ctrl, opt = values.get("controller"), values.get("optimizer")
+    if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig) or opt.fade_to is None:
+        return
+    if ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "optimizer.fade_to"),
+                     "needs controller.feedforward_harmonics > 0 (there is no pattern to fade)")
+    elif opt.fade_to > ctrl.feedforward_scale:
+        problems.add(_join(key, "optimizer.fade_to"),
+                     f"must be at most controller.feedforward_scale ({ctrl.feedforward_scale:g}): the fade only "
+                     "lowers the scale")
+    if opt.fade_below is None:
+        problems.add(_join(key, "optimizer.fade_below"),
+                     "needs a number when optimizer.fade_to is set (a generation whose best cost is at most "
+                     "this lowers the scale one fade_step)")
+
+
 def _check_robust_starts(values: dict[str, Any], key: str, problems: _Problems) -> None:
     """Perturbed starts perturb the init.* parameters: they need optimize_initial_state."""
     ctrl, opt = values.get("controller"), values.get("optimizer")
@@ -1066,6 +1093,7 @@ def _validate(
     _check_feedforward_weight(values, "", problems)
     _check_robust_starts(values, "", problems)
     _check_sweep_target(values, "", problems)
+    _check_fade(values, "", problems)
     sweep = values.get("sweep")
     if isinstance(sweep, SweepConfig):  # a sound sweep section: now check its values
         sweep = _check_sweep_values(raw, sweep, problems)

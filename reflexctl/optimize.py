@@ -11,6 +11,13 @@ Stops: max generations, target fitness, flat fitness (population cost spread bel
 generation-best costs over the last ``progress_window`` generations, relative to the
 line's current value, smaller than ``min_progress``.
 
+Fade (optimizer.fade_to): the feedforward scale falls within the run, one fade_step after each
+generation whose best cost is at most fade_below; the current scale is in the checkpoint and in
+history.csv, best.yaml is the best at its own scale (its ``feedforward_scale`` field), written
+with ``best_campaign.yaml`` (the campaign at that scale: what ``reflexctl evaluate RUN`` uses),
+and ``fade_reached/`` (best.yaml + campaign.yaml) holds the candidate that made the last step,
+at the scale it met fade_below.
+
 Resume: ``checkpoint.pkl`` holds the pickled optimiser, numpy's global random state
 (pycma samples from it), the history and the best so far; 3 generations + resume + 3
 equals 6 in one go, bit for bit.
@@ -73,7 +80,8 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         assist_max_torque=c.simulation.assist.max_torque)
 
 
-def layout_from_campaign(c: Campaign) -> ReflexLayout:
+def layout_from_campaign(c: Campaign, feedforward_scale: float | None = None) -> ReflexLayout:
+    """The campaign's controller layout; ``feedforward_scale`` replaces the campaign's (a fade)."""
     model = horse_mjcf.load(c.model.variant)
     init = c.simulation.initial_state
     return ReflexLayout.from_model(model, symmetric=c.controller.symmetric, antagonistic=c.controller.antagonistic,
@@ -85,7 +93,8 @@ def layout_from_campaign(c: Campaign) -> ReflexLayout:
                                    joint_velocities=dict(init.joint_velocities),
                                    gait_state=c.controller.gait_state,
                                    feedforward_harmonics=c.controller.feedforward_harmonics,
-                                   feedforward_scale=c.controller.feedforward_scale,
+                                   feedforward_scale=(c.controller.feedforward_scale if feedforward_scale is None
+                                                      else feedforward_scale),
                                    feedforward_fore_scale=c.controller.feedforward_fore_scale,
                                    feedforward_hind_scale=c.controller.feedforward_hind_scale)
 
@@ -227,9 +236,15 @@ class Optimization:
         return {"es": es, "rng": np.random.get_state(), "history": [], "best_cost": math.inf, "best_x": None,
                 "best_measures": None, "generation": 0, "evaluations": 0, "wall_s": 0.0, "stop": None}
 
-    def _save(self, st: dict) -> None:
-        results.atomic_write(self.dir / "checkpoint.pkl", pickle.dumps(st))
+    def _save(self, st: dict) -> dict:
+        """Write the checkpoint and history; returns the state read back from the checkpoint bytes,
+        which the run continues with: pycma's state is not bit-identical across a pickle round trip
+        (its lazily updated eigenbasis, from ~300 parameters), so an uninterrupted run makes the
+        same round trip every generation as a resumed one does once."""
+        blob = pickle.dumps(st)
+        results.atomic_write(self.dir / "checkpoint.pkl", blob)
         results.atomic_write(self.dir / "history.csv", results.history_text(st["history"]))
+        return pickle.loads(blob)
 
     def _load(self) -> dict | None:
         path = self.dir / "checkpoint.pkl"
@@ -264,11 +279,39 @@ class Optimization:
                                   f"build of {self.c.model.variant} ({old[:12]}..., now {now[:12]}...); "
                                   "use another output folder or delete this one")
 
+    def _fading(self) -> bool:
+        return self.c.optimizer.fade_to is not None
+
+    def _campaign_at(self, scale: float) -> Campaign:
+        return self.c.with_value("controller.feedforward_scale", float(scale))
+
     def _write_best(self, st: dict) -> None:
+        extra = {"generation": st["generation"], "cost": float(st["best_cost"]), "measures": st["best_measures"]}
+        if self._fading():
+            extra["feedforward_scale"] = float(st["best_scale"])
+            results.atomic_write(self.dir / "best_campaign.yaml", self._campaign_at(st["best_scale"]).to_yaml())
         self.layout.write_file(self.dir / "best.yaml", st["best_x"], extra={
-            "generation": st["generation"], "cost": float(st["best_cost"]), "measures": st["best_measures"],
-            "mean": self.layout.to_dict(self._x(np.asarray(st["es"].mean)[None])[0]),
+            **extra, "mean": self.layout.to_dict(self._x(np.asarray(st["es"].mean)[None])[0]),
             "std": self.layout.to_dict(self._std(st))})
+
+    def _write_reached(self, st: dict, x: np.ndarray, cost: float, measures: dict, scale: float) -> None:
+        """fade_reached/: the candidate (P,) that met fade_below at ``scale``, with its campaign."""
+        d = self.dir / "fade_reached"
+        d.mkdir(exist_ok=True)
+        results.atomic_write(d / "campaign.yaml", self._campaign_at(scale).to_yaml())
+        self.layout.write_file(d / "best.yaml", x, extra={
+            "generation": st["generation"], "cost": float(cost), "measures": measures,
+            "feedforward_scale": float(scale), "std": self.layout.to_dict(self._std(st))})
+
+    def _fade_step(self, st: dict, best: float) -> bool:
+        """Lower st["scale"] one fade_step when this generation's best met fade_below."""
+        o = self.c.optimizer
+        if not self._fading() or st["scale"] <= o.fade_to or best > o.fade_below:
+            return False
+        st["scale"] = max(o.fade_to, round(st["scale"] - o.fade_step, 10))
+        st["best_cost"] = math.inf  # the best so far is per scale
+        st["progress_from"] = st["generation"]
+        return True
 
     def _std(self, st: dict) -> np.ndarray:
         s = self.start.s0.copy()
@@ -282,6 +325,8 @@ class Optimization:
         if st is None:
             self._write_metadata()
             st = self._new_state()
+        st.setdefault("scale", self.c.controller.feedforward_scale)
+        st.setdefault("best_scale", st["scale"])
         if st["stop"] and max_generations is None:
             return st
         o = self.c.optimizer
@@ -295,40 +340,51 @@ class Optimization:
         es = st["es"]
         _Stop.requested = False
         old = signal.signal(signal.SIGINT, _Stop()) if _is_main_thread() else None
+        ev = Evaluator(self.settings, layout_from_campaign(self.c, st["scale"]), self.workers)
         try:
-            with Evaluator(self.settings, self.layout, self.workers) as ev:
-                while st["generation"] < limit and not _Stop.requested:
-                    t0 = time.perf_counter()
-                    z = np.array(es.ask())
-                    x = self._x(z)
-                    res = evaluate_robust(ev, self.layout, x, self.offsets)
-                    costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
-                    es.tell(list(z), list(costs))
-                    st["generation"] += 1
-                    st["evaluations"] += len(z) * len(self.offsets)
-                    dt = time.perf_counter() - t0
-                    st["wall_s"] += dt
-                    k = int(np.argmin(costs))
-                    if costs[k] < st["best_cost"]:
-                        st["best_cost"], st["best_x"], st["best_measures"] = float(costs[k]), x[k].copy(), res.row(k)
-                        improved = True
-                    else:
-                        improved = False
-                    b = res.row(k)
-                    st["history"].append({
-                        "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
-                        "median": float(np.median(costs)), "sigma": float(es.sigma),
-                        **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
-                        "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) * len(self.offsets) / dt, 3)})
-                    st["stop"] = self._stop_reason(st, costs, limit)
-                    st["rng"] = np.random.get_state()
-                    if improved:
-                        self._write_best(st)
-                    self._save(st)
-                    self._show(st, limit, dt)
-                    if st["stop"]:
-                        break
+            while st["generation"] < limit and not _Stop.requested:
+                t0 = time.perf_counter()
+                z = np.array(es.ask())
+                x = self._x(z)
+                res = evaluate_robust(ev, self.layout, x, self.offsets)
+                costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
+                es.tell(list(z), list(costs))
+                st["generation"] += 1
+                st["evaluations"] += len(z) * len(self.offsets)
+                dt = time.perf_counter() - t0
+                st["wall_s"] += dt
+                k = int(np.argmin(costs))
+                scale = st["scale"]
+                if costs[k] < st["best_cost"]:
+                    st["best_cost"], st["best_x"], st["best_measures"] = float(costs[k]), x[k].copy(), res.row(k)
+                    st["best_scale"] = scale
+                    improved = True
+                else:
+                    improved = False
+                b = res.row(k)
+                st["history"].append({
+                    "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
+                    "median": float(np.median(costs)), "sigma": float(es.sigma),
+                    **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
+                    "feedforward_scale": scale,
+                    "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) * len(self.offsets) / dt, 3)})
+                if improved:
+                    self._write_best(st)
+                stepped = self._fade_step(st, float(costs[k]))
+                if stepped:
+                    self._write_reached(st, x[k], float(costs[k]), b, scale)
+                st["stop"] = self._stop_reason(st, costs, limit)
+                st["rng"] = np.random.get_state()
+                st = self._save(st)
+                es = st["es"]
+                self._show(st, limit, dt)
+                if st["stop"]:
+                    break
+                if stepped:
+                    ev.close()
+                    ev = Evaluator(self.settings, layout_from_campaign(self.c, st["scale"]), self.workers)
         finally:
+            ev.close()
             if old is not None:
                 signal.signal(signal.SIGINT, old)
         if self.progress:
@@ -337,7 +393,8 @@ class Optimization:
 
     def _stop_reason(self, st: dict, costs: np.ndarray, limit: int) -> str | None:
         o = self.c.optimizer
-        if o.target_fitness is not None and st["best_cost"] <= o.target_fitness:
+        at_end = not self._fading() or st["scale"] <= o.fade_to
+        if o.target_fitness is not None and at_end and st["best_cost"] <= o.target_fitness:
             return "target fitness"
         if np.ptp(costs) <= o.flat_fitness_tol:
             return "flat fitness"
@@ -353,7 +410,9 @@ class Optimization:
             return
         h = st["history"][-1]
         eta = (limit - st["generation"]) * st["wall_s"] / st["generation"]
-        print(f"\r{self.dir.name}: gen {st['generation']}/{limit} best {st['best_cost']:.4g} "
+        fade = f"scale {st['scale']:.4g} " if self._fading() else ""
+        best = f"{st['best_cost']:.4g}" if math.isfinite(st["best_cost"]) else "- (new scale)"
+        print(f"\r{self.dir.name}: gen {st['generation']}/{limit} {fade}best {best} "
               f"median {h['median']:.4g} sigma {h['sigma']:.3g} {h['evals_per_s']:.1f} eval/s "
               f"ETA {eta / 60:.1f} min   ", end="", file=sys.stderr, flush=True)
 

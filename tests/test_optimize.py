@@ -318,3 +318,72 @@ def test_robust_starts_need_initial_state_parameters():
                             "optimizer": {"robust_starts": 2}})
     assert "optimizer.robust_starts" in str(info.value)
     campaign_from_dict({"name": "x", "optimizer": {"robust_starts": 2}})
+
+
+def _fade_campaign(tmp_path, **opt):
+    return campaign_from_dict({"name": "f", "simulation": {"duration": 0.25},
+                               "controller": {"feedforward_harmonics": 1, "feedforward_scale": 0.02},
+                               "optimizer": {"population": 5, "max_generations": 6, "seed": 7, "fade_to": 0.0,
+                                             "fade_step": 0.005, **opt},
+                               "workers": 1}, base_dir=tmp_path)
+
+
+def test_fade_lowers_the_scale_after_each_generation_that_meets_fade_below(tmp_path):
+    """Every generation meets a huge fade_below: the scale falls one step a generation to fade_to
+    and stays; best.yaml, best_campaign.yaml and the evaluation of the run folder agree."""
+    c = _fade_campaign(tmp_path, fade_below=1.0e9)
+    st = Optimization(c, tmp_path / "run", progress=False).run()
+    scales = [h["feedforward_scale"] for h in read_history(tmp_path / "run" / "history.csv")]
+    assert scales == pytest.approx([0.02, 0.015, 0.01, 0.005, 0.0, 0.0])
+    assert st["scale"] == 0.0
+    best = yaml.safe_load((tmp_path / "run" / "best.yaml").read_text())
+    assert best["feedforward_scale"] == 0.0 and best["generation"] >= 5  # the best at 0 is from generation 5 or 6
+    assert yaml.safe_load((tmp_path / "run" / "best_campaign.yaml").read_text())["controller"]["feedforward_scale"] == 0.0
+    assert yaml.safe_load((tmp_path / "run" / "campaign.yaml").read_text())["controller"]["feedforward_scale"] == 0.02
+    reached = yaml.safe_load((tmp_path / "run" / "fade_reached" / "best.yaml").read_text())
+    assert reached["feedforward_scale"] == pytest.approx(0.005) and reached["generation"] == 4
+    metrics, _, _ = cli.evaluate_file(*map(str, cli._params_of(str(tmp_path / "run"))), None, record=False)
+    assert metrics["cost"] == pytest.approx(best["cost"], rel=1e-9)
+    metrics, _, _ = cli.evaluate_file(*map(str, cli._params_of(str(tmp_path / "run" / "fade_reached"))), None,
+                                      record=False)
+    assert metrics["cost"] == pytest.approx(reached["cost"], rel=1e-9)
+
+
+def test_fade_holds_the_scale_while_fade_below_is_missed(tmp_path):
+    c = _fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=3)
+    st = Optimization(c, tmp_path / "run", progress=False).run()
+    assert [h["feedforward_scale"] for h in read_history(tmp_path / "run" / "history.csv")] == [0.02] * 3
+    assert st["scale"] == 0.02 and not (tmp_path / "run" / "fade_reached").exists()
+
+
+def test_fade_resume_equals_uninterrupted(tmp_path):
+    c = _fade_campaign(tmp_path, fade_below=1.0e9)
+    one = Optimization(c, tmp_path / "one", progress=False).run()
+    Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
+    two = Optimization(c, tmp_path / "two", progress=False).run()
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(read_history(tmp_path / "two" / "history.csv"))
+    assert (one["best_x"] == two["best_x"]).all() and one["scale"] == two["scale"]
+
+
+def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
+    st = Optimization(_fade_campaign(tmp_path, fade_below=1.0e9, target_fitness=1.0e9), tmp_path / "run",
+                      progress=False).run()
+    assert st["stop"] == "target fitness" and st["scale"] == 0.0 and st["generation"] == 5
+
+
+@pytest.mark.parametrize("controller, opt, key, reason", [
+    ({"feedforward_harmonics": 1, "feedforward_scale": 0.5}, {"fade_to": 0.0}, "optimizer.fade_below", "needs a number"),
+    ({}, {"fade_to": 0.0, "fade_below": 30}, "optimizer.fade_to", "feedforward_harmonics"),
+    ({"feedforward_harmonics": 1, "feedforward_scale": 0.5}, {"fade_to": 0.6, "fade_below": 30}, "optimizer.fade_to",
+     "at most"),
+    ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "fade_step": 0}, "optimizer.fade_step", ""),
+])
+def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller, opt, key, reason):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump({"name": "x", "controller": controller, "optimizer": opt,
+                                    "output": str(tmp_path / "out")}))
+    assert cli.main(["optimize", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.yaml" in err and key in err and reason in err
+    assert not (tmp_path / "out").exists()

@@ -171,6 +171,39 @@ def test_published_result_evaluates_from_its_own_folder(tmp_path):
     assert cli.main(["evaluate", str(pub), "--duration", "0.1"]) == 0
 
 
+def test_published_fading_run_evaluates_at_its_own_scale(tmp_path):
+    """A fading run is published with the campaign at best.yaml's scale (--reached: the candidate
+    that made the last step, at its scale); each published folder re-scores its cost; --reached on
+    a run that never lowered the scale exits 2."""
+    from reflexctl import cli
+
+    camp = {"name": "f", "simulation": {"duration": 0.2}, "workers": 1, "output": str(tmp_path / "runs"),
+            "controller": {"feedforward_harmonics": 1, "feedforward_scale": 0.01},
+            "optimizer": {"population": 4, "max_generations": 3, "seed": 3, "fade_to": 0.0, "fade_step": 0.005,
+                          "fade_below": 1.0e9}}
+    (tmp_path / "f.yaml").write_text(yaml.safe_dump(camp))
+    assert cli.main(["optimize", str(tmp_path / "f.yaml"), "--quiet"]) == 0
+    run = tmp_path / "runs" / "f_seed-3"
+    publish = [sys.executable, os.path.join(ROOT, "tools", "publish_result.py"), str(run)]
+    for name, flags, scale in (("best", [], 0.0), ("reached", ["--reached"], 0.005)):
+        proc = subprocess.run(publish + [name, "--into", str(tmp_path / "results"), *flags],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0, proc.stderr
+        pub = tmp_path / "results" / name
+        assert yaml.safe_load((pub / "campaign.yaml").read_text())["controller"]["feedforward_scale"] == scale
+        best = yaml.safe_load((pub / "best.yaml").read_text())
+        assert best["feedforward_scale"] == scale
+        metrics, _, _ = cli.evaluate_file(str(pub / "best.yaml"), str(pub / "campaign.yaml"), None, record=False)
+        assert metrics["cost"] == pytest.approx(best["cost"], rel=1e-9)
+    camp["optimizer"]["fade_below"] = -1.0e9
+    camp["output"] = str(tmp_path / "held")
+    (tmp_path / "f.yaml").write_text(yaml.safe_dump(camp))
+    assert cli.main(["optimize", str(tmp_path / "f.yaml"), "--quiet", "--generations", "1"]) == 0
+    proc = subprocess.run([*publish[:2], str(tmp_path / "held" / "f_seed-3"), "x", "--reached",
+                           "--into", str(tmp_path / "results")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "fade_reached" in proc.stderr and not (tmp_path / "results" / "x").exists()
+
+
 def test_force_feedback_seed_pathway_keeps_the_standing_excitation(tmp_path):
     """--pathway TARGET-SOURCE=KF sets the antagonistic force gain and raises TARGET's C0 by
     |KF| x SOURCE's standing force, so the standing excitation stays a fixed point; a bad
