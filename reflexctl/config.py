@@ -663,7 +663,10 @@ class OptimizerConfig:
     fade_below moves the scale fade_step lower, down to fade_to, keeping the CMA-ES state
     (a sweep over feedforward_scale restarts CMA-ES at every step). The best so far is kept per
     scale (it starts over at each step); target_fitness counts only at fade_to, and the
-    min-progress test only over generations since the last step.
+    min-progress test only over generations since the last step. fade_margin: with K robust
+    starts, start k (k = 0..K-1) is scored with the pattern at max(fade_to, scale -
+    fade_margin x k / (K-1)), so a candidate must also walk a little below the current scale
+    (0: every start at the current scale).
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
@@ -683,6 +686,7 @@ class OptimizerConfig:
     fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
+    fade_margin: float = _leaf(0.0, _number(ge=0.0))
 
     def population_size(self, n_params: int) -> int:
         """CMA-ES lambda: the configured population, else 4 + floor(3 ln n_params)."""
@@ -970,7 +974,11 @@ def _check_sweep_target(values: dict[str, Any], key: str, problems: _Problems) -
 def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     """A fade needs a pattern to fade, a scale above its end and a cost that triggers each step."""
     ctrl, opt = values.get("controller"), values.get("optimizer")
-    if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig) or opt.fade_to is None:
+    if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig):
+        return
+    if opt.fade_to is None:
+        if opt.fade_margin > 0:
+            problems.add(_join(key, "optimizer.fade_margin"), "must be 0 unless optimizer.fade_to is set")
         return
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
@@ -979,6 +987,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
         problems.add(_join(key, "optimizer.fade_to"),
                      f"must be at most controller.feedforward_scale ({ctrl.feedforward_scale:g}): the fade only "
                      "lowers the scale")
+    if opt.fade_margin > 0 and opt.robust_starts < 2:
+        problems.add(_join(key, "optimizer.fade_margin"),
+                     "needs optimizer.robust_starts >= 2 (the margin is spread over the starts after the first)")
     if opt.fade_below is None:
         problems.add(_join(key, "optimizer.fade_below"),
                      "needs a number when optimizer.fade_to is set (a generation whose best cost is at most "

@@ -161,14 +161,19 @@ def start_perturbations(c: Campaign, layout: ReflexLayout) -> np.ndarray:
     return d
 
 
-def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets: np.ndarray) -> EvaluationResult:
+def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets: np.ndarray,
+                    factors: np.ndarray | None = None) -> EvaluationResult:
     """Each (N, P) candidate from every start of the (K, P) offsets (bounds clipped); cost, terms
     and time alive are means over the K, fell is true when any start fell. K = 1 with a zero row
-    is a plain evaluation."""
+    is a plain evaluation. ``factors`` (K, P), if given, multiplies each start's row after the
+    offset (a fade margin: the pattern coefficients of start k scaled down)."""
     n, k = x.shape[0], offsets.shape[0]
-    if k == 1 and not offsets.any():
+    if k == 1 and not offsets.any() and factors is None:
         return ev.evaluate(x)
-    rows = layout.clip((x[:, None, :] + offsets[None, :, :]).reshape(n * k, -1))
+    rows = x[:, None, :] + offsets[None, :, :]
+    if factors is not None:
+        rows = rows * factors[None, :, :]
+    rows = layout.clip(rows.reshape(n * k, -1))
     r = ev.evaluate(rows)
     mean = lambda a: np.asarray(a, dtype=float).reshape(n, k).mean(axis=1)  # noqa: E731
     return EvaluationResult(mean(r.cost), {t: mean(v) for t, v in r.terms.items()},
@@ -303,6 +308,20 @@ class Optimization:
             "generation": st["generation"], "cost": float(cost), "measures": measures,
             "feedforward_scale": float(scale), "std": self.layout.to_dict(self._std(st))})
 
+    def _margin_factors(self, scale: float) -> np.ndarray | None:
+        """(K, P) row factors of optimizer.fade_margin: 1, except the pattern coefficients
+        (<muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in) of start k, scaled so that
+        it runs at max(fade_to, scale - fade_margin x k / (K-1)); None without a margin."""
+        o = self.c.optimizer
+        if not self._fading() or o.fade_margin <= 0 or scale <= 0:
+            return None
+        k = len(self.offsets)
+        at = np.maximum(o.fade_to, scale - o.fade_margin * np.arange(k) / (k - 1))
+        coef = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names])
+        f = np.ones((k, self.layout.size))
+        f[:, coef] = (at / scale)[:, None]
+        return f
+
     def _fade_step(self, st: dict, best: float) -> bool:
         """Lower st["scale"] one fade_step when this generation's best met fade_below."""
         o = self.c.optimizer
@@ -346,7 +365,7 @@ class Optimization:
                 t0 = time.perf_counter()
                 z = np.array(es.ask())
                 x = self._x(z)
-                res = evaluate_robust(ev, self.layout, x, self.offsets)
+                res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]))
                 costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
                 es.tell(list(z), list(costs))
                 st["generation"] += 1

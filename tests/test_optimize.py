@@ -387,3 +387,30 @@ def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller
     err = capsys.readouterr().err
     assert "bad.yaml" in err and key in err and reason in err
     assert not (tmp_path / "out").exists()
+
+
+def test_fade_margin_scores_start_k_at_a_lower_scale(tmp_path):
+    """optimizer.fade_margin m with K starts: start k runs the pattern at scale - m k / (K-1), the
+    same as a rollout under the campaign at that scale; the cost is the mean over the K."""
+    from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_perturbations
+    from reflexctl.rollout import Evaluator
+
+    c = _fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=1, robust_starts=3, fade_margin=0.3)
+    c = c.with_value("controller.feedforward_scale", 0.5)
+    run = Optimization(c, tmp_path / "run", progress=False).run()
+    lay = layout_from_campaign(c)
+    d = start_perturbations(c, lay)
+    each = []
+    for k, scale in enumerate((0.5, 0.35, 0.2)):
+        with Evaluator(settings_from_campaign(c), layout_from_campaign(c, scale), workers=1) as ev:
+            each.append(ev.evaluate(lay.clip(run["best_x"][None] + d[k])).cost[0])
+    assert run["best_cost"] == pytest.approx(np.mean(each), rel=1e-12)
+    with Evaluator(settings_from_campaign(c), lay, workers=1) as ev:
+        at_half = ev.evaluate(lay.clip(run["best_x"][None] + d[2])).cost[0]
+    assert at_half != pytest.approx(each[2])  # the margin changes what start 2 is scored with
+    with pytest.raises(Exception) as info:
+        _fade_campaign(tmp_path, fade_below=0, fade_margin=0.1)  # one start
+    assert "optimizer.fade_margin" in str(info.value) and "robust_starts" in str(info.value)
+    with pytest.raises(Exception) as info:
+        campaign_from_dict({"name": "x", "optimizer": {"robust_starts": 2, "fade_margin": 0.1}})
+    assert "optimizer.fade_margin" in str(info.value) and "fade_to" in str(info.value)
