@@ -377,3 +377,24 @@ def test_evaluate_file_takes_a_loaded_campaign_as_its_path():
     by_path, _, _ = evaluate_file(params, path, 1.0, record=False)
     by_campaign, _, _ = evaluate_file(params, _campaign(path), 1.0, record=False)
     assert by_path == by_campaign and by_path["time_simulated"] == 1.0
+
+
+def test_fade_progress_groups_generations_by_scale(tmp_path, capsys):
+    """tools/fade_progress.py: one segment per scale held, in order, with the best there; the
+    summary's drop per generation; a history without the scale column exits 2 naming the file."""
+    fp = _tool("fade_progress")
+    rows = [{"generation": g, "best": b, "feedforward_scale": sc, "best_mean_speed": v, "best_time_simulated": 10.0,
+             "wall_s": 30.0 * g} for g, b, sc, v in
+            [(1, 25.0, 0.45, 1.2), (2, 40.0, 0.445, 1.0), (3, 26.0, 0.445, 1.3), (4, 90.0, 0.44, 0.7)]]
+    seg = fp.fade_segments(rows)
+    assert [(s["scale"], s["first"], s["held"], s["best"], s["speed"]) for s in seg] == \
+        [(0.45, 1, 1, 25.0, 1.2), (0.445, 2, 2, 26.0, 1.3), (0.44, 4, 1, 90.0, 0.7)]
+    t = fp.summary(seg)
+    assert t["generations"] == 4 and t["per_generation"] == pytest.approx(0.01 / 4)
+    assert t["per_hour"] == pytest.approx(0.01 / 120 * 3600)
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "history.csv").write_text("generation,best\n1,25.0\n")
+    assert fp.main([str(run)]) == 2
+    err = capsys.readouterr().err
+    assert "history.csv" in err and "feedforward_scale" in err
