@@ -149,7 +149,9 @@ def plot_convergence(history: Mapping[str, np.ndarray]) -> Figure:
 
     Args:
         history: columns as from read_history, each shape (G,). Uses 'best', 'median'
-            and every 'best_<term>' column; missing columns are left out.
+            and every 'best_<term>' column; missing columns are left out. A
+            'feedforward_scale' column that changes (a fading run) is drawn dashed on a
+            second axis of the cost panel.
 
     Returns:
         Figure with two panels (total cost; per-term cost), x = generation.
@@ -167,6 +169,11 @@ def plot_convergence(history: Mapping[str, np.ndarray]) -> Figure:
         _message(ax_cost, "no cost history yet")
     ax_cost.set_ylabel("cost")
     ax_cost.set_title("CMA-ES convergence")
+    scale = np.asarray(history.get("feedforward_scale", []), dtype=float)
+    if len(scale) == len(gen) and len(np.unique(scale[np.isfinite(scale)])) > 1:  # a fading run
+        ax_scale = ax_cost.twinx()
+        ax_scale.step(gen, scale, where="mid", color="0.4", ls="--", lw=1.2)
+        ax_scale.set_ylabel("feedforward_scale (dashed)")
 
     terms = sorted(k for k in history if k.startswith("best_") and len(history[k]))
     for key in terms:

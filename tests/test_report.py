@@ -220,6 +220,18 @@ def test_plot_convergence_log_scale_when_positive(run_dir):
     assert fig.axes[1].get_yscale() == "linear"  # best_joint_limit reaches 0
 
 
+def test_plot_convergence_draws_a_fading_runs_scale(run_dir):
+    """A feedforward_scale column that changes gets its own axis on the cost panel; a constant
+    one (every run writes it) does not."""
+    h = dict(rp.read_history(run_dir / "history.csv"))
+    g = len(h["best"])
+    constant = rp.plot_convergence({**h, "feedforward_scale": np.full(g, 1.0)})
+    assert len(constant.axes) == 2
+    fading = rp.plot_convergence({**h, "feedforward_scale": np.linspace(0.5, 0.4, g)})
+    assert len(fading.axes) == 3 and "feedforward_scale" in fading.axes[2].get_ylabel()
+    assert np.allclose(fading.axes[2].lines[0].get_ydata(), np.linspace(0.5, 0.4, g))
+
+
 def test_save_figure_leaves_no_temp_files(tmp_path, walk):
     out = rp.save_figure(rp.plot_footfalls(walk), tmp_path / "f.png")
     assert_png(out)
