@@ -211,6 +211,8 @@ class Optimization:
         self.workers = workers or campaign.worker_count()
         self.progress = progress
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
+        # (P,) the pattern coefficients <muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in
+        self.pattern_coefficients = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names], dtype=bool)
 
     # -------------------------------------------------------------- folder
     def _write_metadata(self) -> None:
@@ -317,9 +319,8 @@ class Optimization:
             return None
         k = len(self.offsets)
         at = np.maximum(o.fade_to, scale - o.fade_margin * np.arange(k) / (k - 1))
-        coef = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names])
         f = np.ones((k, self.layout.size))
-        f[:, coef] = (at / scale)[:, None]
+        f[:, self.pattern_coefficients] = (at / scale)[:, None]
         return f
 
     def _fade_step(self, st: dict, best: float) -> bool:
