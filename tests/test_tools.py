@@ -398,3 +398,37 @@ def test_fade_progress_groups_generations_by_scale(tmp_path, capsys):
     assert fp.main([str(run)]) == 2
     err = capsys.readouterr().err
     assert "history.csv" in err and "feedforward_scale" in err
+
+
+def test_speed_profile_sees_a_walk_that_speeds_up():
+    """tools/speed_profile.py: per-window speeds of a known COM path (1 m/s, then +0.1 m/s per s
+    from 5 s, cut at 9.5 s by a fall), the drift after the settle time equals the acceleration,
+    and the half window at the end is scored over the time it has."""
+    sp = _tool("speed_profile")
+    t = np.arange(0.0, 9.5 + 1e-9, 0.005)
+    x = np.where(t < 5.0, t, 5.0 + (t - 5.0) + 0.05 * (t - 5.0) ** 2)
+    com = np.stack([x, np.zeros_like(t), 1.1 - 0.01 * (t > 9.0)], axis=1)
+    prof = sp.speed_profile(t, com, 1.0)
+    assert list(prof["start"]) == pytest.approx(list(range(10)))
+    assert prof["speed"][:5] == pytest.approx([1.0] * 5)
+    assert prof["speed"][5:9] == pytest.approx([1.05, 1.15, 1.25, 1.35])
+    assert prof["speed"][9] == pytest.approx(1.425)  # 9.0-9.5 s
+    assert prof["min_height"][9] == pytest.approx(1.09) and prof["min_height"][0] == pytest.approx(1.1)
+    slope, spread = sp.drift(prof, 5.0)
+    assert slope == pytest.approx(0.1, rel=1e-6) and spread == pytest.approx(0.375)
+    assert np.isnan(sp.drift(prof, 9.0)[0])  # one window left: no slope
+    with pytest.raises(ValueError):
+        sp.speed_profile(t, com, 0.0)
+
+
+def test_speed_profile_of_the_committed_stand_and_its_errors(capsys):
+    sp = _tool("speed_profile")
+    stand = os.path.join(EXPERIMENTS, "results", "stand_upright")
+    assert sp.main([stand, "--duration", "2", "--settle", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "no fall" in out and "drift" in out
+    speeds = [float(line.split()[1]) for line in out.splitlines() if line.strip()[:1].isdigit()]
+    assert len(speeds) == 2 and max(abs(v) for v in speeds) < 0.1  # it stands
+    assert sp.main([stand, "--window", "0"]) == 2
+    assert "--window" in capsys.readouterr().err
+    assert sp.main([os.path.join(EXPERIMENTS, "no_such_run")]) == 2
