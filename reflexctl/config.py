@@ -544,7 +544,11 @@ class ControllerConfig:
     multiplies that pattern (default 1; 0 gives exactly the pure controller): a sweep over it,
     each step from the previous best, fades the pattern out. feedforward_fore_scale and
     feedforward_hind_scale (default 1) multiply it further on the forelimb / hindlimb muscles
-    only, so one girdle's pattern can be faded before the other's.
+    only, so one girdle's pattern can be faded before the other's. feedforward_gain: true adds one
+    parameter ``ff.gain`` (start 1, CMA-ES spread feedforward_gain_std, bounds [0, 2]) that multiplies
+    the whole pattern on top of those scales, so that CMA-ES itself lowers the pattern where the
+    walk survives it when ``measures.weights.feedforward`` prices the pattern (a continuation along
+    the edge of the walks, where a fade's fixed scale steps the population over it; default false).
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -568,6 +572,8 @@ class ControllerConfig:
     feedforward_scale: float = _leaf(1.0, _number(ge=0.0))
     feedforward_fore_scale: float = _leaf(1.0, _number(ge=0.0))
     feedforward_hind_scale: float = _leaf(1.0, _number(ge=0.0))
+    feedforward_gain: bool = _leaf(False, _boolean)
+    feedforward_gain_std: float = _leaf(0.02, _number(gt=0.0, le=1.0))
 
 
 @dataclass(frozen=True)
@@ -976,6 +982,12 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     ctrl, opt = values.get("controller"), values.get("optimizer")
     if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig):
         return
+    if ctrl.feedforward_gain and ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "controller.feedforward_gain"),
+                     "needs controller.feedforward_harmonics > 0 (there is no pattern to scale)")
+    if ctrl.feedforward_gain and opt.fade_to is not None:
+        problems.add(_join(key, "controller.feedforward_gain"),
+                     "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")
     if opt.fade_to is None:
         if opt.fade_margin > 0:
             problems.add(_join(key, "optimizer.fade_margin"), "must be 0 unless optimizer.fade_to is set")

@@ -96,7 +96,9 @@ def layout_from_campaign(c: Campaign, feedforward_scale: float | None = None) ->
                                    feedforward_scale=(c.controller.feedforward_scale if feedforward_scale is None
                                                       else feedforward_scale),
                                    feedforward_fore_scale=c.controller.feedforward_fore_scale,
-                                   feedforward_hind_scale=c.controller.feedforward_hind_scale)
+                                   feedforward_hind_scale=c.controller.feedforward_hind_scale,
+                                   feedforward_gain_std=(c.controller.feedforward_gain_std
+                                                         if c.controller.feedforward_gain else None))
 
 
 @dataclass

@@ -151,6 +151,7 @@ class ReflexLayout:
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
     feedforward_fore_scale: float = 1.0  # further factor on the forelimb muscles' pattern
     feedforward_hind_scale: float = 1.0  # ... and on the hindlimb muscles'
+    feedforward_gain_std: float | None = None  # not None: an ff.gain parameter (per row) multiplies the pattern
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
@@ -163,7 +164,8 @@ class ReflexLayout:
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
                    joint_velocities: dict | None = None, gait_state: bool = False,
                    feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
-                   feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0) -> "ReflexLayout":
+                   feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0,
+                   feedforward_gain_std: float | None = None) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -185,7 +187,9 @@ class ReflexLayout:
         layout = cls(muscles, pathways, (), symmetric, length_offset,
                      limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
-                     muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale), fixed)
+                     muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale),
+                     None if feedforward_gain_std is None or not feedforward_harmonics else float(feedforward_gain_std),
+                     fixed)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -218,6 +222,8 @@ class ReflexLayout:
                 add(f"{p}.swing.KF", 0.0, 0.1, -5.0, 5.0)
         if self.feedforward_harmonics:
             add("ff.frequency", 0.9, 0.1, 0.3, 3.0)  # Hz: a horse's walk strides at ~0.8-1 Hz
+            if self.feedforward_gain_std is not None:
+                add("ff.gain", 1.0, self.feedforward_gain_std, 0.0, 2.0)  # x the whole pattern
             for m in self.muscle_names:
                 for k in range(1, self.feedforward_harmonics + 1):
                     add(f"{self._pname(m)}.ff.a{k}", 0.0, 0.1, -1.0, 1.0)
@@ -343,8 +349,9 @@ class ReflexLayout:
         return self.feedforward_scale * girdle
 
     def feedforward(self, params: np.ndarray) -> "FeedforwardPattern | None":
-        """The (N, P) rows' periodic patterns (x feedforward_factors), or None for a layout without the
-        option or with every factor 0 (the pure controller then, bit for bit)."""
+        """The (N, P) rows' periodic patterns (x feedforward_factors, x each row's ``ff.gain`` when the
+        layout has one), or None for a layout without the option or with every factor 0 (the pure
+        controller then, bit for bit)."""
         K = self.feedforward_harmonics
         factors = self.feedforward_factors() if K else None
         if not K or not factors.any():
@@ -356,6 +363,9 @@ class ReflexLayout:
         phase = np.array([np.pi if m.startswith("r_") else 0.0 for m in self.muscle_names])
         if (factors != 1.0).any():
             a, b = a * factors[None, :, None], b * factors[None, :, None]
+        if self.feedforward_gain_std is not None:
+            gain = x[:, self._index["ff.gain"]][:, None, None]
+            a, b = a * gain, b * gain
         return FeedforwardPattern(x[:, self._index["ff.frequency"]].copy(), a, b, phase)
 
     def initial_state(self, params: np.ndarray) -> InitialState:

@@ -125,6 +125,71 @@ def test_girdle_scales_fade_one_girdle_only(model):
                                    feedforward_hind_scale=0.0).feedforward(x) is None
 
 
+def test_feedforward_gain_is_one_parameter_that_scales_each_rows_pattern(model):
+    """controller.feedforward_gain adds ff.gain (start 1, bounds [0, 2], the configured spread):
+    a row's pattern is its gain x the pattern of the same coefficients without it (on top of
+    feedforward_scale), gain 0 leaves no pattern in that row, and the layout's other names are
+    those of the plain feedforward layout."""
+    plain = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_scale=0.5)
+    gained = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_scale=0.5, feedforward_gain_std=0.03)
+    assert set(gained.names) - set(plain.names) == {"ff.gain"}
+    spec = gained.params[gained.index("ff.gain")]
+    assert (spec.mean, spec.std, spec.lower, spec.upper) == (1.0, 0.03, 0.0, 2.0)
+    assert "ff.gain" not in ReflexLayout.from_model(model, feedforward_gain_std=0.03).names  # no pattern, no gain
+    rng = np.random.default_rng(7)
+    xp = plain.mean()
+    coef = [i for i, n in enumerate(plain.names) if ".ff." in n]
+    xp[coef] = rng.uniform(-0.3, 0.3, len(coef))
+    xg, _, _ = gained.from_dict(plain.to_dict(xp))
+    rows = np.tile(xg, (3, 1))
+    rows[:, gained.index("ff.gain")] = [1.0, 0.25, 0.0]
+    got = gained.feedforward(rows).at(0.61)
+    ref = plain.feedforward(xp).at(0.61)[0]
+    np.testing.assert_array_equal(got[0], ref)
+    np.testing.assert_allclose(got[1], 0.25 * ref, atol=1e-15)
+    assert not got[2].any() and ref.any()
+
+
+def test_feedforward_gain_config_errors():
+    """ff.gain needs a pattern and does not mix with a fade; its spread must be in (0, 1]."""
+    cases = [({"controller": {"feedforward_gain": True}}, "controller.feedforward_gain", "feedforward_harmonics > 0"),
+             ({"controller": {"feedforward_gain": True, "feedforward_harmonics": 1},
+               "optimizer": {"fade_to": 0.0, "fade_below": 10.0}}, "controller.feedforward_gain", "fade_to"),
+             ({"controller": {"feedforward_gain": True, "feedforward_harmonics": 1, "feedforward_gain_std": 0.0}},
+              "controller.feedforward_gain_std", "> 0")]
+    for doc, key, reason in cases:
+        with pytest.raises(ConfigError) as info:
+            campaign_from_dict({"name": "x", **doc})
+        errors = dict(info.value.errors)
+        assert key in errors and reason in errors[key], errors
+    c = campaign_from_dict({"name": "x", "controller": {"feedforward_gain": True, "feedforward_harmonics": 1}})
+    assert layout_from_campaign(c).params[layout_from_campaign(c).index("ff.gain")].std == 0.02
+
+
+def test_feedforward_gain_prices_the_pattern_through_the_feedforward_term():
+    """With ff.gain the feedforward term (and so its weighted cost) follows the gain: half the
+    gain, half the mean |pattern|; gain 0 costs what the pure controller with the same gains does."""
+    import dataclasses
+
+    c = (_campaign(os.path.join(RESULT, "campaign.yaml")).with_value("controller.feedforward_harmonics", 1)
+         .with_value("controller.feedforward_gain", True))
+    pure_c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    vals = read_parameter_file(os.path.join(RESULT, "best.yaml"))
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(vals)
+    x[lay.index("ff.frequency")] = 1.0
+    x[lay.index("glut_med.ff.a1")] = 0.2
+    rows = np.tile(x, (3, 1))
+    rows[:, lay.index("ff.gain")] = [1.0, 0.5, 0.0]
+    short = dataclasses.replace(settings_from_campaign(c), duration=1.0)
+    out = _Worker(short, lay).run(rows)
+    ff = out["terms"]["feedforward"]
+    assert ff[0] > 0 and ff[1] == pytest.approx(0.5 * ff[0], rel=1e-9) and ff[2] == 0.0
+    pure_lay = layout_from_campaign(pure_c)
+    xp, _, _ = pure_lay.from_dict(vals)
+    assert out["cost"][2] == _Worker(short, pure_lay).run(xp[None])["cost"][0]
+
+
 def test_feedforward_term_is_the_mean_pattern_size():
     """The feedforward cost term is the mean |pattern| over muscles and the time alive: 0 for
     zero coefficients; one cosine of amplitude a on 2 of 50 muscles over whole periods gives
