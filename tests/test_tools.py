@@ -432,3 +432,34 @@ def test_speed_profile_of_the_committed_stand_and_its_errors(capsys):
     assert sp.main([stand, "--window", "0"]) == 2
     assert "--window" in capsys.readouterr().err
     assert sp.main([os.path.join(EXPERIMENTS, "no_such_run")]) == 2
+
+
+def test_scale_switch_at_the_campaigns_scale_is_the_plain_rollout_and_to_zero_the_pure_one(tmp_path):
+    """tools/scale_switch.py: a switch to the campaign's own scale changes nothing; a switch to 0
+    at t = 0 is the pure controller with the same gains (the same cost, bit for bit); a campaign
+    without a pattern is refused, naming the field."""
+    ss = _tool("scale_switch")
+    folder = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    params = os.path.join(folder, "best.yaml")
+    pure = _campaign(os.path.join(folder, "campaign.yaml")).with_value("simulation.duration", 2.5)
+    hybrid = pure.with_value("controller.feedforward_harmonics", 1).with_value("controller.feedforward_scale", 0.5)
+    lay = layout_from_campaign(hybrid)
+    x, _, _ = lay.from_dict(read_parameter_file(params))
+    x[lay.index("ff.frequency")] = 1.0
+    x[[i for i, n in enumerate(lay.names) if n.endswith(".ff.a1")]] = 0.3
+    path = str(tmp_path / "hybrid.yaml")
+    lay.write_file(path, x)
+    same, zero = ss.switched_rollouts(hybrid, path, 0.7, [0.5, 0.0])
+    start_zero = ss.switched_rollouts(hybrid, path, 0.0, [0.0])[0]
+    plain = _Worker(settings_from_campaign(hybrid), lay).run(x[None], record=True)["recordings"][0]
+    np.testing.assert_array_equal(same["com"], plain.com)
+    assert not np.array_equal(zero["com"], plain.com)  # the cut at 0.7 s changes the walk
+    i = np.searchsorted(plain.time, 0.7)
+    np.testing.assert_array_equal(zero["com"][:i], plain.com[:i])  # ... only from 0.7 s on
+    pure_rec = _Worker(settings_from_campaign(pure), layout_from_campaign(pure)).run(
+        layout_from_campaign(pure).from_dict(read_parameter_file(params))[0][None], record=True)["recordings"][0]
+    np.testing.assert_array_equal(start_zero["com"], pure_rec.com)
+    with pytest.raises(ValueError, match="controller.feedforward_harmonics"):
+        ss.switched_rollouts(pure, params, 0.5, [0.0])
+    assert ss.main([folder, "--at", "1", "--scales", "0"]) == 2
+    assert ss.main([folder, "--at", "-1", "--scales", "0"]) == 2
