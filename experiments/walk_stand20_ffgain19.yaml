@@ -7,7 +7,9 @@
 # start grows to ~2e-2 rad in 10 s) and every step throws the population over it, where here the
 # population straddles the edge and follows it. From cfade17's 0.42 step candidate
 # (results/walk_stand20_cfade17_s042/), one start, 20 s, the monosynaptic gains, the initial state,
-# ff.frequency and ff.gain free (107 parameters). Rerun the same command to continue. Seed 1901.
+# ff.frequency and ff.gain free (107 parameters), the search 10x the file's std (a first try at 1x
+# held ff.gain at ~1.01 for 22 generations, best 65.2 flat). Rerun the same command to continue.
+# Seed 1901.
 name: walk_stand20_ffgain19
 simulation:
   duration: 20.0
@@ -29,7 +31,7 @@ controller:
   feedforward_scale: 0.42
   init_use: best
   free: ["*", "!*.ff.*", "!*-*"]   # pattern coefficients and antagonistic pathways frozen; ff.gain free
-  init_std_scale: 1.0
+  init_std_scale: 10.0   # the file's std (~1e-4 on the gains after 6 chained stages at x0.5) x 10
   feedforward_gain: true   # ff.gain x the pattern, found by CMA-ES (start 1, spread 0.02)
   feedforward_gain_std: 0.02
   optimize_initial_state: true

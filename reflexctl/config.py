@@ -545,7 +545,8 @@ class ControllerConfig:
     each step from the previous best, fades the pattern out. feedforward_fore_scale and
     feedforward_hind_scale (default 1) multiply it further on the forelimb / hindlimb muscles
     only, so one girdle's pattern can be faded before the other's. feedforward_gain: true adds one
-    parameter ``ff.gain`` (start 1, CMA-ES spread feedforward_gain_std, bounds [0, 2]) that multiplies
+    parameter ``ff.gain`` (start 1 or the init file's value; CMA-ES spread feedforward_gain_std,
+    not scaled by init_std_scale; bounds [0, 2]) that multiplies
     the whole pattern on top of those scales, so that CMA-ES itself lowers the pattern where the
     walk survives it when ``measures.weights.feedforward`` prices the pattern (a continuation along
     the edge of the walks, where a fade's fixed scale steps the population over it; default false).

@@ -137,6 +137,8 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
         if stds:
             s0, _, _ = layout.from_dict(stds, base=s0)
         s0 = s0 * c.controller.init_std_scale
+        if c.controller.feedforward_gain:  # its own spread, whatever the file says
+            s0[layout.index("ff.gain")] = c.controller.feedforward_gain_std
         if missing:
             notes.append(f"{path}: {len(missing)} parameters not in the file take their defaults: "
                          + ", ".join(missing[:8]) + (" ..." if len(missing) > 8 else ""))

@@ -166,6 +166,28 @@ def test_feedforward_gain_config_errors():
     assert layout_from_campaign(c).params[layout_from_campaign(c).index("ff.gain")].std == 0.02
 
 
+def test_feedforward_gain_keeps_its_own_spread_from_an_init_file(tmp_path):
+    """Started from a file, ff.gain takes the file's value but always the configured spread, while
+    the other parameters take the file's std x init_std_scale."""
+    from reflexctl.optimize import start_point
+
+    c = campaign_from_dict({"name": "x", "controller": {"feedforward_harmonics": 1, "feedforward_gain": True}})
+    lay = layout_from_campaign(c)
+    x = lay.mean()
+    x[lay.index("ff.gain")] = 0.8
+    std = lay.std() * 0.01
+    path = tmp_path / "init.yaml"
+    lay.write_file(path, x, extra={"std": lay.to_dict(std)})
+    c2 = campaign_from_dict({"name": "x", "controller": {"feedforward_harmonics": 1, "feedforward_gain": True,
+                                                         "feedforward_gain_std": 0.05, "init_file": str(path),
+                                                         "init_use": "best", "init_std_scale": 3.0}})
+    sp = start_point(c2, lay)
+    g = lay.index("ff.gain")
+    assert sp.x0[g] == 0.8 and sp.s0[g] == 0.05
+    other = lay.index("glut_med.KF")
+    assert sp.s0[other] == pytest.approx(3.0 * std[other])
+
+
 def test_feedforward_gain_prices_the_pattern_through_the_feedforward_term():
     """With ff.gain the feedforward term (and so its weighted cost) follows the gain: half the
     gain, half the mean |pattern|; gain 0 costs what the pure controller with the same gains does."""
