@@ -674,6 +674,15 @@ class OptimizerConfig:
     starts, start k (k = 0..K-1) is scored with the pattern at max(fade_to, scale -
     fade_margin x k / (K-1)), so a candidate must also walk a little below the current scale
     (0: every start at the current scale).
+    gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
+    least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
+    (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
+    between gain_search_floor and 1 find the lowest ff.gain at which it still walks (to (1 -
+    floor) / 2^n); the candidate is scored by its rollout at that gain (the feedforward term,
+    priced by measures.weights.feedforward, then rewards a small one) and stored with it. The
+    CMA-ES value of ff.gain is overwritten, so leave it out of controller.free. Where a fixed
+    scale only says walk or fall, this gives each candidate a graded score: how little pattern
+    it needs (0: off; evaluations count every rollout).
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
@@ -694,6 +703,9 @@ class OptimizerConfig:
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
     fade_margin: float = _leaf(0.0, _number(ge=0.0))
+    gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
+    gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
+    gain_search_gait: float = _leaf(0.005, _number(ge=0.0))
 
     def population_size(self, n_params: int) -> int:
         """CMA-ES lambda: the configured population, else 4 + floor(3 ln n_params)."""
@@ -989,6 +1001,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if ctrl.feedforward_gain and opt.fade_to is not None:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")
+    if opt.gain_search_steps > 0 and not ctrl.feedforward_gain:
+        problems.add(_join(key, "optimizer.gain_search_steps"),
+                     "needs controller.feedforward_gain (the search is over ff.gain)")
     if opt.fade_to is None:
         if opt.fade_margin > 0:
             problems.add(_join(key, "optimizer.fade_margin"), "must be 0 unless optimizer.fade_to is set")

@@ -184,6 +184,45 @@ def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets:
                             np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated))
 
 
+def gain_search(evaluate, layout: ReflexLayout, x: np.ndarray, steps: int, floor: float = 0.0,
+                gait_tol: float = 0.005) -> tuple[EvaluationResult, np.ndarray, int]:
+    """The lowest ff.gain at which each of the (N, P) candidates still walks (optimizer.gain_search_*).
+
+    ``evaluate`` maps (n, P) rows to an EvaluationResult (n,). A row walks when it did not fall
+    and its gait term is at most ``gait_tol``. Every row is rolled out at gain 1; those that walk
+    there are bisected ``steps`` times on [floor, 1] (floor assumed not to walk). Returns the
+    result of each row at its lowest walking gain (at gain 1 for a row that does not walk
+    there), the (N, P) rows with that gain set, and the number of rows rolled out."""
+    g = layout.index("ff.gain")
+    n = x.shape[0]
+    rows = x.copy()
+    rows[:, g] = 1.0
+    res = evaluate(rows)
+    out = EvaluationResult(np.array(res.cost, dtype=float), {t: np.array(v, dtype=float) for t, v in res.terms.items()},
+                           np.array(res.fell, dtype=bool), np.array(res.time_simulated, dtype=float))
+    walks = lambda r: ~np.asarray(r.fell, dtype=bool) & (np.asarray(r.terms["gait"]) <= gait_tol)  # noqa: E731
+    ok = walks(res)
+    lo, hi = np.full(n, float(floor)), np.ones(n)
+    rolled = n
+    for _ in range(steps):
+        idx = np.flatnonzero(ok)
+        if idx.size == 0:
+            break
+        mid = 0.5 * (lo[idx] + hi[idx])
+        trial = rows[idx].copy()
+        trial[:, g] = mid
+        r = evaluate(trial)
+        rolled += idx.size
+        w = walks(r)
+        hi[idx[w]], lo[idx[~w]] = mid[w], mid[~w]
+        for name, v in (("cost", r.cost), ("fell", r.fell), ("time_simulated", r.time_simulated)):
+            getattr(out, name)[idx[w]] = np.asarray(v)[w]
+        for t, v in r.terms.items():
+            out.terms[t][idx[w]] = np.asarray(v)[w]
+    rows[:, g] = np.where(ok, hi, 1.0)
+    return out, rows, rolled
+
+
 class _Stop:
     requested = False
 
@@ -217,6 +256,7 @@ class Optimization:
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
         # (P,) the pattern coefficients <muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in
         self.pattern_coefficients = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names], dtype=bool)
+        self.gain_index = self.layout.index("ff.gain") if "ff.gain" in self.layout.names else None
 
     # -------------------------------------------------------------- folder
     def _write_metadata(self) -> None:
@@ -370,11 +410,17 @@ class Optimization:
                 t0 = time.perf_counter()
                 z = np.array(es.ask())
                 x = self._x(z)
-                res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]))
+                if o.gain_search_steps:
+                    res, x, rolled = gain_search(
+                        lambda rows: evaluate_robust(ev, self.layout, rows, self.offsets), self.layout, x,
+                        o.gain_search_steps, o.gain_search_floor, o.gain_search_gait)
+                else:
+                    res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]))
+                    rolled = len(z)
                 costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
                 es.tell(list(z), list(costs))
                 st["generation"] += 1
-                st["evaluations"] += len(z) * len(self.offsets)
+                st["evaluations"] += rolled * len(self.offsets)
                 dt = time.perf_counter() - t0
                 st["wall_s"] += dt
                 k = int(np.argmin(costs))
@@ -390,8 +436,9 @@ class Optimization:
                     "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
                     "median": float(np.median(costs)), "sigma": float(es.sigma),
                     **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
-                    "feedforward_scale": scale,
-                    "wall_s": round(st["wall_s"], 3), "evals_per_s": round(len(z) * len(self.offsets) / dt, 3)})
+                    "feedforward_scale": scale, **({"best_ff_gain": float(x[k, self.gain_index])}
+                                                   if self.gain_index is not None else {}),
+                    "wall_s": round(st["wall_s"], 3), "evals_per_s": round(rolled * len(self.offsets) / dt, 3)})
                 if improved:
                     self._write_best(st)
                 stepped = self._fade_step(st, float(costs[k]))

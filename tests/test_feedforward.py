@@ -476,3 +476,73 @@ def test_split_term_of_a_rollout_follows_the_recorded_hooves_and_sees_the_foreli
     expected = np.mean([np.clip((np.log(0.3) - m) / span, 0, 1) for m in mean_log.values()])
     assert out["terms"]["split"][0] == pytest.approx(expected, abs=1e-6)
     assert mean_log["fore"] < mean_log["hind"] - np.log(100.0)
+
+
+def test_gain_search_finds_each_candidates_least_walking_gain(model):
+    """optimizer.gain_search_*: with a known walking threshold per candidate (it walks at ff.gain
+    >= its threshold), the search returns the lowest tested walking gain, within (1 - floor) / 2^n
+    above the threshold, with that rollout's result; a candidate that does not walk at gain 1
+    keeps its gain-1 result and is not bisected; a walk with its gait term above the tolerance
+    counts as not walking."""
+    from reflexctl.optimize import gain_search
+    from reflexctl.rollout import EvaluationResult
+
+    lay = ReflexLayout.from_model(model, feedforward_harmonics=1, feedforward_gain_std=0.02)
+    g = lay.index("ff.gain")
+    threshold = np.array([0.3, 0.77, 1.5, 0.0])  # the third never walks (needs 1.5 > 1)
+    x = np.tile(lay.mean(), (4, 1))
+    x[:, lay.index("glut_med.C0")] = np.arange(4)  # row id
+    calls = []
+
+    def evaluate(rows):
+        ids = rows[:, lay.index("glut_med.C0")].astype(int)
+        gain = rows[:, g]
+        calls.append(len(rows))
+        walks = gain >= threshold[ids]
+        slow = ids == 3  # walks at any gain but too slowly (gait term 0.1)
+        return EvaluationResult(cost=10.0 + 100.0 * ~walks + gain, terms={"gait": np.where(slow, 0.1, 0.0)},
+                                fell=~walks, time_simulated=np.where(walks, 20.0, 3.0))
+
+    res, rows, rolled = gain_search(evaluate, lay, x, steps=6, floor=0.0, gait_tol=0.005)
+    assert calls[0] == 4 and all(c == 2 for c in calls[1:]) and rolled == 4 + 6 * 2
+    for i in (0, 1):
+        assert threshold[i] <= rows[i, g] <= threshold[i] + 1 / 64
+        assert res.cost[i] == pytest.approx(10.0 + rows[i, g]) and not res.fell[i]
+    assert rows[2, g] == 1.0 and res.fell[2] and res.cost[2] == pytest.approx(111.0)
+    assert rows[3, g] == 1.0 and res.terms["gait"][3] == 0.1
+    res2, rows2, _ = gain_search(evaluate, lay, x, steps=4, floor=0.6, gait_tol=0.005)
+    assert rows2[0, g] == pytest.approx(0.6 + 0.4 / 16)  # the floor is never tested: the first row reaches its top
+    assert 0.77 <= rows2[1, g] <= 0.77 + 0.4 / 16
+
+
+def test_gain_search_run_stores_the_gain_it_scored(tmp_path):
+    """A short optimisation with gain_search_steps: best.yaml holds the candidate at the gain it
+    was scored at (replaying it gives the recorded cost), history.csv has best_ff_gain, and the
+    evaluations count every bisection rollout; the option needs controller.feedforward_gain."""
+    from reflexctl.cli import evaluate_file
+    from reflexctl.optimize import Optimization
+    from reflexctl.results import read_history
+
+    doc = yaml.safe_load(open(os.path.join(RESULT, "campaign.yaml")))
+    doc["controller"].update(feedforward_harmonics=1, feedforward_gain=True, init_file=os.path.join(RESULT, "best.yaml"),
+                             free=["*.C0", "ff.frequency"])
+    doc["simulation"]["duration"] = 2.5
+    doc["measures"]["weights"]["feedforward"] = 100.0
+    doc["optimizer"] = {"seed": 3, "population": 4, "max_generations": 2, "gain_search_steps": 3}
+    doc["output"] = str(tmp_path)
+    c = campaign_from_dict(doc, base_dir=RESULT)
+    run = tmp_path / "run"
+    st = Optimization(c, run, workers=1, progress=False).run()
+    hist = read_history(run / "history.csv")
+    assert len(hist) == 2 and all(h["best_ff_gain"] is not None for h in hist)
+    assert st["evaluations"] > 2 * 4  # some candidates walked and were bisected
+    saved = read_parameter_file(run / "best.yaml")
+    gains = [h["best_ff_gain"] for h in hist]
+    assert saved["ff.gain"] in gains
+    (run / "c.yaml").write_text(c.to_yaml())
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "c.yaml"), None, record=False)
+    assert metrics["cost"] == pytest.approx(st["best_cost"], rel=1e-12)
+    doc["controller"]["feedforward_gain"] = False
+    with pytest.raises(ConfigError) as info:
+        campaign_from_dict(doc, base_dir=RESULT)
+    assert "optimizer.gain_search_steps" in dict(info.value.errors)
