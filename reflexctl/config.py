@@ -665,6 +665,11 @@ class OptimizerConfig:
     scores it by the mean over the K of every term and the cost, so a gait has to absorb small
     perturbations rather than survive by luck from one start. Needs
     controller.optimize_initial_state. ``reflexctl evaluate`` replays the campaign's own start.
+    robust_redraw: true draws the K - 1 perturbed starts anew every generation (from robust_seed
+    and the generation number, so a resumed run draws the same ones), so that no candidate can be
+    tuned to a fixed set of starts: a walk that lives only by fine tuning (a chaotic transient)
+    falls somewhere, a stable one does not (default false: drawn once). The best so far is then
+    the luckiest of noisy scores; replay it from other starts (tools/robustness.py) before use.
     fade_to: a continuous fade of the feedforward pattern within one run (null: off). The run
     starts at controller.feedforward_scale; every generation whose best cost is at most
     fade_below moves the scale fade_step lower, down to fade_to, keeping the CMA-ES state
@@ -682,7 +687,9 @@ class OptimizerConfig:
     priced by measures.weights.feedforward, then rewards a small one) and stored with it. The
     CMA-ES value of ff.gain is overwritten, so leave it out of controller.free. Where a fixed
     scale only says walk or fall, this gives each candidate a graded score: how little pattern
-    it needs (0: off; evaluations count every rollout).
+    it needs (0: off; evaluations count every rollout). A bisection assumes that a candidate that
+    walks at some gain walks at every larger one; session 14's fade candidates do not (they walk
+    at scale 0.42 and 0.421 and fall at 0.4205), and then the score is close to noise.
     """
 
     population: int | None = _leaf(None, _integer(nullable=True, ge=2))
@@ -699,6 +706,7 @@ class OptimizerConfig:
     robust_angle_sd: float = _leaf(0.02, _number(ge=0.0))  # rad
     robust_velocity_sd: float = _leaf(0.1, _number(ge=0.0))  # rad/s
     robust_seed: int = _leaf(0, _integer(ge=0))
+    robust_redraw: bool = _leaf(False, _boolean)
     fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
@@ -1001,6 +1009,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if ctrl.feedforward_gain and opt.fade_to is not None:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")
+    if opt.robust_redraw and opt.robust_starts < 2:
+        problems.add(_join(key, "optimizer.robust_redraw"),
+                     "needs optimizer.robust_starts >= 2 (only the perturbed starts are redrawn)")
     if opt.gain_search_steps > 0 and not ctrl.feedforward_gain:
         problems.add(_join(key, "optimizer.gain_search_steps"),
                      "needs controller.feedforward_gain (the search is over ff.gain)")

@@ -147,10 +147,11 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
     return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
 
 
-def start_perturbations(c: Campaign, layout: ReflexLayout) -> np.ndarray:
+def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | None = None) -> np.ndarray:
     """(K, P) offsets added to each candidate's parameters for its K starts (optimizer.robust_starts):
     row 0 zero (the campaign's own start), the others normal draws on the init.* parameters only
-    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed."""
+    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed, or,
+    with ``generation`` (optimizer.robust_redraw), from (robust_seed, generation)."""
     o = c.optimizer
     sd = np.zeros(layout.size)
     for i, n in enumerate(layout.names):
@@ -160,7 +161,8 @@ def start_perturbations(c: Campaign, layout: ReflexLayout) -> np.ndarray:
             sd[i] = o.robust_velocity_sd
         elif n.startswith("init."):
             sd[i] = o.robust_angle_sd
-    d = np.random.default_rng(o.robust_seed).standard_normal((o.robust_starts, layout.size)) * sd
+    seed = o.robust_seed if generation is None else [o.robust_seed, int(generation)]
+    d = np.random.default_rng(seed).standard_normal((o.robust_starts, layout.size)) * sd
     d[0] = 0.0
     return d
 
@@ -408,6 +410,8 @@ class Optimization:
         try:
             while st["generation"] < limit and not _Stop.requested:
                 t0 = time.perf_counter()
+                if o.robust_redraw:
+                    self.offsets = start_perturbations(self.c, self.layout, st["generation"] + 1)
                 z = np.array(es.ask())
                 x = self._x(z)
                 if o.gain_search_steps:

@@ -414,3 +414,32 @@ def test_fade_margin_scores_start_k_at_a_lower_scale(tmp_path):
     with pytest.raises(Exception) as info:
         campaign_from_dict({"name": "x", "optimizer": {"robust_starts": 2, "fade_margin": 0.1}})
     assert "optimizer.fade_margin" in str(info.value) and "fade_to" in str(info.value)
+
+
+def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
+    """optimizer.robust_redraw: the perturbed starts differ from generation to generation (row 0
+    stays the campaign's own start), depend only on (robust_seed, generation), and a resumed
+    run equals an uninterrupted one; it needs robust_starts >= 2."""
+    from reflexctl.config import ConfigError
+    from reflexctl.optimize import layout_from_campaign, start_perturbations
+
+    c = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=4)
+    lay = layout_from_campaign(c)
+    d1, d2 = start_perturbations(c, lay, 1), start_perturbations(c, lay, 2)
+    assert not d1[0].any() and not d2[0].any()
+    assert d1[1:].any() and not np.array_equal(d1, d2)
+    np.testing.assert_array_equal(d1, start_perturbations(c, lay, 1))
+    fixed = start_perturbations(c, lay)
+    assert not np.array_equal(fixed, d1)
+    one = Optimization(c, tmp_path / "one", progress=False).run()
+    Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
+    two = Optimization(c, tmp_path / "two", progress=False).run()
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(read_history(tmp_path / "two" / "history.csv"))
+    assert (one["best_x"] == two["best_x"]).all()
+    plain = Optimization(_campaign(tmp_path, robust_starts=3, max_generations=4), tmp_path / "plain", progress=False).run()
+    assert [r["best"] for r in read_history(tmp_path / "plain" / "history.csv")] != \
+        [r["best"] for r in read_history(tmp_path / "one" / "history.csv")]
+    with pytest.raises(ConfigError) as info:
+        _campaign(tmp_path, robust_redraw=True)
+    assert "optimizer.robust_redraw" in dict(info.value.errors)
