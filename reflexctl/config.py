@@ -999,7 +999,8 @@ def _check_sweep_target(values: dict[str, Any], key: str, problems: _Problems) -
 
 
 def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
-    """A fade needs a pattern to fade, a scale above its end and a cost that triggers each step."""
+    """A fade needs a pattern to fade, a scale above its end and a cost that triggers each step;
+    ff.gain needs a pattern (and no fade), its search needs ff.gain, redrawn starts need starts."""
     ctrl, opt = values.get("controller"), values.get("optimizer")
     if not isinstance(ctrl, ControllerConfig) or not isinstance(opt, OptimizerConfig):
         return
