@@ -20,12 +20,14 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from reflexctl.cli import ranges_ok, replay_target, replay_target_parser  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
 from reflexctl.reflex import FeedforwardPattern, ParameterFileError, read_parameter_file  # noqa: E402
 from reflexctl.rollout import _Worker  # noqa: E402
+from speed_profile import speed_profile  # noqa: E402  (tools/ sibling)
 
 
 class _SwitchedPattern(FeedforwardPattern):
@@ -87,11 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{params}: pattern at {c.controller.feedforward_scale:g} until {a.at:g} s, then at S; "
           f"{c.simulation.duration:g} s")
     for r in rows:
-        t, x = r["time"], r["com"][:, 0]
-        speeds = []
-        for t0 in np.arange(0.0, t[-1] - 1.0, 2.0):
-            i = (t >= t0) & (t < t0 + 2.0)
-            speeds.append((x[i][-1] - x[i][0]) / (t[i][-1] - t[i][0]))
+        speeds = speed_profile(r["time"], r["com"], 2.0)["speed"]
         state = f"falls at {r['time_simulated']:.2f} s" if r["fell"] else "no fall"
         print(f"  S {r['scale']:<6g} {state:16s} 2 s speeds " + " ".join(f"{v:.2f}" for v in speeds))
     return 0
