@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import pytest
+import yaml
 
 from reflexctl.cli import evaluate_file
 
@@ -65,3 +66,18 @@ def test_committed_hybrid_walk_walks_20_s_at_target_speed():
     assert metrics["terms"]["feedforward"] > 0.1  # the pattern is there: not the pure controller
     committed = json.loads((run / "metrics.json").read_text())
     assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)
+
+
+def test_lowest_scale_hybrid_walks_20_s():
+    """walk_stand20_rfade25's 0.305 step candidate (seed 2501; NOT the study's controller: the
+    feedforward pattern at 0.31 of its size) walks 20 s from its own start: no fall, a "walk" with
+    >= 12 strides per limb at its ~1.0 m/s (below the 1.125 m/s issue 6 needs at 1.25: the speed
+    the fade lost), with the pattern still present. Guards the fade's furthest stable point."""
+    run = RESULTS / "walk_stand20_rfade25_s031"
+    campaign = yaml.safe_load((run / "campaign.yaml").read_text())
+    assert campaign["controller"]["feedforward_scale"] == pytest.approx(0.31)
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert 0.95 <= metrics["mean_speed"] <= 1.07
+    assert min(metrics["strides"].values()) >= 12 and metrics["gait"] == "walk"
+    assert metrics["terms"]["feedforward"] > 0.0
