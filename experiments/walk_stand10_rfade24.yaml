@@ -3,7 +3,7 @@
 # redrawn starts' perturbations halved. Why: rfade23 held 0.375 for 50 generations with every
 # candidate falling in most of them, and its best walks 10 s from 1 of 7 perturbed starts at the
 # default spreads (most fall at ~0.9 s: the start-up, not the walk) but from 8 of 11 at half of them
-# and 10 of 11 at a quarter (tools/robustness.py --starts 12 with the spreads set in --campaign).
+# and 10 of 11 at a quarter (tools/robustness.py --starts 12 --spread-scale 0.5 / 0.25).
 # Its own robust_seed (rfade22 and rfade23 both drew from 0, so their generation g drew the same
 # starts). Rerun the same command to continue. Seed 2401.
 name: walk_stand10_rfade24

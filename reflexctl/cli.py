@@ -127,7 +127,7 @@ def ranges_ok(a: argparse.Namespace, checks: dict[str, bool]) -> bool:
     checked (None or > 0)."""
     for name, ok in {**checks, "--duration": a.duration is None or a.duration > 0}.items():
         if not ok:
-            print(f"{name}: out of range ({getattr(a, name[2:])})", file=sys.stderr)
+            print(f"{name}: out of range ({getattr(a, name[2:].replace('-', '_'))})", file=sys.stderr)
             return False
     return True
 

@@ -298,7 +298,20 @@ def test_robustness_tells_a_stable_stand_from_a_lucky_walk():
     assert len(out["starts"]["fell"]) == 0
 
 
+def test_robustness_spread_scale_zero_replays_the_nominal_start():
+    """tools/robustness.py --spread-scale: at 0 every perturbed start is the campaign's own, so it
+    replays the nominal rollout exactly; at 1 (the campaign's spreads) it does not."""
+    rob = _tool("robustness")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand20_rfade25_s031")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 1.5)
+    same = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 2, 0, spread_scale=0.0)
+    assert same["starts"]["cost"][0] == same["nominal"]["cost"][0]
+    moved = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 2, 0, spread_scale=1.0)
+    assert moved["starts"]["cost"][0] != moved["nominal"]["cost"][0]
+
+
 @pytest.mark.parametrize("args, name", [(["--eps", "-1"], "--eps"), (["--starts", "0"], "--starts"),
+                                        (["--spread-scale", "-1"], "--spread-scale"),
                                         (["--duration", "0"], "--duration")])
 def test_robustness_refuses_bad_arguments(args, name):
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "robustness.py"),

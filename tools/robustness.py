@@ -1,12 +1,12 @@
 """Does a controller walk because it is stable, or because its one start was lucky?
 
     python tools/robustness.py RUN_DIR|PARAMS [--campaign C] [--duration T] [--draws N]
-                               [--eps E] [--starts K] [--seed S]
+                               [--eps E] [--starts K] [--spread-scale F] [--seed S]
 
 Replays the parameter file (a run folder's best.yaml and campaign.yaml by default) as it is, then
 N times with every parameter moved by N(0, E) in its own units (clipped to its bounds), and from
 the K - 1 perturbed starts of the campaign's optimizer.robust_* settings (K from --starts, default
-4; the spreads and seed are the campaign's). Prints each rollout's time alive, speed and cost, and
+4; the spreads and seed are the campaign's, the spreads times F, default 1). Prints each rollout's time alive, speed and cost, and
 the share that lived the whole duration. Session 9: every best of sessions 6-8 fell in most draws
 at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
 """
@@ -26,12 +26,16 @@ from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E4
 from reflexctl.rollout import Evaluator  # noqa: E402
 
 
-def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: int, seed: int) -> dict:
+def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: int, seed: int,
+                    spread_scale: float = 1.0) -> dict:
     """{'nominal': (1,), 'parameters': (draws,), 'starts': (starts - 1,)} dicts of arrays
-    time_simulated (s), mean_speed (m/s), cost, fell (bool) for the three kinds of rollout."""
-    if draws < 0 or eps < 0 or starts < 1:
-        raise ValueError("draws and eps must be >= 0 and starts >= 1")
+    time_simulated (s), mean_speed (m/s), cost, fell (bool) for the three kinds of rollout; the
+    starts' spreads are the campaign's optimizer.robust_*_sd times spread_scale."""
+    if draws < 0 or eps < 0 or starts < 1 or spread_scale < 0:
+        raise ValueError("draws, eps and spread_scale must be >= 0 and starts >= 1")
     c = campaign.with_value("optimizer.robust_starts", int(starts))
+    for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd"):
+        c = c.with_value(f"optimizer.{key}", getattr(c.optimizer, key) * spread_scale)
     layout = layout_from_campaign(c)
     values = read_parameter_file(params_path)
     layout.check_bounds(values, params_path)
@@ -53,9 +57,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--draws", type=int, default=6)
     p.add_argument("--eps", type=float, default=1e-3)
     p.add_argument("--starts", type=int, default=4)
+    p.add_argument("--spread-scale", type=float, default=1.0)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args(argv)
-    if not ranges_ok(a, {"--draws": a.draws >= 0, "--eps": a.eps >= 0, "--starts": a.starts >= 1}):
+    if not ranges_ok(a, {"--draws": a.draws >= 0, "--eps": a.eps >= 0, "--starts": a.starts >= 1,
+                         "--spread-scale": a.spread_scale >= 0}):
         return 2
     try:
         params, c = replay_target(a)
@@ -63,12 +69,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"--starts: the campaign has no init.* parameters to perturb "
                   f"(controller.optimize_initial_state is false); use --starts 1", file=sys.stderr)
             return 2
-        out = robustness_rows(c, str(params), a.draws, a.eps, a.starts, a.seed)
+        out = robustness_rows(c, str(params), a.draws, a.eps, a.starts, a.seed, a.spread_scale)
     except (ConfigError, ParameterFileError, FileNotFoundError) as err:
         print(err, file=sys.stderr)
         return 2
     T = c.simulation.duration
-    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_*")
+    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_* x {a.spread_scale:g}")
     total = alive_total = 0
     for kind, r in out.items():
         for t, v, cost in zip(r["time_simulated"], r["mean_speed"], r["cost"]):
