@@ -678,7 +678,9 @@ class OptimizerConfig:
     min-progress test only over generations since the last step. fade_margin: with K robust
     starts, start k (k = 0..K-1) is scored with the pattern at max(fade_to, scale -
     fade_margin x k / (K-1)), so a candidate must also walk a little below the current scale
-    (0: every start at the current scale).
+    (0: every start at the current scale). fade_count n: a step needs n candidates of the
+    generation at or below fade_below, not only its best (default 1), so that a loose fade_below
+    does not step on one lucky survivor while the rest of the population falls.
     gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
     least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
     (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
@@ -711,6 +713,7 @@ class OptimizerConfig:
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
     fade_margin: float = _leaf(0.0, _number(ge=0.0))
+    fade_count: int = _leaf(1, _integer(ge=1))
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
     gain_search_gait: float = _leaf(0.005, _number(ge=0.0))
@@ -1019,6 +1022,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if opt.fade_to is None:
         if opt.fade_margin > 0:
             problems.add(_join(key, "optimizer.fade_margin"), "must be 0 unless optimizer.fade_to is set")
+        if opt.fade_count > 1:
+            problems.add(_join(key, "optimizer.fade_count"), "must be 1 unless optimizer.fade_to is set")
         return
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
@@ -1027,6 +1032,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
         problems.add(_join(key, "optimizer.fade_to"),
                      f"must be at most controller.feedforward_scale ({ctrl.feedforward_scale:g}): the fade only "
                      "lowers the scale")
+    if opt.population is not None and opt.fade_count > opt.population:
+        problems.add(_join(key, "optimizer.fade_count"),
+                     f"must be at most optimizer.population ({opt.population}): a generation has no more candidates")
     if opt.fade_margin > 0 and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.fade_margin"),
                      "needs optimizer.robust_starts >= 2 (the margin is spread over the starts after the first)")

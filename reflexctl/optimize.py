@@ -12,7 +12,7 @@ generation-best costs over the last ``progress_window`` generations, relative to
 line's current value, smaller than ``min_progress``.
 
 Fade (optimizer.fade_to): the feedforward scale falls within the run, one fade_step after each
-generation whose best cost is at most fade_below; the current scale is in the checkpoint and in
+generation whose best cost (or fade_count best costs) is at most fade_below; the current scale is in the checkpoint and in
 history.csv, best.yaml is the best at its own scale (its ``feedforward_scale`` field), written
 with ``best_campaign.yaml`` (the campaign at that scale: what ``reflexctl evaluate RUN`` uses),
 and ``fade_reached/`` (best.yaml + campaign.yaml) holds the candidate that made the last step,
@@ -259,6 +259,12 @@ class Optimization:
         # (P,) the pattern coefficients <muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in
         self.pattern_coefficients = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names], dtype=bool)
         self.gain_index = self.layout.index("ff.gain") if "ff.gain" in self.layout.names else None
+        o = campaign.optimizer
+        popsize = o.population_size(int(self.start.free.sum()))
+        if o.fade_to is not None and o.fade_count > popsize:
+            raise ConfigError(f"campaign {campaign.name!r}", "optimizer.fade_count",
+                              f"must be at most the population ({popsize}, optimizer.population or CMA-ES's "
+                              "default): a generation has no more candidates")
 
     # -------------------------------------------------------------- folder
     def _write_metadata(self) -> None:
@@ -369,10 +375,11 @@ class Optimization:
         f[:, self.pattern_coefficients] = (at / scale)[:, None]
         return f
 
-    def _fade_step(self, st: dict, best: float) -> bool:
-        """Lower st["scale"] one fade_step when this generation's best met fade_below."""
+    def _fade_step(self, st: dict, costs: np.ndarray) -> bool:
+        """Lower st["scale"] one fade_step when optimizer.fade_count of this generation's (N,) costs
+        met fade_below (the best alone by default)."""
         o = self.c.optimizer
-        if not self._fading() or st["scale"] <= o.fade_to or best > o.fade_below:
+        if not self._fading() or st["scale"] <= o.fade_to or np.sort(costs)[o.fade_count - 1] > o.fade_below:
             return False
         st["scale"] = max(o.fade_to, round(st["scale"] - o.fade_step, 10))
         st["best_cost"] = math.inf  # the best so far is per scale
@@ -445,7 +452,7 @@ class Optimization:
                     "wall_s": round(st["wall_s"], 3), "evals_per_s": round(rolled * len(self.offsets) / dt, 3)})
                 if improved:
                     self._write_best(st)
-                stepped = self._fade_step(st, float(costs[k]))
+                stepped = self._fade_step(st, np.asarray(costs, dtype=float))
                 if stepped:
                     self._write_reached(st, x[k], float(costs[k]), b, scale)
                 st["stop"] = self._stop_reason(st, costs, limit)

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from reflexctl import cli
-from reflexctl.config import campaign_from_dict
+from reflexctl.config import ConfigError, campaign_from_dict
 from reflexctl.optimize import Optimization, ResumeError
 from reflexctl.results import read_history
 
@@ -378,6 +378,10 @@ def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
     ({"feedforward_harmonics": 1, "feedforward_scale": 0.5}, {"fade_to": 0.6, "fade_below": 30}, "optimizer.fade_to",
      "at most"),
     ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "fade_step": 0}, "optimizer.fade_step", ""),
+    ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "fade_count": 0}, "optimizer.fade_count", ""),
+    ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "population": 6, "fade_count": 7},
+     "optimizer.fade_count", "at most optimizer.population (6)"),
+    ({}, {"fade_count": 2}, "optimizer.fade_count", "fade_to"),
 ])
 def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller, opt, key, reason):
     path = tmp_path / "bad.yaml"
@@ -387,6 +391,31 @@ def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller
     err = capsys.readouterr().err
     assert "bad.yaml" in err and key in err and reason in err
     assert not (tmp_path / "out").exists()
+
+
+def test_fade_count_needs_that_many_candidates_at_fade_below(tmp_path):
+    """optimizer.fade_count n: a generation steps only when n of its costs are at most fade_below.
+    With fade_below at generation 1's median (its 3rd cost of 5), 3 candidates meet it and 4 do not."""
+    Optimization(_fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=1), tmp_path / "probe",
+                 progress=False).run()
+    median = read_history(tmp_path / "probe" / "history.csv")[0]["median"]
+    scales = {}
+    for n in (1, 3, 4):
+        c = _fade_campaign(tmp_path, fade_below=median, fade_count=n, max_generations=2)
+        Optimization(c, tmp_path / f"n{n}", progress=False).run()
+        scales[n] = [h["feedforward_scale"] for h in read_history(tmp_path / f"n{n}" / "history.csv")]
+    assert scales[1][:2] == pytest.approx([0.02, 0.015]) and scales[3][:2] == pytest.approx([0.02, 0.015])
+    assert scales[4] == pytest.approx([0.02, 0.02])
+    assert (tmp_path / "n3" / "fade_reached").exists() and not (tmp_path / "n4" / "fade_reached").exists()
+
+
+def test_fade_count_above_the_default_population_is_refused_before_any_work(tmp_path):
+    c = _fade_campaign(tmp_path, fade_below=30.0).with_value("optimizer.population", None)
+    c = c.with_value("optimizer.fade_count", 1000)
+    with pytest.raises(ConfigError) as info:
+        Optimization(c, tmp_path / "run", progress=False)
+    assert info.value.key == "optimizer.fade_count" and "population" in info.value.reason
+    assert not (tmp_path / "run").exists()
 
 
 def test_fade_margin_scores_start_k_at_a_lower_scale(tmp_path):
