@@ -310,8 +310,33 @@ def test_robustness_spread_scale_zero_replays_the_nominal_start():
     assert moved["starts"]["cost"][0] != moved["nominal"]["cost"][0]
 
 
+def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale(tmp_path):
+    """tools/robustness.py --feedforward-scale: at the campaign's own scale it replays the default
+    rollout exactly; at a smaller one the pattern is smaller and the rollout differs; it is the same
+    rollout as a campaign written at that scale; a pure controller (no pattern) exits 2."""
+    rob = _tool("robustness")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand20_rfade25_s031")
+    params = os.path.join(walk, "best.yaml")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 1.5)
+    own = c.controller.feedforward_scale
+    default = rob.robustness_rows(c, params, 0, 0.0, 1, 0)
+    same = rob.robustness_rows(c, params, 0, 0.0, 1, 0, feedforward_scale=own)
+    less = rob.robustness_rows(c, params, 0, 0.0, 1, 0, feedforward_scale=own - 0.05)
+    written = rob.robustness_rows(c.with_value("controller.feedforward_scale", own - 0.05), params, 0, 0.0, 1, 0)
+    assert same["nominal"]["cost"][0] == default["nominal"]["cost"][0]
+    assert less["nominal"]["cost"][0] != default["nominal"]["cost"][0]
+    assert less["nominal"]["cost"][0] == written["nominal"]["cost"][0]
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "robustness.py"),
+                           os.path.join(EXPERIMENTS, "results", "walk_sup_st20"), "--feedforward-scale", "0.5",
+                           "--duration", "3", "--draws", "0", "--starts", "1"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "controller.feedforward_harmonics" in proc.stderr
+    assert "--feedforward-scale" in proc.stderr
+
+
 @pytest.mark.parametrize("args, name", [(["--eps", "-1"], "--eps"), (["--starts", "0"], "--starts"),
                                         (["--spread-scale", "-1"], "--spread-scale"),
+                                        (["--feedforward-scale", "-0.1"], "--feedforward-scale"),
                                         (["--duration", "0"], "--duration")])
 def test_robustness_refuses_bad_arguments(args, name):
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "robustness.py"),

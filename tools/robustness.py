@@ -2,12 +2,15 @@
 
     python tools/robustness.py RUN_DIR|PARAMS [--campaign C] [--duration T] [--draws N]
                                [--eps E] [--starts K] [--spread-scale F] [--seed S]
+                               [--feedforward-scale S]
 
 Replays the parameter file (a run folder's best.yaml and campaign.yaml by default) as it is, then
 N times with every parameter moved by N(0, E) in its own units (clipped to its bounds), and from
 the K - 1 perturbed starts of the campaign's optimizer.robust_* settings (K from --starts, default
 4; the spreads and seed are the campaign's, the spreads times F, default 1). Prints each rollout's time alive, speed and cost, and
-the share that lived the whole duration. Session 9: every best of sessions 6-8 fell in most draws
+the share that lived the whole duration. --feedforward-scale replays a hybrid controller (one with
+a feedforward pattern, NOT the study's) with its pattern at scale S instead of the campaign's:
+session 16's fade candidates walk at their own scale and fall 0.001 below it. Session 9: every best of sessions 6-8 fell in most draws
 at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
 """
 from __future__ import annotations
@@ -27,13 +30,21 @@ from reflexctl.rollout import Evaluator  # noqa: E402
 
 
 def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: int, seed: int,
-                    spread_scale: float = 1.0) -> dict:
+                    spread_scale: float = 1.0, feedforward_scale: float | None = None) -> dict:
     """{'nominal': (1,), 'parameters': (draws,), 'starts': (starts - 1,)} dicts of arrays
     time_simulated (s), mean_speed (m/s), cost, fell (bool) for the three kinds of rollout; the
-    starts' spreads are the campaign's optimizer.robust_*_sd times spread_scale."""
+    starts' spreads are the campaign's optimizer.robust_*_sd times spread_scale; feedforward_scale
+    (not None) replaces controller.feedforward_scale (ConfigError without a pattern)."""
     if draws < 0 or eps < 0 or starts < 1 or spread_scale < 0:
         raise ValueError("draws, eps and spread_scale must be >= 0 and starts >= 1")
+    if starts < 2 and campaign.optimizer.robust_redraw:  # one start: nothing to redraw
+        campaign = campaign.with_value("optimizer.robust_redraw", False)
     c = campaign.with_value("optimizer.robust_starts", int(starts))
+    if feedforward_scale is not None:
+        if c.controller.feedforward_harmonics == 0:
+            raise ConfigError(c.context.file or "campaign", "controller.feedforward_harmonics",
+                              "is 0: there is no feedforward pattern for --feedforward-scale to scale")
+        c = c.with_value("controller.feedforward_scale", float(feedforward_scale))
     for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd"):
         c = c.with_value(f"optimizer.{key}", getattr(c.optimizer, key) * spread_scale)
     layout = layout_from_campaign(c)
@@ -59,9 +70,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--starts", type=int, default=4)
     p.add_argument("--spread-scale", type=float, default=1.0)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--feedforward-scale", type=float, default=None)
     a = p.parse_args(argv)
     if not ranges_ok(a, {"--draws": a.draws >= 0, "--eps": a.eps >= 0, "--starts": a.starts >= 1,
-                         "--spread-scale": a.spread_scale >= 0}):
+                         "--spread-scale": a.spread_scale >= 0,
+                         "--feedforward-scale": a.feedforward_scale is None or a.feedforward_scale >= 0}):
         return 2
     try:
         params, c = replay_target(a)
@@ -69,12 +82,15 @@ def main(argv: list[str] | None = None) -> int:
             print(f"--starts: the campaign has no init.* parameters to perturb "
                   f"(controller.optimize_initial_state is false); use --starts 1", file=sys.stderr)
             return 2
-        out = robustness_rows(c, str(params), a.draws, a.eps, a.starts, a.seed, a.spread_scale)
+        out = robustness_rows(c, str(params), a.draws, a.eps, a.starts, a.seed, a.spread_scale,
+                              a.feedforward_scale)
     except (ConfigError, ParameterFileError, FileNotFoundError) as err:
         print(err, file=sys.stderr)
         return 2
     T = c.simulation.duration
-    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_* x {a.spread_scale:g}")
+    at = f"; pattern at scale {a.feedforward_scale:g}" if a.feedforward_scale is not None else ""
+    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_* x "
+          f"{a.spread_scale:g}{at}")
     total = alive_total = 0
     for kind, r in out.items():
         for t, v, cost in zip(r["time_simulated"], r["mean_speed"], r["cost"]):
