@@ -12,8 +12,8 @@ generation-best costs over the last ``progress_window`` generations, relative to
 line's current value, smaller than ``min_progress``.
 
 Fade (optimizer.fade_to): the feedforward scale falls within the run, one fade_step after each
-generation whose best cost (or fade_count best costs) is at most fade_below; the current scale is in the checkpoint and in
-history.csv, best.yaml is the best at its own scale (its ``feedforward_scale`` field), written
+generation whose best cost (its fade_count best costs) is at most fade_below; the current scale is
+in the checkpoint and in history.csv, best.yaml is the best at its own scale (its ``feedforward_scale`` field), written
 with ``best_campaign.yaml`` (the campaign at that scale: what ``reflexctl evaluate RUN`` uses),
 and ``fade_reached/`` (best.yaml + campaign.yaml) holds the candidate that made the last step,
 at the scale it met fade_below.
@@ -452,7 +452,7 @@ class Optimization:
                     "wall_s": round(st["wall_s"], 3), "evals_per_s": round(rolled * len(self.offsets) / dt, 3)})
                 if improved:
                     self._write_best(st)
-                stepped = self._fade_step(st, np.asarray(costs, dtype=float))
+                stepped = self._fade_step(st, costs)
                 if stepped:
                     self._write_reached(st, x[k], float(costs[k]), b, scale)
                 st["stop"] = self._stop_reason(st, costs, limit)

@@ -310,7 +310,7 @@ def test_robustness_spread_scale_zero_replays_the_nominal_start():
     assert moved["starts"]["cost"][0] != moved["nominal"]["cost"][0]
 
 
-def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale(tmp_path):
+def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale():
     """tools/robustness.py --feedforward-scale: at the campaign's own scale it replays the default
     rollout exactly; at a smaller one the pattern is smaller and the rollout differs; it is the same
     rollout as a campaign written at that scale; a pure controller (no pattern) exits 2."""

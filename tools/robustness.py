@@ -2,16 +2,17 @@
 
     python tools/robustness.py RUN_DIR|PARAMS [--campaign C] [--duration T] [--draws N]
                                [--eps E] [--starts K] [--spread-scale F] [--seed S]
-                               [--feedforward-scale S]
+                               [--feedforward-scale X]
 
 Replays the parameter file (a run folder's best.yaml and campaign.yaml by default) as it is, then
 N times with every parameter moved by N(0, E) in its own units (clipped to its bounds), and from
 the K - 1 perturbed starts of the campaign's optimizer.robust_* settings (K from --starts, default
-4; the spreads and seed are the campaign's, the spreads times F, default 1). Prints each rollout's time alive, speed and cost, and
-the share that lived the whole duration. --feedforward-scale replays a hybrid controller (one with
-a feedforward pattern, NOT the study's) with its pattern at scale S instead of the campaign's:
-session 16's fade candidates walk at their own scale and fall 0.001 below it. Session 9: every best of sessions 6-8 fell in most draws
-at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
+4; the spreads and seed are the campaign's, the spreads times F, default 1). Prints each rollout's
+time alive, speed and cost, and the share that lived the whole duration. Session 9: every best of
+sessions 6-8 fell in most draws at E = 1e-3, and even at 1e-8; a gait worth publishing should not.
+--feedforward-scale replays a hybrid controller (one with a feedforward pattern, NOT the study's)
+with its pattern at scale X instead of the campaign's: session 16's fade candidates walk at their
+own scale and fall 0.001 below it.
 """
 from __future__ import annotations
 
@@ -42,7 +43,7 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
     c = campaign.with_value("optimizer.robust_starts", int(starts))
     if feedforward_scale is not None:
         if c.controller.feedforward_harmonics == 0:
-            raise ConfigError(c.context.file or "campaign", "controller.feedforward_harmonics",
+            raise ConfigError(c.context.file, "controller.feedforward_harmonics",
                               "is 0: there is no feedforward pattern for --feedforward-scale to scale")
         c = c.with_value("controller.feedforward_scale", float(feedforward_scale))
     for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd"):
