@@ -670,6 +670,10 @@ class OptimizerConfig:
     tuned to a fixed set of starts: a walk that lives only by fine tuning (a chaotic transient)
     falls somewhere, a stable one does not (default false: drawn once). The best so far is then
     the luckiest of noisy scores; replay it from other starts (tools/robustness.py) before use.
+    robust_grade_sd: > 0 also puts each perturbed start on a slope of grade N(0, robust_grade_sd)
+    (rise over run, + downhill; the campaign's own start stays level; drawn with the starts, so
+    redrawn with them), so that a gait must regulate its speed: session 17's fade walks fell
+    within 3-10 s on a 0.2 % grade either way (default 0: level ground; needs robust_starts >= 2).
     fade_to: a continuous fade of the feedforward pattern within one run (null: off). The run
     starts at controller.feedforward_scale; every generation whose best cost is at most
     fade_below moves the scale fade_step lower, down to fade_to, keeping the CMA-ES state
@@ -709,6 +713,7 @@ class OptimizerConfig:
     robust_velocity_sd: float = _leaf(0.1, _number(ge=0.0))  # rad/s
     robust_seed: int = _leaf(0, _integer(ge=0))
     robust_redraw: bool = _leaf(False, _boolean)
+    robust_grade_sd: float = _leaf(0.0, _number(ge=0.0, le=0.2))  # rise over run
     fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
@@ -1016,6 +1021,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if opt.robust_redraw and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.robust_redraw"),
                      "needs optimizer.robust_starts >= 2 (only the perturbed starts are redrawn)")
+    if opt.robust_grade_sd > 0 and opt.robust_starts < 2:
+        problems.add(_join(key, "optimizer.robust_grade_sd"),
+                     "needs optimizer.robust_starts >= 2 (only the perturbed starts are put on a slope)")
     if opt.gain_search_steps > 0 and not ctrl.feedforward_gain:
         problems.add(_join(key, "optimizer.gain_search_steps"),
                      "needs controller.feedforward_gain (the search is over ff.gain)")

@@ -167,20 +167,35 @@ def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | Non
     return d
 
 
+def start_grades(c: Campaign, generation: int | None = None) -> np.ndarray | None:
+    """(K,) ground grade of each of the K robust starts (optimizer.robust_grade_sd; rise over run,
+    + downhill): 0 for start 0, normal draws for the others, from robust_seed (or, with
+    ``generation``, from robust_seed and the generation) on a stream of their own, so the
+    starts' other perturbations are the same with and without grades. None when the sd is 0."""
+    o = c.optimizer
+    if o.robust_grade_sd <= 0:
+        return None
+    seed = [o.robust_seed, 1] if generation is None else [o.robust_seed, int(generation), 1]
+    g = np.random.default_rng(seed).standard_normal(o.robust_starts) * o.robust_grade_sd
+    g[0] = 0.0
+    return g
+
+
 def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets: np.ndarray,
-                    factors: np.ndarray | None = None) -> EvaluationResult:
+                    factors: np.ndarray | None = None, grades: np.ndarray | None = None) -> EvaluationResult:
     """Each (N, P) candidate from every start of the (K, P) offsets (bounds clipped); cost, terms
     and time alive are means over the K, fell is true when any start fell. K = 1 with a zero row
     is a plain evaluation. ``factors`` (K, P), if given, multiplies each start's row after the
-    offset (a fade margin: the pattern coefficients of start k scaled down)."""
+    offset (a fade margin: the pattern coefficients of start k scaled down); ``grades`` (K,), if
+    given, is the ground slope of each start (``start_grades``)."""
     n, k = x.shape[0], offsets.shape[0]
-    if k == 1 and not offsets.any() and factors is None:
+    if k == 1 and not offsets.any() and factors is None and grades is None:
         return ev.evaluate(x)
     rows = x[:, None, :] + offsets[None, :, :]
     if factors is not None:
         rows = rows * factors[None, :, :]
     rows = layout.clip(rows.reshape(n * k, -1))
-    r = ev.evaluate(rows)
+    r = ev.evaluate(rows, grades=None if grades is None else np.tile(grades, n))
     mean = lambda a: np.asarray(a, dtype=float).reshape(n, k).mean(axis=1)  # noqa: E731
     return EvaluationResult(mean(r.cost), {t: mean(v) for t, v in r.terms.items()},
                             np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated))
@@ -256,6 +271,7 @@ class Optimization:
         self.workers = workers or campaign.worker_count()
         self.progress = progress
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
+        self.grades = start_grades(campaign)  # (K,) or None (level ground)
         # (P,) the pattern coefficients <muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in
         self.pattern_coefficients = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names], dtype=bool)
         self.gain_index = self.layout.index("ff.gain") if "ff.gain" in self.layout.names else None
@@ -419,14 +435,15 @@ class Optimization:
                 t0 = time.perf_counter()
                 if o.robust_redraw:
                     self.offsets = start_perturbations(self.c, self.layout, st["generation"] + 1)
+                    self.grades = start_grades(self.c, st["generation"] + 1)
                 z = np.array(es.ask())
                 x = self._x(z)
                 if o.gain_search_steps:
                     res, x, rolled = gain_search(
-                        lambda rows: evaluate_robust(ev, self.layout, rows, self.offsets), self.layout, x,
+                        lambda rows: evaluate_robust(ev, self.layout, rows, self.offsets, grades=self.grades), self.layout, x,
                         o.gain_search_steps, o.gain_search_floor, o.gain_search_gait)
                 else:
-                    res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]))
+                    res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]), self.grades)
                     rolled = len(z)
                 costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
                 es.tell(list(z), list(costs))

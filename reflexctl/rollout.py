@@ -247,6 +247,22 @@ class _Worker:
         self.torso = m.body("torso").id
         self.assist_dofs = (m.jnt_dofadr[m.joint("root_z").id], m.jnt_dofadr[self.model.joint("root_pitch").id])
 
+    def grade_wrench(self, grades: np.ndarray) -> np.ndarray:
+        """(N, nbody, 6) xfrc_applied that turns level ground into a slope of each row's grade.
+
+        grades (N,): rise over run, positive downhill in the direction of travel (+x). Gravity
+        tilted by theta = arctan(grade) differs from the level one by m_b g (sin theta, 0,
+        1 - cos theta) on every body b, applied at its centre of mass (where MuJoCo applies
+        xfrc_applied), so the floor stays level in the model and the horse walks on a slope.
+        """
+        m = self.model
+        g = float(np.linalg.norm(m.opt.gravity))
+        theta = np.arctan(np.asarray(grades, dtype=float))
+        w = np.zeros((theta.size, m.nbody, 6))
+        w[:, :, 0] = np.sin(theta)[:, None] * m.body_mass[None, :] * g
+        w[:, :, 2] = (1.0 - np.cos(theta))[:, None] * m.body_mass[None, :] * g
+        return w
+
     def assist_wrench(self, qpos: np.ndarray, qvel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Training aid on the torso: upward force, N, and pitch torque, N m, each (N,).
 
@@ -357,8 +373,11 @@ class _Worker:
 
     # -------------------------------------------------------------- rollout
     def run(self, params: np.ndarray, record: bool = False, *, stop_when_all_dead: bool = True,
-            return_ctrl: bool = False, return_signals: bool = False) -> dict:
+            return_ctrl: bool = False, return_signals: bool = False, grades: np.ndarray | None = None) -> dict:
         """Closed-loop rollout of (n, P) parameter rows; measures per row, each (n,).
+
+        grades (n,), if given: each row walks on a slope of that grade (rise over run, + downhill
+        in +x; ``grade_wrench``); None or all zero: level ground, exactly the plain rollout.
 
         stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
         for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
@@ -373,6 +392,13 @@ class _Worker:
             raise ValueError("return_ctrl: an assisted rollout cannot be replayed open loop (the aid is not in ctrl)")
         params = np.atleast_2d(params)
         n = params.shape[0]
+        sloped = grades is not None and bool(np.any(np.asarray(grades) != 0))
+        if sloped:
+            grades = np.asarray(grades, dtype=float)
+            if grades.shape != (n,) or not np.isfinite(grades).all():
+                raise ValueError(f"grades: expected ({n},) finite values, got shape {grades.shape}")
+            if return_ctrl:
+                raise ValueError("return_ctrl: a rollout on a slope cannot be replayed open loop (the slope is not in ctrl)")
         gains = self.layout.gains(params)
         sparse = SparseGains.from_dense(gains, self.layout.pathway_mask())
         # gait-state layouts: swing-phase gains for the muscles of limbs without ground contact
@@ -382,8 +408,9 @@ class _Worker:
         ff = self.layout.feedforward(params)  # None unless the (non-study) feedforward option is on
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
-                  "actuator_velocity", "actuator_force", "subtree_com", "xpos") + (("xfrc_applied",) if s.assisted else ())
+                  "actuator_velocity", "actuator_force", "subtree_com", "xpos") + (("xfrc_applied",) if s.assisted or sloped else ())
         f = {k: batch.bind(k) for k in fields}  # every bound output is copied after each step call
+        slope = self.grade_wrench(grades) if sloped else None
         for i in range(n):
             st = self.initial_state(params[i], _row(gains, i))
             for k, v in st.items():
@@ -432,11 +459,14 @@ class _Worker:
                 ctrl_hist[:, step] = u
             if sig_hist is not None:
                 sig_hist[0][:, step], sig_hist[1][:, step] = F, L
+            if slope is not None:
+                f["xfrc_applied"][:] = slope
             if s.assisted:
                 lift, torque = self.assist_wrench(f["qpos"], f["qvel"])
                 lift, torque = np.where(alive, lift, 0.0), np.where(alive, torque, 0.0)
-                f["xfrc_applied"][:, self.torso, 2] = lift
-                f["xfrc_applied"][:, self.torso, 4] = torque  # about world y, the root_pitch axis
+                base = slope[:, self.torso] if slope is not None else np.zeros((n, 6))
+                f["xfrc_applied"][:, self.torso, 2] = base[:, 2] + lift
+                f["xfrc_applied"][:, self.torso, 4] = base[:, 4] + torque  # about world y, the root_pitch axis
                 assist_integral += (np.abs(lift) + np.abs(torque)) / self.weight * s.dt * s.control_steps
             batch.step(nstep=s.control_steps)
             t_now += s.control_steps * s.dt
@@ -548,8 +578,8 @@ def _init_worker(settings: SimulationSettings, layout: ReflexLayout) -> None:
 
 
 def _run_shard(args) -> dict:
-    params, record = args
-    return _WORKER.run(params, record)
+    params, record, grades = args
+    return _WORKER.run(params, record, grades=grades)
 
 
 class Evaluator:
@@ -575,18 +605,23 @@ class Evaluator:
             self._local = _Worker(self.settings, self.layout)
         return self._local.model
 
-    def evaluate(self, params: np.ndarray, record: bool = False) -> EvaluationResult:
+    def evaluate(self, params: np.ndarray, record: bool = False, grades: np.ndarray | None = None) -> EvaluationResult:
+        """(N, P) parameter rows -> per-row results; grades (N,): ground slope per row (None: level)."""
         params = np.atleast_2d(np.asarray(params, dtype=float))
         if params.shape[1] != self.layout.size:
             raise ValueError(f"expected (N, {self.layout.size}) parameters, got {params.shape}")
+        if grades is not None:
+            grades = np.asarray(grades, dtype=float).reshape(-1)
+            if grades.shape != (params.shape[0],):
+                raise ValueError(f"grades: expected ({params.shape[0]},) values, got {grades.shape}")
         self._ensure()
         if self.workers == 1 or params.shape[0] == 1:
             worker = self._local or _Worker(self.settings, self.layout)
             self._local = worker
-            parts = [worker.run(params, record)]
+            parts = [worker.run(params, record, grades=grades)]
         else:
-            shards = [c for c in np.array_split(params, min(self.workers, params.shape[0])) if len(c)]
-            parts = self._pool.map(_run_shard, [(c, record) for c in shards])
+            idx = [c for c in np.array_split(np.arange(params.shape[0]), min(self.workers, params.shape[0])) if len(c)]
+            parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c]) for c in idx])
         terms = {k: np.concatenate([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}
         recs = [r for p in parts for r in p.get("recordings", [])] if record else None
         return EvaluationResult(np.concatenate([p["cost"] for p in parts]), terms,

@@ -472,3 +472,30 @@ def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
     with pytest.raises(ConfigError) as info:
         _campaign(tmp_path, robust_redraw=True)
     assert "optimizer.robust_redraw" in dict(info.value.errors)
+
+
+def test_robust_grades_put_the_perturbed_starts_on_slopes(tmp_path):
+    """optimizer.robust_grade_sd: start 0 stays level, the others get N(0, sd) grades from their
+    own stream (the other start perturbations are unchanged), redrawn per generation with
+    robust_redraw; the scores differ from level starts; it needs robust_starts >= 2."""
+    from reflexctl.config import ConfigError
+    from reflexctl.optimize import layout_from_campaign, start_grades, start_perturbations
+
+    level = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2)
+    sloped = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2, robust_grade_sd=0.05)
+    assert start_grades(level) is None and start_grades(level, 1) is None
+    g1, g2 = start_grades(sloped, 1), start_grades(sloped, 2)
+    assert g1.shape == (3,) and g1[0] == 0.0 and np.all(g1[1:] != 0) and not np.array_equal(g1, g2)
+    np.testing.assert_array_equal(g1, start_grades(sloped, 1))
+    assert np.all(np.abs(g1) < 0.05 * 5)
+    lay = layout_from_campaign(sloped)
+    np.testing.assert_array_equal(start_perturbations(sloped, lay, 1), start_perturbations(level, lay, 1))
+    a = read_history(Optimization(level, tmp_path / "level", progress=False).run() and tmp_path / "level" / "history.csv")
+    b = read_history(Optimization(sloped, tmp_path / "sloped", progress=False).run() and tmp_path / "sloped" / "history.csv")
+    assert [r["median"] for r in a] != [r["median"] for r in b]
+    with pytest.raises(ConfigError) as info:
+        _campaign(tmp_path, robust_grade_sd=0.01)
+    assert "optimizer.robust_grade_sd" in dict(info.value.errors)
+    with pytest.raises(ConfigError) as info:
+        _campaign(tmp_path, robust_starts=2, robust_grade_sd=-0.01)
+    assert "optimizer.robust_grade_sd" in dict(info.value.errors)

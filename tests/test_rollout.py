@@ -431,3 +431,35 @@ def test_settings_refuse_unknown_height_reference_and_speed_source():
         SimulationSettings(height_reference="floor")
     with pytest.raises(ValueError, match="speed_from"):
         SimulationSettings(speed_from="trunk")
+
+
+# ------------------------------------------------------------------------------ slopes
+def test_grade_wrench_is_the_tilt_of_gravity_on_every_body():
+    """The per-body forces of a grade add up to the whole weight's tilt: M g sin(theta) forward
+    (+x, downhill) and M g (1 - cos theta) up, with nothing on the world body."""
+    worker = _Worker(SETTINGS, ReflexLayout.from_model(build_model(SETTINGS)))
+    m = worker.model
+    grades = np.array([0.0, 0.05, -0.1])
+    w = worker.grade_wrench(grades)
+    assert w.shape == (3, m.nbody, 6)
+    mass, g, theta = m.body_mass.sum(), 9.81, np.arctan(grades)
+    np.testing.assert_allclose(w[:, :, 0].sum(1), mass * g * np.sin(theta), rtol=1e-6)
+    np.testing.assert_allclose(w[:, :, 2].sum(1), mass * g * (1 - np.cos(theta)), rtol=1e-6)
+    assert not w[:, 0].any() and not w[:, :, [1, 3, 4, 5]].any()
+    assert not w[0].any()
+
+
+def test_a_level_grade_is_the_plain_rollout_and_a_slope_pushes_downhill(layout, local):
+    """grades of 0 give bit-identical results to no grades; on a 20 % grade a limp horse (all
+    excitations 0) slides and tips further downhill (+x) than uphill, by the grade's sign;
+    a wrong shape is refused."""
+    off = np.zeros((3, layout.size))
+    _assert_same(local.evaluate(off), local.evaluate(off, grades=np.zeros(3)))
+    worker = _Worker(SimulationSettings(duration=0.4, min_com_height=0.0), layout)
+    r = worker.run(off, record=True, grades=np.array([-0.2, 0.0, 0.2]))
+    dx = [rec.com[-1, 0] - rec.com[0, 0] for rec in r["recordings"]]
+    assert dx[0] < dx[1] < dx[2]
+    with pytest.raises(ValueError, match="grades"):
+        local.evaluate(off, grades=np.zeros(2))
+    with pytest.raises(ValueError, match="slope"):
+        worker.run(off, return_ctrl=True, grades=np.array([0.1, 0.0, 0.0]))

@@ -334,9 +334,28 @@ def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale():
     assert "--feedforward-scale" in proc.stderr
 
 
+def test_robustness_grade_puts_every_rollout_on_a_slope():
+    """tools/robustness.py --grade: 0 is the level replay exactly; a downhill grade speeds the walk
+    up and an uphill one slows it (the nominal rollouts); with optimizer.robust_grade_sd the starts
+    get their own slopes on top, so they differ from level starts."""
+    rob = _tool("robustness")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand20_rfade25_s031")
+    params = os.path.join(walk, "best.yaml")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 2.0)
+    level = rob.robustness_rows(c, params, 0, 0.0, 2, 0)
+    assert rob.robustness_rows(c, params, 0, 0.0, 2, 0, grade=0.0)["nominal"]["cost"][0] == level["nominal"]["cost"][0]
+    down = rob.robustness_rows(c, params, 0, 0.0, 1, 0, grade=0.05)["nominal"]["mean_speed"][0]
+    up = rob.robustness_rows(c, params, 0, 0.0, 1, 0, grade=-0.05)["nominal"]["mean_speed"][0]
+    assert up < level["nominal"]["mean_speed"][0] < down
+    sloped = rob.robustness_rows(c.with_value("optimizer.robust_grade_sd", 0.05), params, 0, 0.0, 2, 0)
+    assert sloped["nominal"]["cost"][0] == level["nominal"]["cost"][0]
+    assert sloped["starts"]["cost"][0] != level["starts"]["cost"][0]
+
+
 @pytest.mark.parametrize("args, name", [(["--eps", "-1"], "--eps"), (["--starts", "0"], "--starts"),
                                         (["--spread-scale", "-1"], "--spread-scale"),
                                         (["--feedforward-scale", "-0.1"], "--feedforward-scale"),
+                                        (["--grade", "0.3"], "--grade"),
                                         (["--duration", "0"], "--duration")])
 def test_robustness_refuses_bad_arguments(args, name):
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "robustness.py"),
