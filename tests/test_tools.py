@@ -350,6 +350,8 @@ def test_robustness_grade_puts_every_rollout_on_a_slope():
     sloped = rob.robustness_rows(c.with_value("optimizer.robust_grade_sd", 0.05), params, 0, 0.0, 2, 0)
     assert sloped["nominal"]["cost"][0] == level["nominal"]["cost"][0]
     assert sloped["starts"]["cost"][0] != level["starts"]["cost"][0]
+    one = rob.robustness_rows(c.with_value("optimizer.robust_grade_sd", 0.05), params, 0, 0.0, 1, 0, grade=0.05)
+    assert one["nominal"]["mean_speed"][0] == down  # one start: nothing for the campaign's sd to tilt
 
 
 @pytest.mark.parametrize("args, name", [(["--eps", "-1"], "--eps"), (["--starts", "0"], "--starts"),

@@ -44,6 +44,8 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
         raise ValueError("draws, eps and spread_scale must be >= 0 and starts >= 1")
     if starts < 2 and campaign.optimizer.robust_redraw:  # one start: nothing to redraw
         campaign = campaign.with_value("optimizer.robust_redraw", False)
+    if starts < 2 and campaign.optimizer.robust_grade_sd > 0:  # ... and no perturbed start to tilt
+        campaign = campaign.with_value("optimizer.robust_grade_sd", 0.0)
     c = campaign.with_value("optimizer.robust_starts", int(starts))
     if feedforward_scale is not None:
         if c.controller.feedforward_harmonics == 0:
