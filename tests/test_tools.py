@@ -522,3 +522,33 @@ def test_scale_switch_at_the_campaigns_scale_is_the_plain_rollout_and_to_zero_th
         ss.switched_rollouts(pure, params, 0.5, [0.0])
     assert ss.main([folder, "--at", "1", "--scales", "0"]) == 2
     assert ss.main([folder, "--at", "-1", "--scales", "0"]) == 2
+
+
+def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
+    """tools/checkpoint_mean.py: after a short run, the file holds the CMA-ES mean of the last
+    generation (equal to best.yaml's mean column when the best came from that generation's
+    state, and readable as a parameter file); the run folder is left as it was; a folder
+    without a checkpoint exits 2."""
+    from reflexctl.config import campaign_from_dict
+    from reflexctl.optimize import Optimization
+    from reflexctl.reflex import read_parameter_file
+
+    c = campaign_from_dict({"name": "t", "simulation": {"duration": 0.2},
+                            "optimizer": {"population": 4, "max_generations": 3, "seed": 5}, "workers": 1},
+                           base_dir=tmp_path)
+    run = tmp_path / "run"
+    st = Optimization(c, run, progress=False).run()
+    before = {p.name: p.read_bytes() for p in run.iterdir()}
+    out = tmp_path / "mean.yaml"
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "checkpoint_mean.py"), str(run), str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert {p.name: p.read_bytes() for p in run.iterdir()} == before
+    mean = read_parameter_file(str(out))
+    opt = Optimization(c, run, progress=False)
+    expect = opt.layout.to_dict(opt._x(np.asarray(st["es"].mean)[None])[0])
+    assert mean.keys() == expect.keys()
+    assert all(abs(mean[k] - expect[k]) < 1e-12 for k in expect)
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "checkpoint_mean.py"), str(tmp_path), str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "checkpoint" in proc.stderr

@@ -1,0 +1,57 @@
+"""Write a run's current CMA-ES mean (from its checkpoint) as a parameter file.
+
+    python tools/checkpoint_mean.py RUN_DIR OUT.yaml
+
+best.yaml holds the best single score so far and the mean as it was when that best was found;
+with redrawn starts (optimizer.robust_redraw) the best is the luckiest draw and may be many
+generations old. This reads checkpoint.pkl (nothing in the run folder is written) and writes the
+mean of the generation it holds, with ``generation`` and, for a fading run, ``feedforward_scale``,
+so that `tools/robustness.py OUT.yaml --campaign RUN_DIR/campaign.yaml` replays it.
+"""
+from __future__ import annotations
+
+import argparse
+import pickle
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from reflexctl.config import ConfigError, load_campaign  # noqa: E402
+from reflexctl.optimize import Optimization  # noqa: E402
+
+
+def checkpoint_mean(run_dir: Path):
+    """(layout, (P,) CMA-ES mean, {generation, feedforward_scale?}) of run_dir's checkpoint."""
+    run_dir = Path(run_dir)
+    path = run_dir / "checkpoint.pkl"
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no checkpoint (has the run made a generation?)")
+    opt = Optimization(load_campaign(str(run_dir / "campaign.yaml")), run_dir, workers=1, progress=False)
+    st = pickle.loads(path.read_bytes())
+    x = opt._x(np.asarray(st["es"].mean)[None])[0]
+    extra = {"generation": int(st["generation"])}
+    if opt._fading():
+        extra["feedforward_scale"] = float(st["scale"])
+    return opt.layout, x, extra
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("run_dir", type=Path)
+    p.add_argument("out", type=Path)
+    a = p.parse_args(argv)
+    try:
+        layout, x, extra = checkpoint_mean(a.run_dir)
+    except (ConfigError, FileNotFoundError, pickle.UnpicklingError) as err:
+        print(err, file=sys.stderr)
+        return 2
+    layout.write_file(a.out, x, extra=extra)
+    print(f"wrote {a.out}: CMA-ES mean at generation {extra['generation']}"
+          + (f", scale {extra['feedforward_scale']:g}" if "feedforward_scale" in extra else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
