@@ -552,3 +552,24 @@ def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "checkpoint_mean.py"), str(tmp_path), str(out)],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "checkpoint" in proc.stderr
+
+
+def test_entrainment_shows_the_fade_walk_strides_at_the_clock_period():
+    """tools/entrainment.py: the fade's 0.29 walk strides at its pattern's period, and follows the
+    clock when the frequency moves by 0.5 % (every limb within 0.5 % of the clock period); a pure
+    controller has no clock (exit 2 naming controller.feedforward_harmonics); bad factors exit 2."""
+    ent = _tool("entrainment")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand10_rfade31_s0285")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 6.0)
+    rows = ent.entrainment_rows(c, os.path.join(walk, "best.yaml"), [0.995, 1.0])
+    assert rows[0]["clock_period"] > rows[1]["clock_period"]
+    for r in rows:
+        assert not r["fell"]
+        for limb, period in r["stride_period"].items():
+            assert abs(period / r["clock_period"] - 1) < 0.005, (r["factor"], limb, period)
+    for args, name in ((["--duration", "3"], "controller.feedforward_harmonics"), (["--factors", "0"], "--factors")):
+        target = os.path.join(EXPERIMENTS, "results", "walk_sup_st20" if name.startswith("controller") else
+                              "walk_stand10_rfade31_s0285")
+        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "entrainment.py"), target] + args,
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
