@@ -550,6 +550,17 @@ class ControllerConfig:
     the whole pattern on top of those scales, so that CMA-ES itself lowers the pattern where the
     walk survives it when ``measures.weights.feedforward`` prices the pattern (a continuation along
     the edge of the walks, where a fade's fixed scale steps the population over it; default false).
+    feedforward_reset: r in (0, 1] times the pattern by the body as well as by its clock: each
+    limb keeps its own clock angle, which runs at ff.frequency and, at every touchdown of that
+    limb (its vertical GRF rising above 2 % of body weight, undelayed), moves the fraction r of the
+    way (the short way round) to ``ff.td_fore`` / ``ff.td_hind`` (rad, the same on both sides);
+    its muscles' pattern follows that angle. 1 restarts the clock at each touchdown; 0 (default)
+    is one clock for all, the right side half a stride behind. feedforward_reset_after (s, default
+    0): touchdowns before that time leave the clocks alone (the start-up's first landings are far
+    from a walk's; from the 0.29 walk, pulls at its landings at 0.08-0.36 s make it fall even at
+    r = 0.05, while its steady landings lie within ~0.05 rad of one angle). Session 17 found every clocked walk
+    of the fade striding at exactly the clock's period. Still NOT the study's controller; at
+    feedforward_scale 0 it is the pure controller exactly.
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -574,6 +585,8 @@ class ControllerConfig:
     feedforward_fore_scale: float = _leaf(1.0, _number(ge=0.0))
     feedforward_hind_scale: float = _leaf(1.0, _number(ge=0.0))
     feedforward_gain: bool = _leaf(False, _boolean)
+    feedforward_reset: float = _leaf(0.0, _number(ge=0.0, le=1.0))
+    feedforward_reset_after: float = _leaf(0.0, _number(ge=0.0))  # s
     feedforward_gain_std: float = _leaf(0.02, _number(gt=0.0, le=1.0))
 
 
@@ -1015,6 +1028,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if ctrl.feedforward_gain and ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to scale)")
+    if ctrl.feedforward_reset and ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "controller.feedforward_reset"),
+                     "needs controller.feedforward_harmonics > 0 (there is no pattern to reset)")
     if ctrl.feedforward_gain and opt.fade_to is not None:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")

@@ -98,7 +98,9 @@ def layout_from_campaign(c: Campaign, feedforward_scale: float | None = None) ->
                                    feedforward_fore_scale=c.controller.feedforward_fore_scale,
                                    feedforward_hind_scale=c.controller.feedforward_hind_scale,
                                    feedforward_gain_std=(c.controller.feedforward_gain_std
-                                                         if c.controller.feedforward_gain else None))
+                                                         if c.controller.feedforward_gain else None),
+                                   feedforward_reset=c.controller.feedforward_reset,
+                                   feedforward_reset_after=c.controller.feedforward_reset_after)
 
 
 @dataclass

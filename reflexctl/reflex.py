@@ -102,9 +102,14 @@ class FeedforwardPattern:
 
     def at(self, t: float) -> np.ndarray:
         """(N, M) excitation added at time t (s), before the clip to [0, 1]."""
+        return self.at_angle(2 * np.pi * self.frequency[:, None] * t + self.phase[None, :])
+
+    def at_angle(self, angle: np.ndarray) -> np.ndarray:
+        """(N, M) excitation at each muscle's clock angle (N, M), rad (its side's phase included):
+        the clock's own angle is 2 pi f t + phase; a touchdown-reset pattern keeps one per limb."""
         k = np.arange(1, self.a.shape[2] + 1)
-        angle = k[None, None, :] * (2 * np.pi * self.frequency[:, None, None] * t + self.phase[None, :, None])
-        return (self.a * np.cos(angle) + self.b * np.sin(angle)).sum(axis=2)
+        ang = k[None, None, :] * np.asarray(angle, dtype=float)[:, :, None]
+        return (self.a * np.cos(ang) + self.b * np.sin(ang)).sum(axis=2)
 
 
 @dataclass
@@ -153,6 +158,8 @@ class ReflexLayout:
     feedforward_hind_scale: float = 1.0  # ... and on the hindlimb muscles'
     feedforward_gain_std: float | None = None  # not None: an ff.gain parameter (per row) multiplies the pattern
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
+    feedforward_reset: float = 0.0  # 0..1: how far each limb's clock is pulled to ff.td_fore / ff.td_hind at a touchdown
+    feedforward_reset_after: float = 0.0  # s: touchdowns before this time leave the clocks alone
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -165,7 +172,8 @@ class ReflexLayout:
                    joint_velocities: dict | None = None, gait_state: bool = False,
                    feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
                    feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0,
-                   feedforward_gain_std: float | None = None) -> "ReflexLayout":
+                   feedforward_gain_std: float | None = None, feedforward_reset: float = 0.0,
+                   feedforward_reset_after: float = 0.0) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -177,6 +185,10 @@ class ReflexLayout:
                            ("feedforward_hind_scale", feedforward_hind_scale)):
             if not value >= 0:
                 raise ValueError(f"{key} must be >= 0, got {value!r}")
+        if not 0.0 <= feedforward_reset <= 1.0:
+            raise ValueError(f"feedforward_reset must be in [0, 1], got {feedforward_reset!r}")
+        if feedforward_reset and not feedforward_harmonics:
+            raise ValueError("feedforward_reset needs feedforward_harmonics > 0 (there is no pattern to reset)")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -189,7 +201,7 @@ class ReflexLayout:
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
                      muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale),
                      None if feedforward_gain_std is None or not feedforward_harmonics else float(feedforward_gain_std),
-                     fixed)
+                     fixed, float(feedforward_reset), float(feedforward_reset_after))
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -224,6 +236,9 @@ class ReflexLayout:
             add("ff.frequency", 0.9, 0.1, 0.3, 3.0)  # Hz: a horse's walk strides at ~0.8-1 Hz
             if self.feedforward_gain_std is not None:
                 add("ff.gain", 1.0, self.feedforward_gain_std, 0.0, 2.0)  # x the whole pattern
+            if self.feedforward_reset:  # rad: a limb's own clock angle just after its touchdown
+                add("ff.td_fore", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
+                add("ff.td_hind", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
             for m in self.muscle_names:
                 for k in range(1, self.feedforward_harmonics + 1):
                     add(f"{self._pname(m)}.ff.a{k}", 0.0, 0.1, -1.0, 1.0)
@@ -367,6 +382,15 @@ class ReflexLayout:
             gain = x[:, self._index["ff.gain"]][:, None, None]
             a, b = a * gain, b * gain
         return FeedforwardPattern(x[:, self._index["ff.frequency"]].copy(), a, b, phase)
+
+    def touchdown_angles(self, params: np.ndarray) -> np.ndarray:
+        """(N, 4) clock angle, rad, each limb (LIMB_ORDER) restarts from at a touchdown under
+        feedforward_reset: ff.td_fore / ff.td_hind, the same on both sides (a clocked walk's
+        right limbs land half a stride after the left at the same angle of their own clock,
+        which runs pi behind)."""
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        fore, hind = x[:, self._index["ff.td_fore"]], x[:, self._index["ff.td_hind"]]
+        return np.stack([fore if limb.endswith("F") else hind for limb in LIMB_ORDER], axis=1)
 
     def initial_state(self, params: np.ndarray) -> InitialState:
         x = np.atleast_2d(np.asarray(params, dtype=float))

@@ -444,9 +444,25 @@ class _Worker:
         died_at = np.full(n, s.duration)
         rec = _Recorder(n, s.n_control) if record else None
         t_now = 0.0
+        reset = ff is not None and self.layout.feedforward_reset > 0
+        if reset:  # per-limb clock offsets (n, 4), rad: 0 until a touchdown moves them
+            td_angle = self.layout.touchdown_angles(params)
+            side = np.array([np.pi if limb.startswith("R") else 0.0 for limb in LIMBS])
+            offset = np.zeros((n, len(LIMBS)))
+            in_contact = f["sensordata"][:, grf_z_adr] > contact_n
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
-            bias = None if ff is None else ff.at(t_now)
+            if reset:
+                clock = 2 * np.pi * ff.frequency[:, None] * t_now  # (n, 1)
+                contact = f["sensordata"][:, grf_z_adr] > contact_n
+                down = contact & ~in_contact & (t_now >= self.layout.feedforward_reset_after)
+                in_contact = contact
+                if down.any():
+                    pull = np.angle(np.exp(1j * (td_angle - (clock + side + offset))))  # the short way round
+                    offset = np.where(down, offset + self.layout.feedforward_reset * pull, offset)
+                bias = ff.at_angle(clock + ff.phase[None, :] + offset[:, muscle_limb])
+            else:
+                bias = None if ff is None else ff.at(t_now)
             u = excitation(sparse, F, L, bias)
             if swing is not None:
                 stance = f["sensordata"][:, grf_z_adr] > contact_n  # (n, 4), undelayed contact

@@ -243,7 +243,9 @@ def test_feedforward_weight_needs_the_option():
                                                 ("feedforward_harmonics", 1.5, "integer"),
                                                 ("feedforward_scale", -0.1, ">= 0"),
                                                 ("feedforward_hind_scale", -1.0, ">= 0"),
-                                                ("feedforward_fore_scale", "half", "number")])
+                                                ("feedforward_fore_scale", "half", "number"),
+                                                ("feedforward_reset", 1.5, "<= 1"),
+                                                ("feedforward_reset_after", -1.0, ">= 0")])
 def test_feedforward_bad_values_are_named(key, value, reason):
     with pytest.raises(ConfigError) as info:
         campaign_from_dict({"name": "x", "controller": {key: value}})
@@ -546,3 +548,79 @@ def test_gain_search_run_stores_the_gain_it_scored(tmp_path):
     with pytest.raises(ConfigError) as info:
         campaign_from_dict(doc, base_dir=RESULT)
     assert "optimizer.gain_search_steps" in dict(info.value.errors)
+
+
+# ------------------------------------------------------------------------------ touchdown reset
+RESET_START = os.path.join(ROOT, "experiments", "results", "walk_stand10_reset34_start")
+
+
+def test_reset_layout_adds_the_touchdown_angles_and_checks_its_strength(model):
+    """feedforward_reset > 0 adds ff.td_fore and ff.td_hind (the same for left and right limbs in
+    touchdown_angles); it needs a pattern and a strength in [0, 1]; the pattern at a clock angle
+    is the pattern at the time of that angle."""
+    ff = ReflexLayout.from_model(model, feedforward_harmonics=2)
+    reset = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_reset=0.5)
+    assert reset.size == ff.size + 2 and "ff.td_fore" not in ff.names
+    x = reset.mean()
+    x[reset.index("ff.td_fore")], x[reset.index("ff.td_hind")] = 2.0, 1.0
+    assert reset.touchdown_angles(x[None]).tolist() == [[1.0, 2.0, 2.0, 1.0]]  # LH, LF, RF, RH
+    with pytest.raises(ValueError, match="feedforward_reset"):
+        ReflexLayout.from_model(model, feedforward_reset=0.5)
+    with pytest.raises(ValueError, match="feedforward_reset"):
+        ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_reset=1.5)
+    rng = np.random.default_rng(1)
+    coef = [i for i, n in enumerate(ff.names) if ".ff." in n and n != "ff.frequency"]
+    y = ff.mean()
+    y[coef] = rng.uniform(-0.3, 0.3, len(coef))
+    pat = ff.feedforward(y[None])
+    t = 0.37
+    np.testing.assert_allclose(pat.at(t), pat.at_angle(2 * np.pi * pat.frequency[:, None] * t + pat.phase[None, :]))
+    with pytest.raises(ConfigError) as info:
+        campaign_from_dict({"name": "x", "controller": {"feedforward_reset": 0.5}})
+    assert "controller.feedforward_reset" in dict(info.value.errors)
+
+
+def test_reset_restarts_each_limbs_clock_at_its_touchdowns():
+    """With no touchdown after feedforward_reset_after the reset controller is the clocked one
+    bit for bit; from rfade31's 0.29 walk with the touchdown angles its clock has at its steady
+    landings, restarting the clocks at every landing from 2 s keeps the walk within a centimetre
+    of the clocked one for 4 s, and restarting them 1.5 rad away does not."""
+    c = _campaign(os.path.join(RESET_START, "campaign.yaml")).with_value("simulation.duration", 4.0)
+    clocked = c.with_value("controller.feedforward_reset", 0.0)
+    values = read_parameter_file(os.path.join(RESET_START, "best.yaml"))
+
+    def com_x(camp, shift=0.0):
+        lay = layout_from_campaign(camp)
+        v = dict(values)
+        if shift:
+            v["ff.td_fore"] += shift
+            v["ff.td_hind"] += shift
+        x, _, _ = lay.from_dict(v)
+        r = _Worker(settings_from_campaign(camp), lay).run(x[None], record=True)
+        return r["recordings"][0].com[:, 0], r["cost"][0]
+
+    ref, ref_cost = com_x(clocked)
+    late, late_cost = com_x(c.with_value("controller.feedforward_reset_after", 10.0))
+    assert late_cost == ref_cost and np.array_equal(late, ref)
+    same, _ = com_x(c)
+    moved, _ = com_x(c, shift=1.5)
+    n = min(len(ref), len(same), len(moved))
+    assert np.abs(same[:n] - ref[:n]).max() < 0.01
+    assert np.abs(moved[:n] - ref[:n]).max() > 0.01
+
+
+def test_tools_that_read_the_pattern_by_time_refuse_a_reset_pattern():
+    """tools/scale_switch.py and tools/clone_reflexes.py read the pattern by time, which a
+    touchdown-reset pattern is not: they refuse it (exit 2 / ValueError) naming the field."""
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "scale_switch.py"), RESET_START,
+                           "--at", "1", "--scales", "0.2", "--duration", "2"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "controller.feedforward_reset" in proc.stderr
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    try:
+        import clone_reflexes
+    finally:
+        sys.path.pop(0)
+    c = _campaign(os.path.join(RESET_START, "campaign.yaml"))
+    lay = layout_from_campaign(c)
+    with pytest.raises(ValueError, match="controller.feedforward_reset"):
+        clone_reflexes.pattern_at(lay, lay.mean(), np.array([0.0, 0.1]))

@@ -134,6 +134,9 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
 def pattern_at(layout: ReflexLayout, x: np.ndarray, t: np.ndarray) -> np.ndarray | None:
     """The feedforward pattern of parameters x (P,) at times t (T,) s, (T, M) (zeros for a layout
     with the option at scale 0), or None for a layout without it."""
+    if layout.feedforward_reset > 0:
+        raise ValueError("controller.feedforward_reset: a touchdown-reset pattern depends on the landings, "
+                         "not on time alone; cloning it is not supported")
     if not layout.feedforward_harmonics:
         return None
     ff = layout.feedforward(x[None])
