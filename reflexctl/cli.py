@@ -142,6 +142,24 @@ def replay_target(a: argparse.Namespace) -> tuple[Path, Campaign]:
     return params, c
 
 
+def replayed(a: argparse.Namespace, compute):
+    """(parameter file, campaign, compute(campaign, parameter file as str)) for a replaying tool,
+    or None after printing the reason to stderr when the target, campaign or parameters are bad
+    (ConfigError, ParameterFileError, FileNotFoundError) or compute refuses them (ValueError,
+    prefixed with the campaign or target); the tool then exits 2."""
+    from .config import ConfigError
+    from .reflex import ParameterFileError
+
+    try:
+        params, c = replay_target(a)
+        return params, c, compute(c, str(params))
+    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
+        print(err, file=sys.stderr)
+    except ValueError as err:
+        print(f"{a.campaign or a.target}: {err}", file=sys.stderr)
+    return None
+
+
 def _params_of(target: str) -> tuple[Path, str | None]:
     p = Path(target)
     if p.is_dir():

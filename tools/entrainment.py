@@ -20,11 +20,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from reflexctl.cli import ranges_ok, replay_target, replay_target_parser  # noqa: E402
+from reflexctl.cli import ranges_ok, replay_target_parser, replayed  # noqa: E402
 from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.gait import LIMBS, footfalls, limb_strides, stance_mask  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
-from reflexctl.reflex import ParameterFileError, read_parameter_file  # noqa: E402
+from reflexctl.reflex import read_parameter_file  # noqa: E402
 from reflexctl.rollout import Evaluator  # noqa: E402
 
 
@@ -69,12 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     if not ranges_ok(a, {"--factors": min(a.factors) > 0, "--skip": a.skip >= 0}):
         return 2
-    try:
-        params, c = replay_target(a)
-        rows = entrainment_rows(c, str(params), a.factors, a.skip)
-    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
-        print(err, file=sys.stderr)
+    done = replayed(a, lambda c, params: entrainment_rows(c, params, a.factors, a.skip))
+    if done is None:
         return 2
+    params, c, rows = done
     print(f"{params}: {c.simulation.duration:g} s; stride periods of strides after {a.skip:g} s")
     print("  factor  clock s  " + "  ".join(f"{limb:>6s}" for limb in LIMBS) + "  alive")
     for r in rows:

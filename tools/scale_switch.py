@@ -22,10 +22,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from reflexctl.cli import ranges_ok, replay_target, replay_target_parser  # noqa: E402
-from reflexctl.config import ConfigError  # noqa: E402
+from reflexctl.cli import ranges_ok, replay_target_parser, replayed  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
-from reflexctl.reflex import FeedforwardPattern, ParameterFileError, read_parameter_file  # noqa: E402
+from reflexctl.reflex import FeedforwardPattern, read_parameter_file  # noqa: E402
 from reflexctl.rollout import _Worker  # noqa: E402
 from speed_profile import speed_profile  # noqa: E402  (tools/ sibling)
 
@@ -79,15 +78,10 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     if not ranges_ok(a, {"--at": a.at >= 0, "--scales": min(a.scales) >= 0}):
         return 2
-    try:
-        params, c = replay_target(a)
-        rows = switched_rollouts(c, str(params), a.at, a.scales)
-    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
-        print(err, file=sys.stderr)
+    done = replayed(a, lambda c, params: switched_rollouts(c, params, a.at, a.scales))
+    if done is None:
         return 2
-    except ValueError as err:
-        print(f"{a.campaign or a.target}: {err}", file=sys.stderr)
-        return 2
+    params, c, rows = done
     print(f"{params}: pattern at {c.controller.feedforward_scale:g} until {a.at:g} s, then at S; "
           f"{c.simulation.duration:g} s")
     for r in rows:
