@@ -295,6 +295,10 @@ class Optimization:
             "free_parameters": int(self.start.free.sum()), "versions": results.package_versions(),
             "notes": self.start.notes})
 
+    def mean_x(self, st: dict) -> np.ndarray:
+        """(P,) the CMA-ES mean of checkpoint state st in parameter units (bounds clipped)."""
+        return self._x(np.asarray(st["es"].mean)[None])[0]
+
     def _x(self, z: np.ndarray) -> np.ndarray:
         x = np.tile(self.start.x0, (len(z), 1))
         x[:, self.start.free] = self.start.x0[self.start.free] + self.start.s0[self.start.free] * np.asarray(z)
@@ -368,7 +372,7 @@ class Optimization:
             extra["feedforward_scale"] = float(st["best_scale"])
             results.atomic_write(self.dir / "best_campaign.yaml", self._campaign_at(st["best_scale"]).to_yaml())
         self.layout.write_file(self.dir / "best.yaml", st["best_x"], extra={
-            **extra, "mean": self.layout.to_dict(self._x(np.asarray(st["es"].mean)[None])[0]),
+            **extra, "mean": self.layout.to_dict(self.mean_x(st)),
             "std": self.layout.to_dict(self._std(st))})
 
     def _write_reached(self, st: dict, x: np.ndarray, cost: float, measures: dict, scale: float) -> None:

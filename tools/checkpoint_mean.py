@@ -15,7 +15,6 @@ import pickle
 import sys
 from pathlib import Path
 
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from reflexctl.config import ConfigError, load_campaign  # noqa: E402
@@ -30,9 +29,9 @@ def checkpoint_mean(run_dir: Path):
         raise FileNotFoundError(f"{path}: no checkpoint (has the run made a generation?)")
     opt = Optimization(load_campaign(str(run_dir / "campaign.yaml")), run_dir, workers=1, progress=False)
     st = pickle.loads(path.read_bytes())
-    x = opt._x(np.asarray(st["es"].mean)[None])[0]
+    x = opt.mean_x(st)
     extra = {"generation": int(st["generation"])}
-    if opt._fading():
+    if opt.c.optimizer.fade_to is not None:
         extra["feedforward_scale"] = float(st["scale"])
     return opt.layout, x, extra
 
