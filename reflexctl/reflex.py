@@ -13,7 +13,10 @@ native delayed sensors (d_j = the sensed muscle's delay). Pathways:
   on a joint both cross, at 'stand': KL <= 0 (always inhibitory), KF either sign.
 
 Optional length offset (``length_offset``): "free" uses KL (L - L0ref), "rectified" uses
-KL max(0, L - L0ref) with one L0ref per length pathway, as SCONE's MuscleReflex allows.
+KL max(0, L - L0ref) with one L0ref per length pathway, as SCONE's MuscleReflex allows
+(L0ref in [0, 2]; C0, the excitation at L = L0ref, then in [-2, 2]). Only "rectified" adds to
+what the plain form can express: a stretch reflex that is silent below its threshold, which the
+plain form's C0 >= 0 cannot give (tools/rectify.py converts a plain controller exactly).
 
 Gait-state option (``gait_state=True``, NOT the study's controller): every muscle has a second
 set of monosynaptic parameters, ``<muscle>.swing.C0`` / ``.swing.KL`` / ``.swing.KF``, used
@@ -219,13 +222,16 @@ class ReflexLayout:
                 specs.append(ParamSpec(name, mean, std, lo, hi))
 
         specs: list[ParamSpec] = []
+        offset = self.length_offset != "none"
+        # with a length offset C0 is the excitation at L = L0ref, which may lie below 0 or above 1
+        c0_lo, c0_hi = (-2.0, 2.0) if offset else (0.0, 1.0)
         for m in self.muscle_names:
             p = self._pname(m)
-            add(f"{p}.C0", 0.05, 0.05, 0.0, 1.0)
+            add(f"{p}.C0", 0.05, 0.05, c0_lo, c0_hi)
             add(f"{p}.KL", 0.1, 0.1, 0.0, 5.0)
             add(f"{p}.KF", 0.0, 0.1, -5.0, 5.0)
-            if self.length_offset != "none":
-                add(f"{p}.L0", 1.0, 0.05, 0.5, 1.5)
+            if offset:
+                add(f"{p}.L0", 1.0, 0.05, 0.0, 2.0)
         if self.gait_state:
             for m in self.muscle_names:
                 p = self._pname(m)
@@ -247,8 +253,8 @@ class ReflexLayout:
             name = f"{self._pname(self.muscle_names[t])}-{self._pname(self.muscle_names[s])}"
             add(f"{name}.KL", -0.01, 0.05, -5.0, 0.0)
             add(f"{name}.KF", 0.0, 0.05, -5.0, 5.0)
-            if self.length_offset != "none":
-                add(f"{name}.L0", 1.0, 0.05, 0.5, 1.5)
+            if offset:
+                add(f"{name}.L0", 1.0, 0.05, 0.0, 2.0)
         if with_init:
             add("init.forward_speed", speed, max(0.1, 0.1 * abs(speed)), min(0.0, speed), max(5.0, speed + 1.0))
             add("init.pitch", pitch, 0.02, pitch - 0.3, pitch + 0.3)

@@ -181,6 +181,12 @@ def test_layout_length_offset_parameters(model, offset):
     assert g.rectified == (offset == "rectified")
     i = names.index("l_vasti")
     assert g.l0ref[0, i, i] == 1.2 and g.l0ref[0, names.index("r_vasti"), names.index("r_vasti")] == 1.2
+    lo, hi = lay.bounds()
+    # C0 is the excitation at L = L0ref: below 0 it makes a reflex silent until its source is stretched
+    assert (lo[lay.index("vasti.C0")], hi[lay.index("vasti.C0")]) == (-2.0, 2.0)
+    assert (lo[lay.index("glut_med-iliopsoas.L0")], hi[lay.index("glut_med-iliopsoas.L0")]) == (0.0, 2.0)
+    plain = ReflexLayout.from_model(model)
+    assert plain.bounds()[0][plain.index("vasti.C0")] == 0.0 and plain.bounds()[1][plain.index("vasti.C0")] == 1.0
     with pytest.raises(ValueError, match="length_offset"):
         ReflexLayout.from_model(model, length_offset="bogus")
 

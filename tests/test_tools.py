@@ -573,3 +573,40 @@ def test_entrainment_shows_the_fade_walk_strides_at_the_clock_period():
         proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "entrainment.py"), target] + args,
                               capture_output=True, text=True, timeout=120)
         assert proc.returncode == 2 and name in proc.stderr, proc.stderr
+
+
+def test_rectify_converts_the_fade_walk_exactly_and_a_raised_threshold_changes_it(tmp_path):
+    """tools/rectify.py: the fade's 0.29 walk converted to the rectified-length form gives the same
+    excitations (to rounding) and the same trajectory, every threshold lies below the shortest length
+    its source reached, and the std column carries over (thresholds get spreads of their own). The same
+    conversion with thresholds 0.2 above those lengths is not the same controller. A campaign that
+    already has offsets, or a negative margin, exits 2 and writes nothing."""
+    rect = _tool("rectify")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand10_rfade31_s0285")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 1.5)
+    rc, rlay, xr, s = rect.rectify(c, os.path.join(walk, "best.yaml"), margin=0.01)
+    assert s["max_excitation_diff"] < 1e-12 and s["parted_at"] is None and s["fell"] == (False, False)
+    assert rc.controller.length_offset == "rectified" and rlay.length_offset == "rectified"
+    lay = layout_from_campaign(c)
+    x = lay.from_dict(read_parameter_file(os.path.join(walk, "best.yaml")))[0]
+    worker = _Worker(settings_from_campaign(c), lay)
+    rec = worker.run(x[None], record=True)["recordings"][0]
+    shortest = rec.fibre_length.min(axis=0)
+    g = rlay.gains(xr[None])
+    mask = rlay.pathway_mask()
+    for t, src in zip(*np.nonzero(mask)):
+        assert g.l0ref[0, t, src] <= shortest[src] - 0.01 + 1e-12
+    assert set(s["std"]) == set(rlay.names) and all(0.002 <= s["std"][n] <= 0.05 for n in rlay.names if n.endswith(".L0"))
+    raised = rect.rectified_vector(lay, rlay, x, shortest + 0.2, margin=0.0)
+    F = np.zeros((1, len(shortest)))
+    L = rec.fibre_length[len(rec.time) // 2][None]
+    assert np.abs(excitation(rlay.gains(raised[None]), F, L) - excitation(g, F, L)).max() > 1e-3
+    out = tmp_path / "r.yaml"
+    cases = [([walk, str(out), "--margin", "-0.1"], "--margin"),
+             ([os.path.join(EXPERIMENTS, "results", "walk_stand10_rect36_start"), str(out), "--duration", "1.5"],
+              "controller.length_offset")]
+    for args, name in cases:
+        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "rectify.py")] + args,
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
+        assert not out.exists()
