@@ -687,6 +687,11 @@ class OptimizerConfig:
     (rise over run, + downhill; the campaign's own start stays level; drawn with the starts, so
     redrawn with them), so that a gait must regulate its speed: session 17's fade walks fell
     within 3-10 s on a 0.2 % grade either way (default 0: level ground; needs robust_starts >= 2).
+    robust_frequency_sd: > 0 also runs each perturbed start's feedforward clock at ff.frequency x
+    (1 + N(0, robust_frequency_sd)) (drawn with the starts, on a stream of its own), so that a hybrid
+    walk must live on a clock a little off its own: session 17 found every fade walk strides at its
+    clock's period and dies within ~1 % of it, and a pure gait has no clock (default 0; needs
+    robust_starts >= 2 and controller.feedforward_harmonics > 0).
     fade_to: a continuous fade of the feedforward pattern within one run (null: off). The run
     starts at controller.feedforward_scale; every generation whose best cost is at most
     fade_below moves the scale fade_step lower, down to fade_to, keeping the CMA-ES state
@@ -727,6 +732,7 @@ class OptimizerConfig:
     robust_seed: int = _leaf(0, _integer(ge=0))
     robust_redraw: bool = _leaf(False, _boolean)
     robust_grade_sd: float = _leaf(0.0, _number(ge=0.0, le=0.2))  # rise over run
+    robust_frequency_sd: float = _leaf(0.0, _number(ge=0.0, le=0.2))  # relative, of ff.frequency
     fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
     fade_step: float = _leaf(0.005, _number(gt=0.0))
     fade_below: float | None = _leaf(None, _number(nullable=True))
@@ -1040,6 +1046,12 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if opt.robust_grade_sd > 0 and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.robust_grade_sd"),
                      "needs optimizer.robust_starts >= 2 (only the perturbed starts are put on a slope)")
+    if opt.robust_frequency_sd > 0 and opt.robust_starts < 2:
+        problems.add(_join(key, "optimizer.robust_frequency_sd"),
+                     "needs optimizer.robust_starts >= 2 (only the perturbed starts run on another clock)")
+    if opt.robust_frequency_sd > 0 and ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "optimizer.robust_frequency_sd"),
+                     "needs controller.feedforward_harmonics > 0 (there is no clock to change)")
     if opt.gain_search_steps > 0 and not ctrl.feedforward_gain:
         problems.add(_join(key, "optimizer.gain_search_steps"),
                      "needs controller.feedforward_gain (the search is over ff.gain)")

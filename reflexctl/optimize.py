@@ -183,6 +183,20 @@ def start_grades(c: Campaign, generation: int | None = None) -> np.ndarray | Non
     return g
 
 
+def start_frequency_factors(c: Campaign, generation: int | None = None) -> np.ndarray | None:
+    """(K,) factor on ff.frequency of each of the K robust starts (optimizer.robust_frequency_sd):
+    1 for start 0, 1 + normal draws for the others, from robust_seed (or robust_seed and the
+    generation) on a stream of their own, so the other perturbations are unchanged by it. None
+    when the sd is 0."""
+    o = c.optimizer
+    if o.robust_frequency_sd <= 0:
+        return None
+    seed = [o.robust_seed, 2] if generation is None else [o.robust_seed, int(generation), 2]
+    f = 1.0 + np.random.default_rng(seed).standard_normal(o.robust_starts) * o.robust_frequency_sd
+    f[0] = 1.0
+    return f
+
+
 def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets: np.ndarray,
                     factors: np.ndarray | None = None, grades: np.ndarray | None = None) -> EvaluationResult:
     """Each (N, P) candidate from every start of the (K, P) offsets (bounds clipped); cost, terms
@@ -274,6 +288,7 @@ class Optimization:
         self.progress = progress
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
         self.grades = start_grades(campaign)  # (K,) or None (level ground)
+        self.clock_factors = start_frequency_factors(campaign)  # (K,) or None (every start on its own clock)
         # (P,) the pattern coefficients <muscle>.ff.a<k> / .ff.b<k>, which the pattern is linear in
         self.pattern_coefficients = np.array([".ff.a" in n or ".ff.b" in n for n in self.layout.names], dtype=bool)
         self.gain_index = self.layout.index("ff.gain") if "ff.gain" in self.layout.names else None
@@ -397,6 +412,17 @@ class Optimization:
         f[:, self.pattern_coefficients] = (at / scale)[:, None]
         return f
 
+    def _start_factors(self, scale: float | None) -> np.ndarray | None:
+        """(K, P) row factors of every start: the fade margin's (at ``scale``; None: no margin)
+        times the clock factors of optimizer.robust_frequency_sd on ff.frequency; None if neither."""
+        f = None if scale is None else self._margin_factors(scale)
+        if self.clock_factors is None:
+            return f
+        if f is None:
+            f = np.ones((len(self.offsets), self.layout.size))
+        f[:, self.layout.index("ff.frequency")] *= self.clock_factors
+        return f
+
     def _fade_step(self, st: dict, costs: np.ndarray) -> bool:
         """Lower st["scale"] one fade_step when optimizer.fade_count of this generation's (N,) costs
         met fade_below (the best alone by default)."""
@@ -442,14 +468,16 @@ class Optimization:
                 if o.robust_redraw:
                     self.offsets = start_perturbations(self.c, self.layout, st["generation"] + 1)
                     self.grades = start_grades(self.c, st["generation"] + 1)
+                    self.clock_factors = start_frequency_factors(self.c, st["generation"] + 1)
                 z = np.array(es.ask())
                 x = self._x(z)
                 if o.gain_search_steps:
                     res, x, rolled = gain_search(
-                        lambda rows: evaluate_robust(ev, self.layout, rows, self.offsets, grades=self.grades), self.layout, x,
+                        lambda rows: evaluate_robust(ev, self.layout, rows, self.offsets, self._start_factors(None),
+                                                     self.grades), self.layout, x,
                         o.gain_search_steps, o.gain_search_floor, o.gain_search_gait)
                 else:
-                    res = evaluate_robust(ev, self.layout, x, self.offsets, self._margin_factors(st["scale"]), self.grades)
+                    res = evaluate_robust(ev, self.layout, x, self.offsets, self._start_factors(st["scale"]), self.grades)
                     rolled = len(z)
                 costs = np.where(np.isfinite(res.cost), res.cost, 1e9)
                 es.tell(list(z), list(costs))

@@ -499,3 +499,55 @@ def test_robust_grades_put_the_perturbed_starts_on_slopes(tmp_path):
     with pytest.raises(ConfigError) as info:
         _campaign(tmp_path, robust_starts=2, robust_grade_sd=-0.01)
     assert "optimizer.robust_grade_sd" in dict(info.value.errors)
+
+
+def _ff_campaign(tmp_path, controller=None, **opt):
+    return campaign_from_dict({"name": "t", "simulation": {"duration": 0.25},
+                               "controller": {"feedforward_harmonics": 1, **(controller or {})},
+                               "optimizer": {"population": 5, "max_generations": 2, "seed": 7, **opt},
+                               "workers": 1}, base_dir=tmp_path)
+
+
+def test_robust_frequency_runs_the_perturbed_starts_on_other_clocks(tmp_path):
+    """optimizer.robust_frequency_sd: start 0 keeps its clock, start k runs at ff.frequency x
+    (1 + N(0, sd)) from a stream of its own (the other perturbations unchanged), redrawn per
+    generation; the rolled-out rows carry exactly that frequency and nothing else changes; a run's
+    scores differ from one without it; it needs robust_starts >= 2 and a feedforward pattern."""
+    from reflexctl.config import ConfigError
+    from reflexctl.optimize import evaluate_robust, layout_from_campaign, start_frequency_factors, start_perturbations
+    from reflexctl.rollout import EvaluationResult
+
+    plain = _ff_campaign(tmp_path, robust_starts=3, robust_redraw=True)
+    clocked = _ff_campaign(tmp_path, robust_starts=3, robust_redraw=True, robust_frequency_sd=0.03)
+    assert start_frequency_factors(plain) is None
+    f1, f2 = start_frequency_factors(clocked, 1), start_frequency_factors(clocked, 2)
+    assert f1.shape == (3,) and f1[0] == 1.0 and np.all(f1[1:] != 1.0) and not np.array_equal(f1, f2)
+    np.testing.assert_array_equal(f1, start_frequency_factors(clocked, 1))
+    lay = layout_from_campaign(clocked)
+    np.testing.assert_array_equal(start_perturbations(clocked, lay, 1), start_perturbations(plain, lay, 1))
+
+    class Capture:
+        def evaluate(self, rows, grades=None):
+            self.rows = rows
+            z = np.zeros(len(rows))
+            return EvaluationResult(z, {}, np.zeros(len(rows), bool), z)
+
+    opt = Optimization(clocked, tmp_path / "c", progress=False)
+    x = lay.mean()[None]
+    ev = Capture()
+    evaluate_robust(ev, lay, x, opt.offsets, opt._start_factors(None))
+    k = lay.index("ff.frequency")
+    np.testing.assert_allclose(ev.rows[:, k], x[0, k] * opt.clock_factors, rtol=0, atol=1e-15)
+    others = np.ones(lay.size, bool)
+    others[k] = False
+    np.testing.assert_array_equal(ev.rows[:, others], lay.clip(x + opt.offsets)[:, others])
+    a = read_history(Optimization(plain, tmp_path / "p", progress=False).run() and tmp_path / "p" / "history.csv")
+    b = read_history(opt.run() and tmp_path / "c" / "history.csv")
+    assert [r["median"] for r in a] != [r["median"] for r in b]
+    for bad in ({"robust_frequency_sd": 0.01}, {"robust_starts": 2, "robust_frequency_sd": 0.5}):
+        with pytest.raises(ConfigError) as info:
+            _ff_campaign(tmp_path, **bad)
+        assert "optimizer.robust_frequency_sd" in dict(info.value.errors)
+    with pytest.raises(ConfigError) as info:
+        _campaign(tmp_path, robust_starts=2, robust_frequency_sd=0.01)
+    assert "optimizer.robust_frequency_sd" in dict(info.value.errors)
