@@ -561,6 +561,13 @@ class ControllerConfig:
     r = 0.05, while its steady landings lie within ~0.05 rad of one angle). Session 17 found every clocked walk
     of the fade striding at exactly the clock's period. Still NOT the study's controller; at
     feedforward_scale 0 it is the pure controller exactly.
+    feedforward_pll: k (1/s, default 0: off) times the pattern by the body continuously instead (a
+    phase-locked loop): from feedforward_pll_after (s) on, each limb's clock angle is pulled at rate
+    k x (the short way round) toward its hoof's own phase, atan2(-v / (2 pi f), x - ff.pll_x_<girdle>)
+    + ff.pll_phase_<girdle>, with x and v the hoof's fore-aft position and velocity relative to the
+    whole-body COM (m, m/s; undelayed, a scaffold's signal, not a sensor model) and f = ff.frequency.
+    A walk that speeds up then also strides faster. Not with feedforward_reset; NOT the study's
+    controller; at feedforward_scale 0 it is the pure controller exactly.
     free: glob patterns over parameter names to optimise (a pattern starting
     with "!" excludes, e.g. ["*", "!*-*"] frees all but the antagonistic pathways); the others are
     held at their initial value.
@@ -587,6 +594,8 @@ class ControllerConfig:
     feedforward_gain: bool = _leaf(False, _boolean)
     feedforward_reset: float = _leaf(0.0, _number(ge=0.0, le=1.0))
     feedforward_reset_after: float = _leaf(0.0, _number(ge=0.0))  # s
+    feedforward_pll: float = _leaf(0.0, _number(ge=0.0, le=100.0))  # 1/s
+    feedforward_pll_after: float = _leaf(0.0, _number(ge=0.0))  # s
     feedforward_gain_std: float = _leaf(0.02, _number(gt=0.0, le=1.0))
 
 
@@ -1037,6 +1046,12 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if ctrl.feedforward_reset and ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "controller.feedforward_reset"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to reset)")
+    if ctrl.feedforward_pll and ctrl.feedforward_harmonics == 0:
+        problems.add(_join(key, "controller.feedforward_pll"),
+                     "needs controller.feedforward_harmonics > 0 (there is no pattern to time)")
+    if ctrl.feedforward_pll and ctrl.feedforward_reset:
+        problems.add(_join(key, "controller.feedforward_pll"),
+                     "cannot be combined with controller.feedforward_reset (two ways of timing the pattern)")
     if ctrl.feedforward_gain and opt.fade_to is not None:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")

@@ -100,7 +100,9 @@ def layout_from_campaign(c: Campaign, feedforward_scale: float | None = None) ->
                                    feedforward_gain_std=(c.controller.feedforward_gain_std
                                                          if c.controller.feedforward_gain else None),
                                    feedforward_reset=c.controller.feedforward_reset,
-                                   feedforward_reset_after=c.controller.feedforward_reset_after)
+                                   feedforward_reset_after=c.controller.feedforward_reset_after,
+                                   feedforward_pll=c.controller.feedforward_pll,
+                                   feedforward_pll_after=c.controller.feedforward_pll_after)
 
 
 @dataclass

@@ -163,6 +163,8 @@ class ReflexLayout:
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
     feedforward_reset: float = 0.0  # 0..1: how far each limb's clock is pulled to ff.td_fore / ff.td_hind at a touchdown
     feedforward_reset_after: float = 0.0  # s: touchdowns before this time leave the clocks alone
+    feedforward_pll: float = 0.0  # 1/s: how fast each limb's clock is pulled to its hoof's own phase (0: off)
+    feedforward_pll_after: float = 0.0  # s: the pull starts at this time
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -176,7 +178,8 @@ class ReflexLayout:
                    feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
                    feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0,
                    feedforward_gain_std: float | None = None, feedforward_reset: float = 0.0,
-                   feedforward_reset_after: float = 0.0) -> "ReflexLayout":
+                   feedforward_reset_after: float = 0.0, feedforward_pll: float = 0.0,
+                   feedforward_pll_after: float = 0.0) -> "ReflexLayout":
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -192,6 +195,12 @@ class ReflexLayout:
             raise ValueError(f"feedforward_reset must be in [0, 1], got {feedforward_reset!r}")
         if feedforward_reset and not feedforward_harmonics:
             raise ValueError("feedforward_reset needs feedforward_harmonics > 0 (there is no pattern to reset)")
+        if not feedforward_pll >= 0:
+            raise ValueError(f"feedforward_pll must be >= 0, got {feedforward_pll!r}")
+        if feedforward_pll and not feedforward_harmonics:
+            raise ValueError("feedforward_pll needs feedforward_harmonics > 0 (there is no pattern to time)")
+        if feedforward_pll and feedforward_reset:
+            raise ValueError("feedforward_pll and feedforward_reset are two ways of timing the pattern: use one")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -204,7 +213,8 @@ class ReflexLayout:
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
                      muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale),
                      None if feedforward_gain_std is None or not feedforward_harmonics else float(feedforward_gain_std),
-                     fixed, float(feedforward_reset), float(feedforward_reset_after))
+                     fixed, float(feedforward_reset), float(feedforward_reset_after), float(feedforward_pll),
+                     float(feedforward_pll_after))
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -245,6 +255,10 @@ class ReflexLayout:
             if self.feedforward_reset:  # rad: a limb's own clock angle just after its touchdown
                 add("ff.td_fore", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
                 add("ff.td_hind", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
+            if self.feedforward_pll:  # the hoof-phase estimate's centre (m) and offset (rad) per girdle
+                for girdle in ("fore", "hind"):
+                    add(f"ff.pll_x_{girdle}", 0.0, 0.02, -1.0, 1.0)
+                    add(f"ff.pll_phase_{girdle}", 0.0, 0.1, -4 * np.pi, 4 * np.pi)
             for m in self.muscle_names:
                 for k in range(1, self.feedforward_harmonics + 1):
                     add(f"{self._pname(m)}.ff.a{k}", 0.0, 0.1, -1.0, 1.0)
@@ -397,6 +411,16 @@ class ReflexLayout:
         x = np.atleast_2d(np.asarray(params, dtype=float))
         fore, hind = x[:, self._index["ff.td_fore"]], x[:, self._index["ff.td_hind"]]
         return np.stack([fore if limb.endswith("F") else hind for limb in LIMB_ORDER], axis=1)
+
+    def pll_parameters(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """((N, 4) hoof-phase centre, m, (N, 4) phase offset, rad) of each limb (LIMB_ORDER) under
+        feedforward_pll: ff.pll_x_fore / _hind and ff.pll_phase_fore / _hind, shared by both sides."""
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        col = lambda name: x[:, self._index[name]]  # noqa: E731
+        fore = [limb.endswith("F") for limb in LIMB_ORDER]
+        centre = np.stack([col("ff.pll_x_fore") if f else col("ff.pll_x_hind") for f in fore], axis=1)
+        shift = np.stack([col("ff.pll_phase_fore") if f else col("ff.pll_phase_hind") for f in fore], axis=1)
+        return centre, shift
 
     def initial_state(self, params: np.ndarray) -> InitialState:
         x = np.atleast_2d(np.asarray(params, dtype=float))

@@ -445,11 +445,17 @@ class _Worker:
         rec = _Recorder(n, s.n_control) if record else None
         t_now = 0.0
         reset = ff is not None and self.layout.feedforward_reset > 0
-        if reset:  # per-limb clock offsets (n, 4), rad: 0 until a touchdown moves them
-            td_angle = self.layout.touchdown_angles(params)
+        pll = ff is not None and self.layout.feedforward_pll > 0
+        if reset or pll:  # per-limb clock offsets (n, 4), rad: 0 until a touchdown or the loop moves them
             side = np.array([np.pi if limb.startswith("R") else 0.0 for limb in LIMBS])
             offset = np.zeros((n, len(LIMBS)))
+        if reset:
+            td_angle = self.layout.touchdown_angles(params)
             in_contact = f["sensordata"][:, grf_z_adr] > contact_n
+        if pll:
+            pll_centre, pll_shift = self.layout.pll_parameters(params)
+            dt_c = s.dt * s.control_steps
+            hoof_rel = f["xpos"][:, self.hoof_body, 0] - f["subtree_com"][:, 0, 0][:, None]  # (n, 4) m
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
             if reset:
@@ -460,6 +466,15 @@ class _Worker:
                 if down.any():
                     pull = np.angle(np.exp(1j * (td_angle - (clock + side + offset))))  # the short way round
                     offset = np.where(down, offset + self.layout.feedforward_reset * pull, offset)
+                bias = ff.at_angle(clock + ff.phase[None, :] + offset[:, muscle_limb])
+            elif pll:
+                clock = 2 * np.pi * ff.frequency[:, None] * t_now  # (n, 1)
+                rel = f["xpos"][:, self.hoof_body, 0] - f["subtree_com"][:, 0, 0][:, None]
+                vel, hoof_rel = (rel - hoof_rel) / dt_c, rel
+                if t_now >= self.layout.feedforward_pll_after:
+                    hoof_phase = np.arctan2(-vel / (2 * np.pi * ff.frequency[:, None]), rel - pll_centre) + pll_shift
+                    pull = np.angle(np.exp(1j * (hoof_phase - (clock + side + offset))))
+                    offset = offset + self.layout.feedforward_pll * dt_c * pull
                 bias = ff.at_angle(clock + ff.phase[None, :] + offset[:, muscle_limb])
             else:
                 bias = None if ff is None else ff.at(t_now)

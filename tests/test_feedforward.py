@@ -624,3 +624,113 @@ def test_tools_that_read_the_pattern_by_time_refuse_a_reset_pattern():
     lay = layout_from_campaign(c)
     with pytest.raises(ValueError, match="controller.feedforward_reset"):
         clone_reflexes.pattern_at(lay, lay.mean(), np.array([0.0, 0.1]))
+
+
+# ------------------------------------------------------------------------------ hoof-phase loop (PLL)
+PLL_START = os.path.join(ROOT, "experiments", "results", "walk_stand10_pll38_start")
+CLOCKED_WALK = os.path.join(ROOT, "experiments", "results", "walk_stand10_rfade31_s0285")
+
+
+def test_pll_layout_adds_the_hoof_phase_parameters_and_checks_its_options(model):
+    """feedforward_pll > 0 adds ff.pll_x_fore / _hind (m) and ff.pll_phase_fore / _hind (rad), the
+    same for left and right limbs; it needs a pattern, cannot be combined with the touchdown reset,
+    and a bad gain is named by the campaign loader."""
+    ff = ReflexLayout.from_model(model, feedforward_harmonics=2)
+    pll = ReflexLayout.from_model(model, feedforward_harmonics=2, feedforward_pll=1.0)
+    assert pll.size == ff.size + 4 and "ff.pll_x_fore" not in ff.names
+    x = pll.mean()
+    x[pll.index("ff.pll_x_fore")], x[pll.index("ff.pll_x_hind")] = 0.3, -0.4
+    x[pll.index("ff.pll_phase_fore")], x[pll.index("ff.pll_phase_hind")] = 2.0, 1.0
+    centre, shift = pll.pll_parameters(x[None])
+    assert centre.tolist() == [[-0.4, 0.3, 0.3, -0.4]] and shift.tolist() == [[1.0, 2.0, 2.0, 1.0]]  # LH LF RF RH
+    for kw, match in (({"feedforward_pll": 1.0}, "feedforward_pll needs"),
+                      ({"feedforward_harmonics": 2, "feedforward_pll": 1.0, "feedforward_reset": 0.5}, "use one"),
+                      ({"feedforward_harmonics": 2, "feedforward_pll": -1.0}, ">= 0")):
+        with pytest.raises(ValueError, match=match):
+            ReflexLayout.from_model(model, **kw)
+    for ctrl, field in (({"feedforward_pll": 1.0}, "controller.feedforward_pll"),
+                        ({"feedforward_harmonics": 2, "feedforward_pll": 1.0, "feedforward_reset": 1.0},
+                         "controller.feedforward_pll"),
+                        ({"feedforward_harmonics": 2, "feedforward_pll": -0.5}, "controller.feedforward_pll")):
+        with pytest.raises(ConfigError) as info:
+            campaign_from_dict({"name": "x", "controller": ctrl})
+        assert field in dict(info.value.errors)
+
+
+def test_pll_is_the_clocked_walk_until_it_starts_and_then_times_the_pattern_by_the_hooves():
+    """Before feedforward_pll_after the loop leaves the clocks alone: bit for bit the clocked walk
+    (and for the whole run when it starts after the end). Once on, a loop whose hoof-phase offsets
+    are calibrated on the walk (tools/pll_calibrate.py) stays within a few cm of the clocked walk
+    for 1.5 s, one with the offsets 1.5 rad off pulls the pattern away and leaves it."""
+    c = _campaign(os.path.join(PLL_START, "campaign.yaml")).with_value("simulation.duration", 3.5)
+    values = read_parameter_file(os.path.join(PLL_START, "best.yaml"))
+
+    def run(camp, shift=0.0):
+        lay = layout_from_campaign(camp)
+        v = dict(values)
+        v["ff.pll_phase_fore"] += shift
+        v["ff.pll_phase_hind"] += shift
+        x, _, _ = lay.from_dict(v)
+        r = _Worker(settings_from_campaign(camp), lay).run(x[None], record=True)
+        return r["recordings"][0]
+
+    clocked = run(c.with_value("controller.feedforward_pll", 0.0))
+    never = run(c.with_value("controller.feedforward_pll_after", 10.0))
+    assert np.array_equal(never.qpos, clocked.qpos)
+    fast = c.with_value("controller.feedforward_pll", 5.0)
+    same, off = run(fast), run(fast, shift=1.5)
+    t = clocked.time
+    n = min(len(t), len(same.time), len(off.time))
+    before = t[:n] < 2.0
+    for r in (same, off):
+        assert np.array_equal(r.qpos[:n][before], clocked.qpos[:n][before])
+    window = (t[:n] >= 2.0) & (t[:n] <= 3.5)
+    d_same = np.abs(same.com[:n, 0] - clocked.com[:n, 0])[window].max()
+    d_off = np.abs(off.com[:n, 0] - clocked.com[:n, 0])[window].max()
+    assert d_same < 0.05 and d_off > 3 * d_same, (d_same, d_off)
+
+
+def test_pll_calibrate_finds_the_hoof_phase_of_the_clocked_walk(tmp_path):
+    """tools/pll_calibrate.py on rfade31's 0.29 walk: the forelimb hooves move about a centre ahead
+    of the COM and the hind ones behind it, and with the calibrated offsets the hoof phase follows
+    the clock angle to within ~0.5 rad rms (a skewed stride: slow stance, fast swing); OUT replays
+    under the PLL campaign. A source without a clock, or a campaign without the loop, exits 2 and
+    writes nothing."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    try:
+        import pll_calibrate
+    finally:
+        sys.path.pop(0)
+    src = _campaign(os.path.join(CLOCKED_WALK, "campaign.yaml"))
+    pll_c = _campaign(os.path.join(PLL_START, "campaign.yaml")).with_value("simulation.duration", 4.0)
+    lay, xp, std, s = pll_calibrate.calibrate(src, os.path.join(CLOCKED_WALK, "best.yaml"), pll_c)
+    v = s["values"]
+    assert v["ff.pll_x_fore"] > 0.1 and v["ff.pll_x_hind"] < -0.1
+    assert all(0.05 < d < 0.7 for d in s["deviation"].values()), s["deviation"]
+    assert set(std) >= set(v) and lay.feedforward_pll > 0
+    out = tmp_path / "p.yaml"
+    cases = [([os.path.join(ROOT, "experiments", "results", "walk_sup_st20"), str(out), "--pll-campaign",
+               os.path.join(PLL_START, "campaign.yaml")], "controller.feedforward_harmonics"),
+             ([CLOCKED_WALK, str(out), "--pll-campaign", os.path.join(CLOCKED_WALK, "campaign.yaml")],
+              "controller.feedforward_pll")]
+    for args, name in cases:
+        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "pll_calibrate.py")] + args,
+                              capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
+        assert not out.exists()
+
+
+def test_tools_that_read_the_pattern_by_time_refuse_a_pll_pattern():
+    """tools/scale_switch.py and tools/clone_reflexes.py read the pattern by time, which a
+    hoof-timed pattern is not: they refuse it naming controller.feedforward_pll."""
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "scale_switch.py"), PLL_START,
+                           "--at", "1", "--scales", "0.2", "--duration", "2"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "controller.feedforward_pll" in proc.stderr
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    try:
+        import clone_reflexes
+    finally:
+        sys.path.pop(0)
+    lay = layout_from_campaign(_campaign(os.path.join(PLL_START, "campaign.yaml")))
+    with pytest.raises(ValueError, match="controller.feedforward_pll"):
+        clone_reflexes.pattern_at(lay, lay.mean(), np.array([0.0, 0.1]))

@@ -51,7 +51,7 @@ import yaml  # noqa: E402
 from scipy.optimize import lsq_linear  # noqa: E402
 
 from horse_mjcf import LIMB_ORDER  # noqa: E402
-from reflexctl.cli import _campaign, _params_of, model_names  # noqa: E402
+from reflexctl.cli import _campaign, _params_of, campaign_for_output, model_names  # noqa: E402
 from reflexctl.config import ConfigError, campaign_from_dict, format_errors  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
 from reflexctl.reflex import ReflexLayout, excitation, read_parameter_file  # noqa: E402
@@ -137,6 +137,9 @@ def pattern_at(layout: ReflexLayout, x: np.ndarray, t: np.ndarray) -> np.ndarray
     if layout.feedforward_reset > 0:
         raise ValueError("controller.feedforward_reset: a touchdown-reset pattern depends on the landings, "
                          "not on time alone; cloning it is not supported")
+    if layout.feedforward_pll > 0:
+        raise ValueError("controller.feedforward_pll: a body-timed pattern depends on the hoof motion, "
+                         "not on time alone; cloning it is not supported")
     if not layout.feedforward_harmonics:
         return None
     ff = layout.feedforward(x[None])
@@ -194,19 +197,7 @@ def pure_campaign(path: str, keep_state: bool = False):
     """The pure campaign validated without its controller.init_file and (unless keep_state)
     initial_state.state_file, which this tool writes, so they may not exist yet (the fit needs
     neither); and whether it starts from a state file."""
-    with open(path, encoding="utf-8") as fh:
-        raw = yaml.safe_load(fh)
-    if not isinstance(raw, dict):
-        return _campaign(path), False  # let the loader name the problem
-    ctrl = raw.get("controller") if isinstance(raw.get("controller"), dict) else {}
-    init = (raw.get("simulation") or {}).get("initial_state") if isinstance(raw.get("simulation"), dict) else None
-    from_state = isinstance(init, dict) and init.get("state_file") is not None
-    raw = {**raw, "controller": {k: v for k, v in ctrl.items() if k != "init_file"}}
-    if isinstance(init, dict) and not keep_state:
-        raw["simulation"] = {**raw["simulation"], "initial_state": {k: v for k, v in init.items() if k != "state_file"}}
-    muscles, joints = model_names()
-    return (campaign_from_dict(raw, file=str(path), base_dir=Path(path).resolve().parent, muscles=muscles,
-                               joints=joints), from_state)
+    return campaign_for_output(path, keep_state)
 
 
 def main(argv: list[str] | None = None) -> int:

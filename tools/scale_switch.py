@@ -51,6 +51,8 @@ def switched_rollouts(campaign, params_path: str, switch_time: float, scales: li
                          "(feedforward_harmonics 0 or feedforward_scale 0)")
     if campaign.controller.feedforward_reset > 0:
         raise ValueError("controller.feedforward_reset: switching a touchdown-reset pattern is not supported")
+    if campaign.controller.feedforward_pll > 0:
+        raise ValueError("controller.feedforward_pll: switching a body-timed pattern is not supported")
     if switch_time < 0 or any(s < 0 for s in scales):
         raise ValueError("the switch time and the scales must be >= 0")
     layout = layout_from_campaign(campaign)
