@@ -610,3 +610,26 @@ def test_rectify_converts_the_fade_walk_exactly_and_a_raised_threshold_changes_i
                               capture_output=True, text=True, timeout=120)
         assert proc.returncode == 2 and name in proc.stderr, proc.stderr
         assert not out.exists()
+
+
+def test_pattern_knockout_finds_the_groups_the_fade_walk_needs():
+    """tools/pattern_knockout.py on rfade31's 0.29 walk (4 s): as it is it walks; without the
+    triceps_long pattern it falls within a second, without rect_fem's it walks on; the amplitude
+    reported is the pattern's own (the scale included); a pure controller exits 2 naming
+    controller.feedforward_harmonics, and a fraction of 1 exits 2."""
+    ko = _tool("pattern_knockout")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand10_rfade31_s0285")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 4.0)
+    whole, rows = ko.knockout_rows(c, os.path.join(walk, "best.yaml"))
+    assert not whole["fell"]
+    by = {r["group"]: r for r in rows}
+    assert len(by) == 25 and by["triceps_long"]["fell"] and by["triceps_long"]["time_simulated"] < 1.0
+    assert not by["rect_fem"]["fell"]
+    assert [r["time_simulated"] for r in rows] == sorted(r["time_simulated"] for r in rows)
+    assert 0.1 < by["triceps_long"]["amplitude"] < 1.0
+    for args, name in ((["--duration", "3"], "controller.feedforward_harmonics"), (["--fraction", "1"], "--fraction")):
+        target = os.path.join(EXPERIMENTS, "results", "walk_sup_st20" if name.startswith("controller") else
+                              "walk_stand10_rfade31_s0285")
+        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "pattern_knockout.py"), target] + args,
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
