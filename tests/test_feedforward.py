@@ -609,20 +609,21 @@ def test_reset_restarts_each_limbs_clock_at_its_touchdowns():
     assert np.abs(moved[:n] - ref[:n]).max() > 0.01
 
 
-def test_tools_that_read_the_pattern_by_time_refuse_a_reset_pattern():
+@pytest.mark.parametrize("start, field", [
+    (os.path.join(ROOT, "experiments", "results", "walk_stand10_reset34_start"), "controller.feedforward_reset"),
+    (os.path.join(ROOT, "experiments", "results", "walk_stand10_pll38_start"), "controller.feedforward_pll")])
+def test_tools_that_read_the_pattern_by_time_refuse_a_body_timed_pattern(start, field, tool_refuses):
     """tools/scale_switch.py and tools/clone_reflexes.py read the pattern by time, which a
-    touchdown-reset pattern is not: they refuse it (exit 2 / ValueError) naming the field."""
-    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "scale_switch.py"), RESET_START,
-                           "--at", "1", "--scales", "0.2", "--duration", "2"], capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 2 and "controller.feedforward_reset" in proc.stderr
+    touchdown-reset or hoof-timed (PLL) pattern is not: they refuse it (exit 2 / ValueError)
+    naming the field."""
+    tool_refuses("scale_switch", [start, "--at", "1", "--scales", "0.2", "--duration", "2"], field)
     sys.path.insert(0, os.path.join(ROOT, "tools"))
     try:
         import clone_reflexes
     finally:
         sys.path.pop(0)
-    c = _campaign(os.path.join(RESET_START, "campaign.yaml"))
-    lay = layout_from_campaign(c)
-    with pytest.raises(ValueError, match="controller.feedforward_reset"):
+    lay = layout_from_campaign(_campaign(os.path.join(start, "campaign.yaml")))
+    with pytest.raises(ValueError, match=field):
         clone_reflexes.pattern_at(lay, lay.mean(), np.array([0.0, 0.1]))
 
 
@@ -690,7 +691,7 @@ def test_pll_is_the_clocked_walk_until_it_starts_and_then_times_the_pattern_by_t
     assert d_same < 0.05 and d_off > 3 * d_same, (d_same, d_off)
 
 
-def test_pll_calibrate_finds_the_hoof_phase_of_the_clocked_walk(tmp_path):
+def test_pll_calibrate_finds_the_hoof_phase_of_the_clocked_walk(tmp_path, tool_refuses):
     """tools/pll_calibrate.py on rfade31's 0.29 walk: the forelimb hooves move about a centre ahead
     of the COM and the hind ones behind it, and with the calibrated offsets the hoof phase follows
     the clock angle to within ~0.5 rad rms (a skewed stride: slow stance, fast swing); OUT replays
@@ -714,23 +715,4 @@ def test_pll_calibrate_finds_the_hoof_phase_of_the_clocked_walk(tmp_path):
              ([CLOCKED_WALK, str(out), "--pll-campaign", os.path.join(CLOCKED_WALK, "campaign.yaml")],
               "controller.feedforward_pll")]
     for args, name in cases:
-        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "pll_calibrate.py")] + args,
-                              capture_output=True, text=True, timeout=300)
-        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
-        assert not out.exists()
-
-
-def test_tools_that_read_the_pattern_by_time_refuse_a_pll_pattern():
-    """tools/scale_switch.py and tools/clone_reflexes.py read the pattern by time, which a
-    hoof-timed pattern is not: they refuse it naming controller.feedforward_pll."""
-    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "scale_switch.py"), PLL_START,
-                           "--at", "1", "--scales", "0.2", "--duration", "2"], capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 2 and "controller.feedforward_pll" in proc.stderr
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    try:
-        import clone_reflexes
-    finally:
-        sys.path.pop(0)
-    lay = layout_from_campaign(_campaign(os.path.join(PLL_START, "campaign.yaml")))
-    with pytest.raises(ValueError, match="controller.feedforward_pll"):
-        clone_reflexes.pattern_at(lay, lay.mean(), np.array([0.0, 0.1]))
+        tool_refuses("pll_calibrate", args, name, out)

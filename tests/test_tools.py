@@ -575,7 +575,7 @@ def test_entrainment_shows_the_fade_walk_strides_at_the_clock_period():
         assert proc.returncode == 2 and name in proc.stderr, proc.stderr
 
 
-def test_rectify_converts_the_fade_walk_exactly_and_a_raised_threshold_changes_it(tmp_path):
+def test_rectify_converts_the_fade_walk_exactly_and_a_raised_threshold_changes_it(tmp_path, tool_refuses):
     """tools/rectify.py: the fade's 0.29 walk converted to the rectified-length form gives the same
     excitations (to rounding) and the same trajectory, every threshold lies below the shortest length
     its source reached, and the std column carries over (thresholds get spreads of their own). The same
@@ -606,13 +606,10 @@ def test_rectify_converts_the_fade_walk_exactly_and_a_raised_threshold_changes_i
              ([os.path.join(EXPERIMENTS, "results", "walk_stand10_rect36_start"), str(out), "--duration", "1.5"],
               "controller.length_offset")]
     for args, name in cases:
-        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "rectify.py")] + args,
-                              capture_output=True, text=True, timeout=120)
-        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
-        assert not out.exists()
+        tool_refuses("rectify", args, name, out)
 
 
-def test_pattern_knockout_finds_the_groups_the_fade_walk_needs():
+def test_pattern_knockout_finds_the_groups_the_fade_walk_needs(tool_refuses):
     """tools/pattern_knockout.py on rfade31's 0.29 walk (4 s): as it is it walks; without the
     triceps_long pattern it falls within a second, without rect_fem's it walks on; the amplitude
     reported is the pattern's own (the scale included); a pure controller exits 2 naming
@@ -630,6 +627,4 @@ def test_pattern_knockout_finds_the_groups_the_fade_walk_needs():
     for args, name in ((["--duration", "3"], "controller.feedforward_harmonics"), (["--fraction", "1"], "--fraction")):
         target = os.path.join(EXPERIMENTS, "results", "walk_sup_st20" if name.startswith("controller") else
                               "walk_stand10_rfade31_s0285")
-        proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "pattern_knockout.py"), target] + args,
-                              capture_output=True, text=True, timeout=120)
-        assert proc.returncode == 2 and name in proc.stderr, proc.stderr
+        tool_refuses("pattern_knockout", [target] + args, name)
