@@ -458,23 +458,22 @@ class _Worker:
             hoof_rel = f["xpos"][:, self.hoof_body, 0] - f["subtree_com"][:, 0, 0][:, None]  # (n, 4) m
         for step in range(s.n_control):
             F, L = self.sensors.signals(f["sensordata"])
-            if reset:
+            if reset or pll:  # body-timed clocks: each limb's clock angle = clock + side + its offset
                 clock = 2 * np.pi * ff.frequency[:, None] * t_now  # (n, 1)
-                contact = f["sensordata"][:, grf_z_adr] > contact_n
-                down = contact & ~in_contact & (t_now >= self.layout.feedforward_reset_after)
-                in_contact = contact
-                if down.any():
-                    pull = np.angle(np.exp(1j * (td_angle - (clock + side + offset))))  # the short way round
-                    offset = np.where(down, offset + self.layout.feedforward_reset * pull, offset)
-                bias = ff.at_angle(clock + ff.phase[None, :] + offset[:, muscle_limb])
-            elif pll:
-                clock = 2 * np.pi * ff.frequency[:, None] * t_now  # (n, 1)
-                rel = f["xpos"][:, self.hoof_body, 0] - f["subtree_com"][:, 0, 0][:, None]
-                vel, hoof_rel = (rel - hoof_rel) / dt_c, rel
-                if t_now >= self.layout.feedforward_pll_after:
-                    hoof_phase = np.arctan2(-vel / (2 * np.pi * ff.frequency[:, None]), rel - pll_centre) + pll_shift
-                    pull = np.angle(np.exp(1j * (hoof_phase - (clock + side + offset))))
-                    offset = offset + self.layout.feedforward_pll * dt_c * pull
+                if reset:
+                    contact = f["sensordata"][:, grf_z_adr] > contact_n
+                    down = contact & ~in_contact & (t_now >= self.layout.feedforward_reset_after)
+                    in_contact = contact
+                    if down.any():
+                        pull = np.angle(np.exp(1j * (td_angle - (clock + side + offset))))  # the short way round
+                        offset = np.where(down, offset + self.layout.feedforward_reset * pull, offset)
+                else:
+                    rel = f["xpos"][:, self.hoof_body, 0] - f["subtree_com"][:, 0, 0][:, None]
+                    vel, hoof_rel = (rel - hoof_rel) / dt_c, rel
+                    if t_now >= self.layout.feedforward_pll_after:
+                        target = hoof_phase(rel - pll_centre, vel, ff.frequency[:, None]) + pll_shift
+                        offset = offset + self.layout.feedforward_pll * dt_c * np.angle(
+                            np.exp(1j * (target - (clock + side + offset))))
                 bias = ff.at_angle(clock + ff.phase[None, :] + offset[:, muscle_limb])
             else:
                 bias = None if ff is None else ff.at(t_now)
@@ -561,6 +560,13 @@ class _Worker:
         if return_signals:
             out["ctrl"], (out["F"], out["L"]) = ctrl_hist, sig_hist
         return out
+
+
+def hoof_phase(x: np.ndarray, v: np.ndarray, frequency) -> np.ndarray:
+    """A hoof's own stride phase, rad: atan2(-v / (2 pi f), x), with x (m) its fore-aft position
+    relative to the COM minus the stride's centre, v (m/s) its velocity and f (Hz) the stride
+    frequency (controller.feedforward_pll; shapes broadcast). Forward in swing, back in stance."""
+    return np.arctan2(-np.asarray(v) / (2 * np.pi * np.asarray(frequency)), x)
 
 
 def _row(gains, i: int):

@@ -29,7 +29,7 @@ from reflexctl.config import ConfigError  # noqa: E402
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign  # noqa: E402
 from reflexctl.recording import LIMBS  # noqa: E402
 from reflexctl.reflex import read_parameter_file  # noqa: E402
-from reflexctl.rollout import Evaluator  # noqa: E402
+from reflexctl.rollout import Evaluator, hoof_phase  # noqa: E402
 
 GIRDLES = {"fore": [LIMBS.index("LF"), LIMBS.index("RF")], "hind": [LIMBS.index("LH"), LIMBS.index("RH")]}
 
@@ -48,7 +48,7 @@ def hoof_phase_parameters(rec, frequency: float, skip: float = 2.0) -> tuple[dic
     values, spread = {}, {}
     for girdle, limbs in GIRDLES.items():
         centre = float(rel[sel][:, limbs].mean())
-        raw = np.arctan2(-vel[sel][:, limbs] / (2 * np.pi * frequency), rel[sel][:, limbs] - centre)
+        raw = hoof_phase(rel[sel][:, limbs] - centre, vel[sel][:, limbs], frequency)
         clock = 2 * np.pi * frequency * t[sel][:, None] + side[limbs][None, :]
         shift = float(np.angle(np.exp(1j * (clock - raw)).mean()))
         dev = np.angle(np.exp(1j * (raw + shift - clock)))
