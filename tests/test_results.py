@@ -10,6 +10,12 @@ from reflexctl.cli import evaluate_file
 
 RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
 
+# A committed 20 s walk replayed on another CPU scores the same walk but not the same bits: its
+# rounding differs (SIMD paths of MuJoCo and numpy) and a chaotic 20 s gait amplifies that. Measured:
+# walk_stand10_robust_best's cost 23.87795 (committed) vs 23.87707 on an AMD EPYC without AVX-512
+# (relative 3.7e-5). Bit-exact determinism on one machine is tested in test_rollout/test_optimize.
+SAME_WALK_REL = 1e-3
+
 
 def test_committed_standing_controller_stands_5_s_upright():
     run = RESULTS / "stand_upright"
@@ -49,7 +55,7 @@ def test_committed_asymmetric_20_s_locomotion_lives_20_s_and_is_faster():
     assert 0.5 <= metrics["mean_speed"] <= 1.4
     assert min(metrics["strides"].values()) >= 12
     committed = json.loads((run / "metrics.json").read_text())
-    assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)
+    assert metrics["cost"] == pytest.approx(committed["cost"], rel=SAME_WALK_REL)
 
 
 def test_committed_hybrid_walk_walks_20_s_at_target_speed():
@@ -65,7 +71,7 @@ def test_committed_hybrid_walk_walks_20_s_at_target_speed():
     assert min(metrics["strides"].values()) >= 12 and metrics["gait"] == "walk"
     assert metrics["terms"]["feedforward"] > 0.1  # the pattern is there: not the pure controller
     committed = json.loads((run / "metrics.json").read_text())
-    assert metrics["cost"] == pytest.approx(committed["cost"], rel=1e-9)
+    assert metrics["cost"] == pytest.approx(committed["cost"], rel=SAME_WALK_REL)
 
 
 def test_lowest_scale_hybrid_walks_20_s():
