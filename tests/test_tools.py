@@ -527,7 +527,8 @@ def test_scale_switch_at_the_campaigns_scale_is_the_plain_rollout_and_to_zero_th
 def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
     """tools/checkpoint_mean.py: after a short run, the file holds the CMA-ES mean of the last
     generation (equal to best.yaml's mean column when the best came from that generation's
-    state, and readable as a parameter file); the run folder is left as it was; a folder
+    state, and readable as a parameter file) and its spread, which a campaign started from the
+    file takes as its initial spread; the run folder is left as it was; a folder
     without a checkpoint exits 2."""
     from reflexctl.config import campaign_from_dict
     from reflexctl.optimize import Optimization
@@ -549,6 +550,14 @@ def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
     expect = opt.layout.to_dict(opt._x(np.asarray(st["es"].mean)[None])[0])
     assert mean.keys() == expect.keys()
     assert all(abs(mean[k] - expect[k]) < 1e-12 for k in expect)
+    # a restart from the file starts at that mean with the run's current spread, not the defaults
+    from reflexctl.optimize import start_point
+    restart = campaign_from_dict({"name": "t2", "simulation": {"duration": 0.2},
+                                  "controller": {"init_file": str(out)}, "workers": 1}, base_dir=tmp_path)
+    sp = start_point(restart, opt.layout)
+    np.testing.assert_allclose(sp.x0, opt.layout.from_dict(expect, base=opt.layout.mean())[0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sp.s0, opt._std(st), rtol=1e-12)
+    assert not np.allclose(sp.s0, opt.layout.std())
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "checkpoint_mean.py"), str(tmp_path), str(out)],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "checkpoint" in proc.stderr

@@ -5,8 +5,11 @@
 best.yaml holds the best single score so far and the mean as it was when that best was found;
 with redrawn starts (optimizer.robust_redraw) the best is the luckiest draw and may be many
 generations old. This reads checkpoint.pkl (nothing in the run folder is written) and writes the
-mean of the generation it holds, with ``generation`` and, for a fading run, ``feedforward_scale``,
-so that `tools/robustness.py OUT.yaml --campaign RUN_DIR/campaign.yaml` replays it.
+mean of the generation it holds, with ``generation``, for a fading run ``feedforward_scale``, and
+``std``: the search's current spread per parameter (same units), which a campaign that starts from
+OUT.yaml (controller.init_file) takes as its initial spread, so that a restart goes on searching as
+narrowly as the run had come to (the layout's default spreads are tens of times wider). Replay with
+`tools/robustness.py OUT.yaml --campaign RUN_DIR/campaign.yaml`.
 """
 from __future__ import annotations
 
@@ -22,7 +25,7 @@ from reflexctl.optimize import Optimization  # noqa: E402
 
 
 def checkpoint_mean(run_dir: Path):
-    """(layout, (P,) CMA-ES mean, {generation, feedforward_scale?}) of run_dir's checkpoint."""
+    """(layout, (P,) CMA-ES mean, {generation, feedforward_scale?, std}) of run_dir's checkpoint."""
     run_dir = Path(run_dir)
     path = run_dir / "checkpoint.pkl"
     if not path.exists():
@@ -33,6 +36,7 @@ def checkpoint_mean(run_dir: Path):
     extra = {"generation": int(st["generation"])}
     if opt.c.optimizer.fade_to is not None:
         extra["feedforward_scale"] = float(st["scale"])
+    extra["std"] = opt.layout.to_dict(opt._std(st))
     return opt.layout, x, extra
 
 
