@@ -390,7 +390,7 @@ class Optimization:
             results.atomic_write(self.dir / "best_campaign.yaml", self._campaign_at(st["best_scale"]).to_yaml())
         self.layout.write_file(self.dir / "best.yaml", st["best_x"], extra={
             **extra, "mean": self.layout.to_dict(self.mean_x(st)),
-            "std": self.layout.to_dict(self._std(st))})
+            "std": self.layout.to_dict(self.std_x(st))})
 
     def _write_reached(self, st: dict, x: np.ndarray, cost: float, measures: dict, scale: float) -> None:
         """fade_reached/: the candidate (P,) that met fade_below at ``scale``, with its campaign."""
@@ -399,7 +399,7 @@ class Optimization:
         results.atomic_write(d / "campaign.yaml", self._campaign_at(scale).to_yaml())
         self.layout.write_file(d / "best.yaml", x, extra={
             "generation": st["generation"], "cost": float(cost), "measures": measures,
-            "feedforward_scale": float(scale), "std": self.layout.to_dict(self._std(st))})
+            "feedforward_scale": float(scale), "std": self.layout.to_dict(self.std_x(st))})
 
     def _margin_factors(self, scale: float) -> np.ndarray | None:
         """(K, P) row factors of optimizer.fade_margin: 1, except the pattern coefficients
@@ -436,7 +436,9 @@ class Optimization:
         st["progress_from"] = st["generation"]
         return True
 
-    def _std(self, st: dict) -> np.ndarray:
+    def std_x(self, st: dict) -> np.ndarray:
+        """(P,) the search's current spread per parameter of checkpoint state st, in parameter units
+        (sigma x sep-CMA scaling x the start spread; fixed parameters keep their start spread)."""
         s = self.start.s0.copy()
         es = st["es"]
         s[self.start.free] = self.start.s0[self.start.free] * es.sigma * np.asarray(es.sigma_vec.scaling) * np.sqrt(es.sm.variances)

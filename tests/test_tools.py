@@ -556,7 +556,7 @@ def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
                                   "controller": {"init_file": str(out)}, "workers": 1}, base_dir=tmp_path)
     sp = start_point(restart, opt.layout)
     np.testing.assert_allclose(sp.x0, opt.layout.from_dict(expect, base=opt.layout.mean())[0], rtol=0, atol=1e-12)
-    np.testing.assert_allclose(sp.s0, opt._std(st), rtol=1e-12)
+    np.testing.assert_allclose(sp.s0, opt.std_x(st), rtol=1e-12)
     assert not np.allclose(sp.s0, opt.layout.std())
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "checkpoint_mean.py"), str(tmp_path), str(out)],
                           capture_output=True, text=True, timeout=120)

@@ -36,7 +36,7 @@ def checkpoint_mean(run_dir: Path):
     extra = {"generation": int(st["generation"])}
     if opt.c.optimizer.fade_to is not None:
         extra["feedforward_scale"] = float(st["scale"])
-    extra["std"] = opt.layout.to_dict(opt._std(st))
+    extra["std"] = opt.layout.to_dict(opt.std_x(st))
     return opt.layout, x, extra
 
 
