@@ -712,6 +712,12 @@ class OptimizerConfig:
     (0: every start at the current scale). fade_count n: a step needs n candidates of the
     generation at or below fade_below, not only its best (default 1), so that a loose fade_below
     does not step on one lucky survivor while the rest of the population falls.
+    evaluate_mean: true puts the CMA-ES mean itself in every generation, as one of its candidates
+    (pycma's inject, in place of one sampled candidate): it is scored, ranked and can be the best
+    or meet fade_below like any other, and history.csv's ``mean`` column is its cost. CMA-ES never
+    rolls out its own mean otherwise, and on a narrow walking region the mean can walk while most
+    samples around it fall (session 21: rect41's mean at 0.21 lived 20 s from 5 of 8 starts while
+    medians were 120-200).
     gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
     least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
     (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
@@ -747,6 +753,7 @@ class OptimizerConfig:
     fade_below: float | None = _leaf(None, _number(nullable=True))
     fade_margin: float = _leaf(0.0, _number(ge=0.0))
     fade_count: int = _leaf(1, _integer(ge=1))
+    evaluate_mean: bool = _leaf(False, _boolean)
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
     gain_search_gait: float = _leaf(0.005, _number(ge=0.0))

@@ -258,6 +258,14 @@ def gain_search(evaluate, layout: ReflexLayout, x: np.ndarray, steps: int, floor
     return out, rows, rolled
 
 
+def _row_of(z: np.ndarray, row: np.ndarray) -> int:
+    """Index of the (N, D) z row equal to ``row`` (D,): where pycma's ask() put an injected solution."""
+    hit = np.flatnonzero((z == row[None, :]).all(axis=1))
+    if not len(hit):
+        raise RuntimeError("optimizer.evaluate_mean: the injected CMA-ES mean is not among the asked candidates")
+    return int(hit[0])
+
+
 class _Stop:
     requested = False
 
@@ -313,8 +321,12 @@ class Optimization:
             "notes": self.start.notes})
 
     def mean_x(self, st: dict) -> np.ndarray:
-        """(P,) the CMA-ES mean of checkpoint state st in parameter units (bounds clipped)."""
-        return self._x(np.asarray(st["es"].mean)[None])[0]
+        """(P,) the CMA-ES mean of checkpoint state st in parameter units: pycma's phenotype of it
+        (``result.xfavorite``, brought into the bounds by its boundary transform, as every sampled
+        candidate is), the point that optimizer.evaluate_mean rolls out. Before session 21 this was
+        the genotype mean clipped to the bounds, which differs where the mean lies beyond a bound
+        (5 of rect41's 519 parameters at generation 17)."""
+        return self._x(np.asarray(st["es"].result.xfavorite)[None])[0]
 
     def _x(self, z: np.ndarray) -> np.ndarray:
         x = np.tile(self.start.x0, (len(z), 1))
@@ -473,7 +485,12 @@ class Optimization:
                     self.offsets = start_perturbations(self.c, self.layout, st["generation"] + 1)
                     self.grades = start_grades(self.c, st["generation"] + 1)
                     self.clock_factors = start_frequency_factors(self.c, st["generation"] + 1)
+                if o.evaluate_mean:  # as given: force=True skips pycma's length repair of a zero step
+                    es.inject([np.asarray(es.mean)], force=True)
+                    mean_z = np.asarray(es.result.xfavorite)
                 z = np.array(es.ask())
+                # pycma puts its own injected directions (if any) before the injected mean
+                at_mean = _row_of(z, mean_z) if o.evaluate_mean else None
                 x = self._x(z)
                 if o.gain_search_steps:
                     res, x, rolled = gain_search(
@@ -501,6 +518,7 @@ class Optimization:
                 st["history"].append({
                     "generation": st["generation"], "evaluations": st["evaluations"], "best": float(costs[k]),
                     "median": float(np.median(costs)), "sigma": float(es.sigma),
+                    **({"mean": float(costs[at_mean])} if o.evaluate_mean else {}),
                     **{f"best_{t}": b[t] for t in results.BEST_MEASURES},
                     "feedforward_scale": scale, **({"best_ff_gain": float(x[k, self.gain_index])}
                                                    if self.gain_index is not None else {}),

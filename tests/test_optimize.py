@@ -551,3 +551,30 @@ def test_robust_frequency_runs_the_perturbed_starts_on_other_clocks(tmp_path):
     with pytest.raises(ConfigError) as info:
         _campaign(tmp_path, robust_starts=2, robust_frequency_sd=0.01)
     assert "optimizer.robust_frequency_sd" in dict(info.value.errors)
+
+
+def test_evaluate_mean_scores_the_cma_mean_as_one_candidate(tmp_path):
+    """optimizer.evaluate_mean: one of generation g's candidates is the CMA-ES mean after generation
+    g - 1: rolling that mean out (from the checkpoint) gives history's ``mean`` cost; the run
+    resumes the same; without the option there is no ``mean`` column value."""
+    from reflexctl.optimize import layout_from_campaign, settings_from_campaign
+    from reflexctl.rollout import Evaluator
+
+    c = _campaign(tmp_path, max_generations=3, diagonal=True, evaluate_mean=True)
+    Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
+    opt = Optimization(c, tmp_path / "two", progress=False)
+    mean_after_2 = opt.mean_x(opt._load())
+    three = opt.run()
+    one = Optimization(c, tmp_path / "one", progress=False).run()
+    h = read_history(tmp_path / "two" / "history.csv")
+    assert [r["generation"] for r in h] == [1, 2, 3]
+    with Evaluator(settings_from_campaign(c), layout_from_campaign(c), workers=1) as ev:
+        cost = ev.evaluate(mean_after_2[None]).cost[0]
+    assert h[2]["mean"] == pytest.approx(cost, rel=1e-12)
+    assert all(r["mean"] >= r["best"] for r in h)
+    assert (one["best_x"] == three["best_x"]).all()
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]  # noqa: E731
+    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(h)
+    plain = Optimization(c.with_value("optimizer.evaluate_mean", False), tmp_path / "plain", progress=False).run()
+    assert plain["generation"] == 3
+    assert all(r["mean"] is None for r in read_history(tmp_path / "plain" / "history.csv"))
