@@ -373,14 +373,23 @@ class _Worker:
 
     # -------------------------------------------------------------- rollout
     def run(self, params: np.ndarray, record: bool = False, *, stop_when_all_dead: bool = True,
-            return_ctrl: bool = False, return_signals: bool = False, grades: np.ndarray | None = None) -> dict:
+            return_ctrl: bool = False, return_signals: bool = False, grades: np.ndarray | None = None,
+            step_dead: bool | None = None) -> dict:
         """Closed-loop rollout of (n, P) parameter rows; measures per row, each (n,).
 
         grades (n,), if given: each row walks on a slope of that grade (rise over run, + downhill
         in +x; ``grade_wrench``); None or all zero: level ground, exactly the plain rollout.
 
         stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
-        for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
+        for benchmarks.
+
+        step_dead: whether a row that fell is still stepped (with ctrl 0) while others live. None
+        (default): only where its trajectory after the fall is returned (record, return_ctrl,
+        return_signals, or stop_when_all_dead=False); otherwise only the live rows are stepped
+        (``Batch.step(ids=...)``), which changes no measure, cost or term (each is accumulated
+        over the time alive; tests/test_rollout.py checks it bit for bit) and saves the physics of
+        every fallen row: in a fade generation most rows fall in the first seconds while one
+        survivor keeps the whole shard stepping for 20 s. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
         each control step (held for control_steps physics steps), and "state0" (n, nstate),
         the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop (not
         with the training aid on: its torso wrench is not part of ctrl). return_signals=True adds
@@ -392,6 +401,8 @@ class _Worker:
             raise ValueError("return_ctrl: an assisted rollout cannot be replayed open loop (the aid is not in ctrl)")
         params = np.atleast_2d(params)
         n = params.shape[0]
+        if step_dead is None:
+            step_dead = record or return_ctrl or return_signals or not stop_when_all_dead
         sloped = grades is not None and bool(np.any(np.asarray(grades) != 0))
         if sloped:
             grades = np.asarray(grades, dtype=float)
@@ -498,7 +509,10 @@ class _Worker:
                 f["xfrc_applied"][:, self.torso, 2] = base[:, 2] + lift
                 f["xfrc_applied"][:, self.torso, 4] = base[:, 4] + torque  # about world y, the root_pitch axis
                 assist_integral += (np.abs(lift) + np.abs(torque)) / self.weight * s.dt * s.control_steps
-            batch.step(nstep=s.control_steps)
+            if step_dead or alive.all():
+                batch.step(nstep=s.control_steps)
+            else:
+                batch.step(ids=np.flatnonzero(alive), nstep=s.control_steps)
             t_now += s.control_steps * s.dt
             period.offer(lambda: self.periodicity_state(f["qpos"], f["qvel"]))
             if (step + 1) % every and step + 1 < s.n_control:

@@ -463,3 +463,33 @@ def test_a_level_grade_is_the_plain_rollout_and_a_slope_pushes_downhill(layout, 
         local.evaluate(off, grades=np.zeros(2))
     with pytest.raises(ValueError, match="slope"):
         worker.run(off, return_ctrl=True, grades=np.array([0.1, 0.0, 0.0]))
+
+
+def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
+    """Rows that fell are left out of the physics while others live (the default, step_dead None)
+    with every cost, term, fall and time alive bit for bit what stepping them on gives: here a
+    committed 20 s walk (hybrid, rect41 at 0.21) for 3 s with every shaping term on, beside
+    copies of it moved far enough to fall at different times."""
+    import os
+
+    from reflexctl.config import load_campaign
+    from reflexctl.optimize import layout_from_campaign, settings_from_campaign
+    from reflexctl.reflex import read_parameter_file
+
+    walk = os.path.join(os.path.dirname(__file__), "..", "experiments", "results", "walk_stand20_rect41_g17")
+    c = load_campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 3.0)
+    lay = layout_from_campaign(c)
+    x, missing, _ = lay.from_dict(read_parameter_file(os.path.join(walk, "best.yaml")))
+    assert not missing
+    rng = np.random.default_rng(3)
+    spread = np.array([0.2, 0.5, 1.0, 2.0])[:, None] * lay.std()  # x the layout's default spreads
+    rows = lay.clip(np.vstack([x, x + spread * rng.standard_normal((4, lay.size))]))
+    w = _Worker(settings_from_campaign(c), lay)
+    skipped, stepped = w.run(rows), w.run(rows, step_dead=True)
+    t = skipped["time_simulated"]
+    assert t[0] == 3.0 and len(set(t[1:])) == 4 and (t[1:] < 3.0).all()  # four falls at four times
+    for key in ("cost", "fell", "time_simulated"):
+        assert np.array_equal(skipped[key], stepped[key]), key
+    assert skipped["terms"].keys() == stepped["terms"].keys()
+    for k in skipped["terms"]:
+        assert np.array_equal(skipped["terms"][k], stepped["terms"][k]), k
