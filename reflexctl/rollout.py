@@ -671,13 +671,19 @@ class Evaluator:
             self._local = worker
             parts = [worker.run(params, record, grades=grades)]
         else:
-            idx = [c for c in np.array_split(np.arange(params.shape[0]), min(self.workers, params.shape[0])) if len(c)]
+            # rows dealt out in turn, not in blocks: a candidate's robust starts sit side by side and
+            # live or fall together, and a shard's time is that of its rows still alive
+            w = min(self.workers, params.shape[0])
+            idx = [np.arange(k, params.shape[0], w) for k in range(w)]
             parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c]) for c in idx])
-        terms = {k: np.concatenate([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}
-        recs = [r for p in parts for r in p.get("recordings", [])] if record else None
-        return EvaluationResult(np.concatenate([p["cost"] for p in parts]), terms,
-                                np.concatenate([p["fell"] for p in parts]),
-                                np.concatenate([p["time_simulated"] for p in parts]), recs)
+        order = np.argsort(np.concatenate(idx)) if len(parts) > 1 else slice(None)
+        cat = lambda key: np.concatenate([p[key] for p in parts])[order]  # noqa: E731
+        terms = {k: np.concatenate([p["terms"][k] for p in parts])[order] for k in parts[0]["terms"]}
+        recs = None
+        if record:
+            recs = [r for p in parts for r in p.get("recordings", [])]
+            recs = [recs[i] for i in order] if len(parts) > 1 else recs
+        return EvaluationResult(cat("cost"), terms, cat("fell"), cat("time_simulated"), recs)
 
     def close(self) -> None:
         if self._pool is not None:

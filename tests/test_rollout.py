@@ -53,6 +53,12 @@ def test_same_results_any_worker_count_batch_and_order(layout, params, local):
     assert np.all(np.isfinite(ref.cost))
     with Evaluator(SETTINGS, layout, workers=2) as ev2:
         _assert_same(ref, ev2.evaluate(params))
+        recs2 = ev2.evaluate(params, record=True).recordings  # rows dealt out in turn, put back in order
+    recs1 = local.evaluate(params, record=True).recordings
+    assert len(recs1) == len(recs2) == len(params)
+    for a, b in zip(recs1, recs2):
+        assert np.array_equal(a.com, b.com) and np.array_equal(a.time, b.time)
+    assert not np.array_equal(recs1[0].com, recs1[1].com)
     for i in range(len(params)):
         _assert_same(ref, local.evaluate(params[i: i + 1]), [i], [0])
     _assert_same(ref, local.evaluate(params[::-1]), slice(None), slice(None, None, -1))
