@@ -712,6 +712,12 @@ class OptimizerConfig:
     (0: every start at the current scale). fade_count n: a step needs n candidates of the
     generation at or below fade_below, not only its best (default 1), so that a loose fade_below
     does not step on one lucky survivor while the rest of the population falls.
+    fade_needs_gait: true also needs each of those fade_count candidates to have a gait term of 0:
+    alive the whole duration from every robust start, at a mean speed inside the band. fade_below
+    can then be a loose ceiling on the shaping terms while the gait decides: each fade step has made
+    stepping a little less regular (the cost of walks alive from every start rose from 34.8 at 0.22
+    to ~38 at 0.205), so a tight fixed fade_below stalls a fade on walks it should accept, and a
+    loose one alone lets a candidate with a start falling late through.
     evaluate_mean: true puts the CMA-ES mean itself in every generation, as one of its candidates
     (pycma's inject, in place of one sampled candidate): it is scored, ranked and can be the best
     or meet fade_below like any other, and history.csv's ``mean`` column is its cost. CMA-ES never
@@ -753,6 +759,7 @@ class OptimizerConfig:
     fade_below: float | None = _leaf(None, _number(nullable=True))
     fade_margin: float = _leaf(0.0, _number(ge=0.0))
     fade_count: int = _leaf(1, _integer(ge=1))
+    fade_needs_gait: bool = _leaf(False, _boolean)
     evaluate_mean: bool = _leaf(False, _boolean)
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
@@ -1082,6 +1089,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
             problems.add(_join(key, "optimizer.fade_margin"), "must be 0 unless optimizer.fade_to is set")
         if opt.fade_count > 1:
             problems.add(_join(key, "optimizer.fade_count"), "must be 1 unless optimizer.fade_to is set")
+        if opt.fade_needs_gait:
+            problems.add(_join(key, "optimizer.fade_needs_gait"), "must be false unless optimizer.fade_to is set")
         return
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),

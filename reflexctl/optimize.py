@@ -437,16 +437,22 @@ class Optimization:
         f[:, self.layout.index("ff.frequency")] *= self.clock_factors
         return f
 
-    def _fade_step(self, st: dict, costs: np.ndarray) -> bool:
+    def _fade_step(self, st: dict, costs: np.ndarray, gait: np.ndarray) -> int | None:
         """Lower st["scale"] one fade_step when optimizer.fade_count of this generation's (N,) costs
-        met fade_below (the best alone by default)."""
+        met fade_below (the best alone by default), each with a (N,) gait term of 0 under
+        fade_needs_gait; returns the index of the best such candidate, or None (no step)."""
         o = self.c.optimizer
-        if not self._fading() or st["scale"] <= o.fade_to or np.sort(costs)[o.fade_count - 1] > o.fade_below:
-            return False
+        if not self._fading() or st["scale"] <= o.fade_to:
+            return None
+        ok = costs <= o.fade_below
+        if o.fade_needs_gait:
+            ok &= np.asarray(gait) <= 1e-9  # 0 up to rounding
+        if ok.sum() < o.fade_count:
+            return None
         st["scale"] = max(o.fade_to, round(st["scale"] - o.fade_step, 10))
         st["best_cost"] = math.inf  # the best so far is per scale
         st["progress_from"] = st["generation"]
-        return True
+        return int(np.flatnonzero(ok)[np.argmin(costs[ok])])
 
     def std_x(self, st: dict) -> np.ndarray:
         """(P,) the search's current spread per parameter of checkpoint state st, in parameter units
@@ -525,9 +531,10 @@ class Optimization:
                     "wall_s": round(st["wall_s"], 3), "evals_per_s": round(rolled * len(self.offsets) / dt, 3)})
                 if improved:
                     self._write_best(st)
-                stepped = self._fade_step(st, costs)
+                reached = self._fade_step(st, costs, res.terms["gait"])
+                stepped = reached is not None
                 if stepped:
-                    self._write_reached(st, x[k], float(costs[k]), b, scale)
+                    self._write_reached(st, x[reached], float(costs[reached]), res.row(reached), scale)
                 st["stop"] = self._stop_reason(st, costs, limit)
                 st["rng"] = np.random.get_state()
                 st = self._save(st)

@@ -382,6 +382,7 @@ def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
     ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "population": 6, "fade_count": 7},
      "optimizer.fade_count", "at most optimizer.population (6)"),
     ({}, {"fade_count": 2}, "optimizer.fade_count", "fade_to"),
+    ({}, {"fade_needs_gait": True}, "optimizer.fade_needs_gait", "fade_to"),
 ])
 def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller, opt, key, reason):
     path = tmp_path / "bad.yaml"
@@ -578,3 +579,26 @@ def test_evaluate_mean_scores_the_cma_mean_as_one_candidate(tmp_path):
     plain = Optimization(c.with_value("optimizer.evaluate_mean", False), tmp_path / "plain", progress=False).run()
     assert plain["generation"] == 3
     assert all(r["mean"] is None for r in read_history(tmp_path / "plain" / "history.csv"))
+
+
+def test_fade_needs_gait_steps_only_on_candidates_alive_in_the_speed_band(tmp_path):
+    """optimizer.fade_needs_gait: with fade_below met by everything, a generation steps only when
+    fade_count candidates have a gait term of 0 (every start alive the whole duration at a speed in
+    the band). These 0.25 s candidates live but move at ~0.2 m/s: outside the default 1.4-1.6 m/s
+    band they hold the scale (without the option they step), inside a 0-100 m/s band they step,
+    and fade_reached holds a candidate whose gait term is 0."""
+    def run(name, **kw):
+        c = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, **kw)
+        Optimization(c, tmp_path / name, progress=False).run()
+        return [h["feedforward_scale"] for h in read_history(tmp_path / name / "history.csv")]
+
+    assert run("slow", fade_needs_gait=True) == [0.02] * 3
+    assert not (tmp_path / "slow" / "fade_reached").exists()
+    assert run("plain") == pytest.approx([0.02, 0.015, 0.01])
+    wide = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, fade_needs_gait=True)
+    wide = wide.with_value("measures.target_speed", 0.0).with_value("measures.speed_tolerance", 100.0)
+    Optimization(wide, tmp_path / "wide", progress=False).run()
+    assert [h["feedforward_scale"] for h in read_history(tmp_path / "wide" / "history.csv")] == \
+        pytest.approx([0.02, 0.015, 0.01])
+    reached = yaml.safe_load((tmp_path / "wide" / "fade_reached" / "best.yaml").read_text())
+    assert abs(reached["measures"]["gait"]) <= 1e-9 and reached["measures"]["time_simulated"] == 0.25
