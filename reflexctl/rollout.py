@@ -671,10 +671,13 @@ class Evaluator:
             self._local = worker
             parts = [worker.run(params, record, grades=grades)]
         else:
-            # rows dealt out in turn, not in blocks: a candidate's robust starts sit side by side and
-            # live or fall together, and a shard's time is that of its rows still alive
-            w = min(self.workers, params.shape[0])
-            idx = [np.arange(k, params.shape[0], w) for k in range(w)]
+            # rows dealt out in a fixed shuffled order, not in blocks or in turn: a shard's time is
+            # that of its rows still alive, a candidate's robust starts sit side by side and live or
+            # fall together, and its nominal start (every K-th row) lives most often
+            n_rows = params.shape[0]
+            w = min(self.workers, n_rows)
+            order_in = np.random.default_rng(n_rows).permutation(n_rows)
+            idx = [np.sort(order_in[k::w]) for k in range(w)]
             parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c]) for c in idx])
         order = np.argsort(np.concatenate(idx)) if len(parts) > 1 else slice(None)
         cat = lambda key: np.concatenate([p[key] for p in parts])[order]  # noqa: E731
