@@ -637,3 +637,18 @@ def test_pattern_knockout_finds_the_groups_the_fade_walk_needs(tool_refuses):
         target = os.path.join(EXPERIMENTS, "results", "walk_sup_st20" if name.startswith("controller") else
                               "walk_stand10_rfade31_s0285")
         tool_refuses("pattern_knockout", [target] + args, name)
+
+
+def test_bench_fallen_rows_runs_a_generation_both_ways_with_identical_results(capsys):
+    """tools/bench_fallen_rows.py: a generation-like batch around a committed fade result (wide
+    draws, so some rows fall) runs with every row stepped and with live rows only; the costs and
+    terms agree and the summary says so; bad arguments exit 2."""
+    bench = _tool("bench_fallen_rows")
+    result = os.path.join(EXPERIMENTS, "results", "walk_stand20_rect42_g25")
+    assert bench.main([result, "--duration", "1.5", "--candidates", "2", "--spread", "8", "--seed", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "8 rows (2 candidates x 4 starts)" in out and "identical costs and terms: True" in out
+    alive = float(out.split("time alive ")[1].split(" of ")[0])
+    assert 0 < alive < 12.0  # some of the 8 x 1.5 row-s fell
+    assert bench.main([result, "--candidates", "0"]) == 2
+    assert bench.main([os.path.join(EXPERIMENTS, "nowhere")]) == 2
