@@ -547,7 +547,7 @@ def test_checkpoint_mean_writes_the_current_cma_mean(tmp_path):
     assert {p.name: p.read_bytes() for p in run.iterdir()} == before
     mean = read_parameter_file(str(out))
     opt = Optimization(c, run, progress=False)
-    expect = opt.layout.to_dict(opt._x(np.asarray(st["es"].mean)[None])[0])
+    expect = opt.layout.to_dict(opt._x(np.asarray(st["es"].result.xfavorite)[None])[0])  # pycma's phenotype of the mean
     assert mean.keys() == expect.keys()
     assert all(abs(mean[k] - expect[k]) < 1e-12 for k in expect)
     # a restart from the file starts at that mean with the run's current spread, not the defaults
