@@ -381,20 +381,20 @@ class _Worker:
         in +x; ``grade_wrench``); None or all zero: level ground, exactly the plain rollout.
 
         stop_when_all_dead=False keeps stepping (dead rows with ctrl 0) to the full duration,
-        for benchmarks.
+        for benchmarks. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
+        each control step (held for control_steps physics steps), and "state0" (n, nstate),
+        the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop (not
+        with the training aid on: its torso wrench is not part of ctrl). return_signals=True adds
+        "F" and "L" (n, steps, M), the delayed normalised forces and fibre lengths the controller
+        read at each control step (what tools/clone_reflexes.py fits gains to), and "ctrl".
 
         step_dead: whether a row that fell is still stepped (with ctrl 0) while others live. None
         (default): only where its trajectory after the fall is returned (record, return_ctrl,
         return_signals, or stop_when_all_dead=False); otherwise only the live rows are stepped
         (``Batch.step(ids=...)``), which changes no measure, cost or term (each is accumulated
         over the time alive; tests/test_rollout.py checks it bit for bit) and saves the physics of
-        every fallen row: in a fade generation most rows fall in the first seconds while one
-        survivor keeps the whole shard stepping for 20 s. return_ctrl=True adds "ctrl" (n, steps, M), the excitation applied at
-        each control step (held for control_steps physics steps), and "state0" (n, nstate),
-        the batch's mjSTATE_INTEGRATION rows at t = 0, to replay the same run open loop (not
-        with the training aid on: its torso wrench is not part of ctrl). return_signals=True adds
-        "F" and "L" (n, steps, M), the delayed normalised forces and fibre lengths the controller
-        read at each control step (what tools/clone_reflexes.py fits gains to), and "ctrl".
+        every fallen row: in a fade generation most rows fall in the first seconds, and one
+        survivor would otherwise keep its whole shard stepping for 20 s.
         """
         s, m = self.s, self.model
         if return_ctrl and s.assisted:
