@@ -676,17 +676,16 @@ class Evaluator:
             # fall together, and its nominal start (every K-th row) lives most often
             n_rows = params.shape[0]
             w = min(self.workers, n_rows)
-            order_in = np.random.default_rng(n_rows).permutation(n_rows)
-            idx = [np.sort(order_in[k::w]) for k in range(w)]
+            dealt = np.random.default_rng(n_rows).permutation(n_rows)
+            idx = [dealt[k::w] for k in range(w)]
             parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c]) for c in idx])
-        order = np.argsort(np.concatenate(idx)) if len(parts) > 1 else slice(None)
-        cat = lambda key: np.concatenate([p[key] for p in parts])[order]  # noqa: E731
-        terms = {k: np.concatenate([p["terms"][k] for p in parts])[order] for k in parts[0]["terms"]}
-        recs = None
-        if record:
-            recs = [r for p in parts for r in p.get("recordings", [])]
-            recs = [recs[i] for i in order] if len(parts) > 1 else recs
-        return EvaluationResult(cat("cost"), terms, cat("fell"), cat("time_simulated"), recs)
+        order = np.argsort(np.concatenate(idx)) if len(parts) > 1 else np.arange(params.shape[0])  # back to row order
+        cat = lambda arrays: np.concatenate(arrays)[order]  # noqa: E731
+        terms = {k: cat([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}
+        recs = [r for p in parts for r in p.get("recordings", [])] if record else None
+        recs = [recs[i] for i in order] if recs else recs
+        return EvaluationResult(cat([p["cost"] for p in parts]), terms, cat([p["fell"] for p in parts]),
+                                cat([p["time_simulated"] for p in parts]), recs)
 
     def close(self) -> None:
         if self._pool is not None:
