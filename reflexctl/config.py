@@ -724,6 +724,17 @@ class OptimizerConfig:
     rolls out its own mean otherwise, and on a narrow walking region the mean can walk while most
     samples around it fall (session 21: rect41's mean at 0.21 lived 20 s from 5 of 8 starts while
     medians were 120-200).
+    fade_validate: n > 0 (needs fade_needs_gait) re-tests every candidate that met the gate on n
+    fresh perturbed starts (all n perturbed, drawn like the redrawn starts from the same spreads,
+    on a stream of their own: robust_seed, the generation, 3) before the scale steps; a candidate
+    counts toward fade_count only if at least fade_validate_min (default: all n) of them also have
+    a gait term of 0. Why: with fade_count 1 the gate picks the one candidate of ~22 that survived
+    this generation's 3 draws, which is selection on luck (session 22: rect45's 0.19 step candidate
+    lived 20 s from 0 of 2 fresh starts and 0 of 5 parameter draws of 0.001, where rect39's 0.225
+    walk lived from 4 of 5); a validation set the gate never selected on removes that bias. The
+    validation rollouts count as evaluations; history.csv's ``validated`` column is how many
+    candidates passed (blank in a generation with none to test). Not with robust_grade_sd,
+    robust_frequency_sd or fade_margin (the validation starts draw only the initial state).
     gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
     least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
     (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
@@ -761,6 +772,8 @@ class OptimizerConfig:
     fade_count: int = _leaf(1, _integer(ge=1))
     fade_needs_gait: bool = _leaf(False, _boolean)
     evaluate_mean: bool = _leaf(False, _boolean)
+    fade_validate: int = _leaf(0, _integer(ge=0, le=64))
+    fade_validate_min: int | None = _leaf(None, _integer(nullable=True, ge=1))
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
     gain_search_gait: float = _leaf(0.005, _number(ge=0.0))
@@ -1091,7 +1104,27 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
             problems.add(_join(key, "optimizer.fade_count"), "must be 1 unless optimizer.fade_to is set")
         if opt.fade_needs_gait:
             problems.add(_join(key, "optimizer.fade_needs_gait"), "must be false unless optimizer.fade_to is set")
+        if opt.fade_validate:
+            problems.add(_join(key, "optimizer.fade_validate"), "must be 0 unless optimizer.fade_to is set")
+        elif opt.fade_validate_min is not None:
+            problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
         return
+    if opt.fade_validate:
+        if not opt.fade_needs_gait:
+            problems.add(_join(key, "optimizer.fade_validate"),
+                         "needs optimizer.fade_needs_gait (a validation start passes on a gait term of 0)")
+        if not ctrl.optimize_initial_state:
+            problems.add(_join(key, "optimizer.fade_validate"),
+                         "needs controller.optimize_initial_state (the validation starts perturb the init.* parameters)")
+        for name in ("robust_grade_sd", "robust_frequency_sd", "fade_margin"):
+            if getattr(opt, name) > 0:
+                problems.add(_join(key, "optimizer.fade_validate"),
+                             f"not with optimizer.{name} > 0 (the validation starts draw only the initial state)")
+        if opt.fade_validate_min is not None and opt.fade_validate_min > opt.fade_validate:
+            problems.add(_join(key, "optimizer.fade_validate_min"),
+                         f"must be at most optimizer.fade_validate ({opt.fade_validate})")
+    elif opt.fade_validate_min is not None:
+        problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to fade)")

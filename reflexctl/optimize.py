@@ -40,7 +40,7 @@ import yaml
 import horse_mjcf
 
 from . import results
-from .config import Campaign, ConfigError, campaign_from_dict
+from .config import Campaign, ConfigError, OptimizerConfig, campaign_from_dict
 from .reflex import ReflexLayout, read_parameter_file, read_state_file
 from .rollout import EvaluationResult, Evaluator, SimulationSettings
 
@@ -151,12 +151,9 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
     return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
 
 
-def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | None = None) -> np.ndarray:
-    """(K, P) offsets added to each candidate's parameters for its K starts (optimizer.robust_starts):
-    row 0 zero (the campaign's own start), the others normal draws on the init.* parameters only
-    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed, or,
-    with ``generation`` (optimizer.robust_redraw), from (robust_seed, generation)."""
-    o = c.optimizer
+def _init_spreads(o: OptimizerConfig, layout: ReflexLayout) -> np.ndarray:
+    """(P,) the robust_* spread of each parameter: speed, joint velocities and joint angles of
+    the init.* parameters, 0 for every other."""
     sd = np.zeros(layout.size)
     for i, n in enumerate(layout.names):
         if n == "init.forward_speed":
@@ -165,10 +162,29 @@ def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | Non
             sd[i] = o.robust_velocity_sd
         elif n.startswith("init."):
             sd[i] = o.robust_angle_sd
+    return sd
+
+
+def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | None = None) -> np.ndarray:
+    """(K, P) offsets added to each candidate's parameters for its K starts (optimizer.robust_starts):
+    row 0 zero (the campaign's own start), the others normal draws on the init.* parameters only
+    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed, or,
+    with ``generation`` (optimizer.robust_redraw), from (robust_seed, generation)."""
+    o = c.optimizer
     seed = o.robust_seed if generation is None else [o.robust_seed, int(generation)]
-    d = np.random.default_rng(seed).standard_normal((o.robust_starts, layout.size)) * sd
+    d = np.random.default_rng(seed).standard_normal((o.robust_starts, layout.size)) * _init_spreads(o, layout)
     d[0] = 0.0
     return d
+
+
+def validation_perturbations(c: Campaign, layout: ReflexLayout, generation: int) -> np.ndarray:
+    """(V, P) offsets of optimizer.fade_validate's V fresh starts for ``generation``: every row a
+    normal draw on the init.* parameters with the robust_* spreads (as ``start_perturbations``,
+    none of them the campaign's own start), from (robust_seed, generation, 3), a stream no
+    training start is drawn from."""
+    o = c.optimizer
+    rng = np.random.default_rng([o.robust_seed, int(generation), 3])
+    return rng.standard_normal((o.fade_validate, layout.size)) * _init_spreads(o, layout)
 
 
 def start_grades(c: Campaign, generation: int | None = None) -> np.ndarray | None:
@@ -437,22 +453,47 @@ class Optimization:
         f[:, self.layout.index("ff.frequency")] *= self.clock_factors
         return f
 
-    def _fade_step(self, st: dict, costs: np.ndarray, gait: np.ndarray) -> int | None:
+    def _fade_step(self, st: dict, costs: np.ndarray, gait: np.ndarray, x: np.ndarray,
+                   ev: Evaluator) -> int | None:
         """Lower st["scale"] one fade_step when optimizer.fade_count of this generation's (N,) costs
         met fade_below (the best alone by default), each with a (N,) gait term of 0 under
-        fade_needs_gait; returns the index of the best such candidate, or None (no step)."""
+        fade_needs_gait and, under fade_validate, from enough of the fresh validation starts
+        (rolled out here with ``ev``, the (N, P) candidates ``x``; counted in st["evaluations"] and
+        st["wall_s"], the number that passed in st["validated"]); returns the index of the best such
+        candidate, or None (no step)."""
         o = self.c.optimizer
+        st["validated"] = None
         if not self._fading() or st["scale"] <= o.fade_to:
             return None
         ok = costs <= o.fade_below
         if o.fade_needs_gait:
             ok &= np.asarray(gait) <= 1e-9  # 0 up to rounding
+        if o.fade_validate and ok.sum() >= o.fade_count:
+            ok = self._validate(st, x, ok, ev)
         if ok.sum() < o.fade_count:
             return None
         st["scale"] = max(o.fade_to, round(st["scale"] - o.fade_step, 10))
         st["best_cost"] = math.inf  # the best so far is per scale
         st["progress_from"] = st["generation"]
         return int(np.flatnonzero(ok)[np.argmin(costs[ok])])
+
+    def _validate(self, st: dict, x: np.ndarray, ok: np.ndarray, ev: Evaluator) -> np.ndarray:
+        """(N,) ok restricted to the candidates that also walk (gait term 0) from at least
+        fade_validate_min of the generation's fade_validate fresh starts."""
+        o = self.c.optimizer
+        idx = np.flatnonzero(ok)
+        d = validation_perturbations(self.c, self.layout, st["generation"])
+        rows = self.layout.clip((x[idx][:, None, :] + d[None, :, :]).reshape(len(idx) * len(d), -1))
+        t0 = time.perf_counter()
+        walks = (np.asarray(ev.evaluate(rows).terms["gait"]) <= 1e-9).reshape(len(idx), len(d))
+        st["wall_s"] += time.perf_counter() - t0
+        st["evaluations"] += len(rows)
+        need = o.fade_validate if o.fade_validate_min is None else o.fade_validate_min
+        passed = walks.sum(axis=1) >= need
+        st["validated"] = int(passed.sum())
+        out = np.zeros_like(ok)
+        out[idx[passed]] = True
+        return out
 
     def std_x(self, st: dict) -> np.ndarray:
         """(P,) the search's current spread per parameter of checkpoint state st, in parameter units
@@ -531,7 +572,10 @@ class Optimization:
                     "wall_s": round(st["wall_s"], 3), "evals_per_s": round(rolled * len(self.offsets) / dt, 3)})
                 if improved:
                     self._write_best(st)
-                reached = self._fade_step(st, costs, res.terms["gait"])
+                reached = self._fade_step(st, costs, res.terms["gait"], x, ev)
+                if st["validated"] is not None:
+                    st["history"][-1].update(validated=st["validated"], evaluations=st["evaluations"],
+                                             wall_s=round(st["wall_s"], 3))
                 stepped = reached is not None
                 if stepped:
                     self._write_reached(st, x[reached], float(costs[reached]), res.row(reached), scale)

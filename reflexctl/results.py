@@ -23,8 +23,8 @@ from .measures import WEIGHT_KEYS
 
 BEST_MEASURES = WEIGHT_KEYS + ("mean_speed", "time_simulated")  # of each generation's best, in history.csv
 HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "mean", "sigma",
-                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "best_ff_gain", "wall_s",
-                   "evals_per_s")
+                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "best_ff_gain", "validated",
+                   "wall_s", "evals_per_s")
 
 
 def atomic_write(path: str | Path, data: str | bytes) -> Path:

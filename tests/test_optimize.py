@@ -383,6 +383,19 @@ def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
      "optimizer.fade_count", "at most optimizer.population (6)"),
     ({}, {"fade_count": 2}, "optimizer.fade_count", "fade_to"),
     ({}, {"fade_needs_gait": True}, "optimizer.fade_needs_gait", "fade_to"),
+    ({}, {"fade_validate": 2}, "optimizer.fade_validate", "fade_to"),
+    ({}, {"fade_validate_min": 1}, "optimizer.fade_validate_min", "fade_validate > 0"),
+    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
+     {"fade_to": 0.0, "fade_below": 30, "fade_validate": 2}, "optimizer.fade_validate", "fade_needs_gait"),
+    ({"feedforward_harmonics": 1, "optimize_initial_state": False},
+     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2},
+     "optimizer.fade_validate", "optimize_initial_state"),
+    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
+     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2, "fade_validate_min": 3},
+     "optimizer.fade_validate_min", "at most optimizer.fade_validate (2)"),
+    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
+     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2, "robust_starts": 2,
+      "robust_frequency_sd": 0.01}, "optimizer.fade_validate", "robust_frequency_sd"),
 ])
 def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller, opt, key, reason):
     path = tmp_path / "bad.yaml"
@@ -602,3 +615,65 @@ def test_fade_needs_gait_steps_only_on_candidates_alive_in_the_speed_band(tmp_pa
         pytest.approx([0.02, 0.015, 0.01])
     reached = yaml.safe_load((tmp_path / "wide" / "fade_reached" / "best.yaml").read_text())
     assert abs(reached["measures"]["gait"]) <= 1e-9 and reached["measures"]["time_simulated"] == 0.25
+
+
+def _validate_campaign(tmp_path, band, **opt):
+    """A 0.25 s fade whose candidates all live, gated on the gait (fade_below met by everything)."""
+    c = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, fade_needs_gait=True, **opt)
+    return c.with_value("measures.target_speed", band[0]).with_value("measures.speed_tolerance", band[1])
+
+
+def test_fade_validate_retests_the_gate_candidates_on_fresh_starts(tmp_path):
+    """optimizer.fade_validate n: a candidate that met the gait gate counts only if it also walks
+    from enough of n fresh perturbed starts. The 0.25 s candidates move at 0.1-0.3 m/s inside a
+    0-0.4 m/s band: every one passes the gate. Fresh starts with the speed drawn at sd 3 m/s leave
+    the band: the scale holds with n = 3 (all needed) and steps with fade_validate_min 1; fresh
+    starts with zero spreads are the campaign's own, so it steps as without validation. The
+    validation rollouts are counted, and history's ``validated`` is how many passed."""
+    def run(name, **kw):
+        Optimization(_validate_campaign(tmp_path, (0.2, 0.2), **kw), tmp_path / name, progress=False).run()
+        return read_history(tmp_path / name / "history.csv")
+
+    plain = run("plain")
+    assert [h["feedforward_scale"] for h in plain] == pytest.approx([0.02, 0.015, 0.01])
+    assert [h["evaluations"] for h in plain] == [5, 10, 15] and all(h["validated"] is None for h in plain)
+    held = run("held", fade_validate=3, robust_speed_sd=3.0)
+    assert [h["feedforward_scale"] for h in held] == [0.02] * 3 and [h["validated"] for h in held] == [0, 0, 0]
+    assert not (tmp_path / "held" / "fade_reached").exists()
+    extra = np.diff([0] + [h["evaluations"] for h in held]) - 5  # each gate candidate from 3 fresh starts
+    assert all(e > 0 and e % 3 == 0 for e in extra)
+    one = run("one", fade_validate=3, fade_validate_min=1, robust_speed_sd=3.0)
+    assert [h["feedforward_scale"] for h in one] == pytest.approx([0.02, 0.015, 0.01])
+    assert all(h["validated"] >= 1 for h in one)
+    same = run("same", fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
+    assert [h["feedforward_scale"] for h in same] == pytest.approx([0.02, 0.015, 0.01])
+    extra = np.diff([0] + [h["evaluations"] for h in same]) - 5  # every gate candidate passes both
+    assert [2 * h["validated"] for h in same] == list(extra) and all(e > 0 for e in extra)
+    assert [h["best"] for h in same] == [h["best"] for h in plain]
+
+
+def test_fade_validate_starts_are_fresh_draws_of_their_own():
+    """Every validation start is perturbed (no row is the campaign's own start), on the init.*
+    parameters only, with a new draw each generation and none equal to a training start."""
+    from reflexctl.optimize import layout_from_campaign, start_perturbations, validation_perturbations
+
+    c = campaign_from_dict({"name": "v", "controller": {"feedforward_harmonics": 1, "optimize_initial_state": True},
+                            "optimizer": {"robust_starts": 4, "robust_redraw": True, "fade_to": 0.0, "fade_below": 1,
+                                          "fade_needs_gait": True, "fade_validate": 3}})
+    lay = layout_from_campaign(c)
+    d1, d2 = validation_perturbations(c, lay, 1), validation_perturbations(c, lay, 2)
+    init = np.array([n.startswith("init.") for n in lay.names])
+    assert d1.shape == (3, lay.size) and np.all(d1[:, init].any(axis=1)) and not d1[:, ~init].any()
+    assert not np.allclose(d1, d2) and np.array_equal(d1, validation_perturbations(c, lay, 1))
+    train = start_perturbations(c, lay, 1)
+    assert not any(np.allclose(v, t) for v in d1 for t in train)
+
+
+def test_fade_validate_resume_equals_uninterrupted(tmp_path):
+    c = _validate_campaign(tmp_path, (0.2, 0.2), fade_validate=2, fade_validate_min=1, robust_speed_sd=3.0)
+    Optimization(c, tmp_path / "whole", progress=False).run()
+    Optimization(c, tmp_path / "split", progress=False).run(2)
+    Optimization(c, tmp_path / "split", progress=False).run()
+    whole, split = (read_history(tmp_path / n / "history.csv") for n in ("whole", "split"))
+    strip = lambda h: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in h]  # noqa: E731
+    assert strip(whole) == strip(split)
