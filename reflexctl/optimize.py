@@ -12,7 +12,8 @@ generation-best costs over the last ``progress_window`` generations, relative to
 line's current value, smaller than ``min_progress``.
 
 Fade (optimizer.fade_to): the feedforward scale falls within the run, one fade_step after each
-generation whose best cost (its fade_count best costs) is at most fade_below; the current scale is
+generation whose best cost (its fade_count best costs) is at most fade_below (with fade_needs_gait
+also walking from every start, with fade_validate also from fresh starts); the current scale is
 in the checkpoint and in history.csv, best.yaml is the best at its own scale (its ``feedforward_scale`` field), written
 with ``best_campaign.yaml`` (the campaign at that scale: what ``reflexctl evaluate RUN`` uses),
 and ``fade_reached/`` (best.yaml + campaign.yaml) holds the candidate that made the last step,
