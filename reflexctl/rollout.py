@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import signal
 from dataclasses import dataclass, field
 
 import mujoco
@@ -625,6 +626,10 @@ _WORKER: _Worker | None = None
 
 def _init_worker(settings: SimulationSettings, layout: ReflexLayout) -> None:
     global _WORKER
+    # ctrl-C in a terminal signals the whole process group: the parent alone decides (stop after
+    # this generation, or abort on a second ctrl-C and terminate the pool); a forked worker would
+    # otherwise run the parent's handler too, or die mid-task on the second one
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _WORKER = _Worker(settings, layout)
 
 

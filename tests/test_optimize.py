@@ -677,3 +677,41 @@ def test_fade_validate_resume_equals_uninterrupted(tmp_path):
     whole, split = (read_history(tmp_path / n / "history.csv") for n in ("whole", "split"))
     strip = lambda h: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in h]  # noqa: E731
     assert strip(whole) == strip(split)
+
+
+def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
+    """A terminal's ctrl-C signals the run and its worker processes alike: the run says once that
+    it will stop, finishes the generation, checkpoints and exits 0; a rerun resumes from there."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    camp = tmp_path / "c.yaml"
+    camp.write_text(yaml.safe_dump({"name": "sig", "simulation": {"duration": 0.25}, "workers": 2,
+                                    "optimizer": {"population": 6, "max_generations": 100000, "seed": 3},
+                                    "output": str(tmp_path / "runs")}))
+    cmd = [sys.executable, "-c", "import sys; from reflexctl.cli import main; sys.exit(main(sys.argv[1:]))",
+           "optimize", str(camp)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    history = tmp_path / "runs" / "sig_seed-3" / "history.csv"
+    deadline = time.monotonic() + 300
+    while not (history.exists() and len(history.read_text().splitlines()) >= 3):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGINT)
+    try:
+        _, err = proc.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        raise AssertionError("the run did not stop after ctrl-C to its process group")
+    assert proc.returncode == 0, err
+    assert err.count("stopping after this generation") == 1, err
+    done = len(read_history(history))
+    assert 2 <= done < 100000
+    more = subprocess.run(cmd[:-1] + ["--generations", str(done + 1), str(camp)],
+                          capture_output=True, text=True, timeout=300)
+    assert more.returncode == 0, more.stderr
+    assert len(read_history(history)) == done + 1
