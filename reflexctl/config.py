@@ -461,9 +461,10 @@ class InitialState:
     trunk's forward speed at the contact point, as in mid-stance, instead of the whole horse
     sliding at forward_speed. joint_velocities: joint name -> rad/s, added after that (and
     the mean of the init.<joint>.vel parameters when the controller optimises them).
-    state_file: a state YAML (qpos and qvel by joint name, tools/save_state.py) to start from
-    instead of 'stand' at rest; forward_speed, pitch and joint_offsets are then added to it
-    (so set them to 0 to start exactly there).
+    state_file: a state YAML (qpos and qvel by joint name, optionally act by muscle name,
+    tools/save_state.py) to start from instead of 'stand' at rest; forward_speed, pitch and
+    joint_offsets are then added to it (so set them to 0 to start exactly there), and its
+    activations, when it has them, replace the controller's initial excitation.
     """
 
     forward_speed: float = _leaf(0.0, _number())

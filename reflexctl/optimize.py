@@ -49,10 +49,10 @@ from .rollout import EvaluationResult, Evaluator, SimulationSettings
 def settings_from_campaign(c: Campaign) -> SimulationSettings:
     """Rollout settings of a campaign; reads (and checks) its state file, if any."""
     v_min, v_max = c.measures.speed_range
-    qpos = qvel = None
+    qpos = qvel = act = None
     if c.simulation.initial_state.state_file is not None:
-        qpos, qvel = read_state_file(c.simulation.initial_state.state_file, horse_mjcf.load(c.model.variant))
-        qpos, qvel = tuple(qpos), tuple(qvel)
+        qpos, qvel, act = read_state_file(c.simulation.initial_state.state_file, horse_mjcf.load(c.model.variant))
+        qpos, qvel, act = tuple(qpos), tuple(qvel), None if act is None else tuple(act)
     return SimulationSettings(
         variant=c.model.variant, reciprocal_apparatus=c.model.reciprocal_apparatus,
         muscle_strength=c.model.muscle_strength,
@@ -73,7 +73,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         speed_from=c.measures.speed_from,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
-        joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel,
+        joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel, state_act=act,
         assist_height_stiffness=c.simulation.assist.height_stiffness,
         assist_height_damping=c.simulation.assist.height_damping,
         assist_pitch_stiffness=c.simulation.assist.pitch_stiffness,

@@ -494,34 +494,45 @@ def _load_yaml(path: Path):
         raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
 
 
-def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
-    """(qpos (nq,), qvel (nv,)) from a state YAML: ``qpos`` and ``qvel`` mappings joint name ->
-    rad or m (rad/s, m/s), every 1-DoF joint of the model named in both (tools/save_state.py
-    writes them). Raises ParameterFileError naming the file, the field and the reason."""
+def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """(qpos (nq,), qvel (nv,), act (M,) or None) from a state YAML: ``qpos`` and ``qvel`` mappings
+    joint name -> rad or m (rad/s, m/s), every 1-DoF joint of the model named in both, and
+    optionally ``act``: muscle (actuator) name -> activation in [0, 1], every muscle named
+    (tools/save_state.py writes all three). Without ``act`` a rollout's activations start from the
+    controller's own excitation, which a state taken in mid-gait does not match. Raises
+    ParameterFileError naming the file, the field and the reason."""
     path = Path(path)
     doc = _load_yaml(path)
     if not isinstance(doc, dict):
         raise ParameterFileError(path, "<file>", "expected a mapping with 'qpos' and 'qvel'")
     joints = [model.joint(j).name for j in range(model.njnt)]
+    muscles = [model.actuator(i).name for i in range(model.nu)]
     out = []
-    for key, adr in (("qpos", model.jnt_qposadr), ("qvel", model.jnt_dofadr)):
+    for key, adr, names in (("qpos", model.jnt_qposadr, joints), ("qvel", model.jnt_dofadr, joints),
+                            ("act", np.arange(model.nu), muscles)):
         section = doc.get(key)
+        if key == "act" and section is None:
+            out.append(None)
+            continue
+        what = "muscle" if key == "act" else "joint"
         if not isinstance(section, dict):
-            raise ParameterFileError(path, key, "expected a mapping of joint name -> number")
-        missing = [j for j in joints if j not in section]
+            raise ParameterFileError(path, key, f"expected a mapping of {what} name -> number")
+        missing = [j for j in names if j not in section]
         if missing:
-            raise ParameterFileError(path, key, f"missing joints of this model: {', '.join(missing)}")
-        unknown = [j for j in section if j not in joints]
+            raise ParameterFileError(path, key, f"missing {what}s of this model: {', '.join(missing)}")
+        unknown = [j for j in section if j not in names]
         if unknown:
-            raise ParameterFileError(path, f"{key}.{unknown[0]}", "not a joint of this model")
-        vec = np.zeros(model.nq if key == "qpos" else model.nv)
-        for j, name in enumerate(joints):
+            raise ParameterFileError(path, f"{key}.{unknown[0]}", f"not a {what} of this model")
+        vec = np.zeros({"qpos": model.nq, "qvel": model.nv, "act": model.nu}[key])
+        for j, name in enumerate(names):
             v = section[name]
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
                 raise ParameterFileError(path, f"{key}.{name}", f"expected a finite number, got {v!r}")
+            if key == "act" and not 0.0 <= v <= 1.0:
+                raise ParameterFileError(path, f"{key}.{name}", f"an activation must be in [0, 1], got {v!r}")
             vec[adr[j]] = float(v)
         out.append(vec)
-    return out[0], out[1]
+    return out[0], out[1], out[2]
 
 
 def read_parameter_file(path: str | Path, column: str = "value") -> dict:

@@ -101,6 +101,7 @@ class SimulationSettings:
     assist_max_torque: float = 1.0  # body weights x 1 m: pitch torque limit
     state_qpos: tuple | None = None  # (nq,) start posture instead of 'stand' (from a state file)
     state_qvel: tuple | None = None  # (nv,) start velocities; with a state, init.* parameters are deltas
+    state_act: tuple | None = None  # (M,) start activations (from a state file that has them)
 
     def __post_init__(self) -> None:
         if self.height_reference not in HEIGHT_REFERENCES:
@@ -324,8 +325,11 @@ class _Worker:
 
         With ``gains`` (that row's ReflexGains), activation starts at the controller's own
         initial excitation (computed from the prefilled sensors, then prefilled again), as
-        if the reflexes had been running before t = 0; without, activation starts at 0.
+        if the reflexes had been running before t = 0; without, activation starts at 0. A state
+        file's activations (``state_act``), when it has them, are used instead of either.
         """
+        if self.s.state_act is not None:  # a state saved in mid-gait carries its own activations
+            return self._initial_state(params_row, np.asarray(self.s.state_act))
         state = self._initial_state(params_row, None)
         if gains is None:
             return state

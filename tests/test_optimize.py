@@ -252,9 +252,21 @@ def test_gait_state_campaign_starts_swing_from_the_stance_values(tmp_path):
     ({"qpos": {"root_x": 0.0}, "qvel": {}}, "qpos", "missing joints"),
     ("not: [a mapping", "<yaml>", ""),
     (None, "<file>", "expected a mapping"),
+    ("act_range", "act.l_glut_med", "in [0, 1]"),
+    ("act_unknown", "act.wing", "not a muscle"),
 ])
 def test_bad_state_file_exits_2_and_writes_nothing(tmp_path, capsys, state, field, reason):
     sf = tmp_path / "state.yaml"
+    if state in ("act_range", "act_unknown"):  # a good posture, a bad activation table
+        import horse_mjcf
+        m = horse_mjcf.load("17D50M")
+        joints = {m.joint(j).name: 0.0 for j in range(m.njnt)}
+        act = {m.actuator(i).name: 0.1 for i in range(m.nu)}
+        if state == "act_range":
+            act["l_glut_med"] = 1.5
+        else:
+            act["wing"] = 0.1
+        state = {"qpos": joints, "qvel": joints, "act": act}
     sf.write_text(state if isinstance(state, str) else yaml.safe_dump(state))
     path = tmp_path / "c.yaml"
     path.write_text(yaml.safe_dump({"name": "x", "simulation": {"initial_state": {"state_file": "state.yaml"}},

@@ -103,11 +103,48 @@ def test_saved_state_starts_a_campaign_where_the_rollout_was(tmp_path):
     expect[x_adr] = 0.0
     assert np.allclose(st["qpos"], expect, atol=1e-12) and np.allclose(st["qvel"], rec.qvel[i], atol=1e-12)
     assert np.abs(rec.qvel[i]).max() > 1e-4  # a real (moving) state, not 'stand' at rest
+    assert np.allclose(st["act"], rec.activation[i], atol=1e-12)  # and the muscles as they were
     # a fall before the requested time writes nothing
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"),
                            os.path.join(EXPERIMENTS, "results", "walk_wide"), "--time", "3.5",
                            "--out", str(tmp_path / "late.yaml")], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "falls" in proc.stderr and not (tmp_path / "late.yaml").exists()
+
+
+def test_a_state_saved_in_mid_walk_carries_its_activations_and_the_walk_goes_on(tmp_path):
+    """The session-23 walk (pattern scale 0.175) saved at 4 clock periods (5.4 s): started from
+    that state it walks on as the original did (alive, COM within 5 cm of the original's 2 s
+    later); the same state without its activations starts the muscles from the controller's
+    excitation, and the horse falls within 1.5 s."""
+    from reflexctl.cli import evaluate_file
+
+    folder = os.path.join(EXPERIMENTS, "results", "walk_stand20_rect46_g95")
+    params, camp = os.path.join(folder, "mean_g95.yaml"), os.path.join(folder, "campaign.yaml")
+    state = tmp_path / "state.yaml"
+    proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"), params, "--campaign", camp,
+                           "--time", "5.4", "--out", str(state)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "0.0004 of a period out of phase" in proc.stdout
+    doc = yaml.safe_load(state.read_text())
+    assert len(doc["act"]) == 50 and 0.0 <= min(doc["act"].values()) and max(doc["act"].values()) <= 1.0
+    no_act = tmp_path / "no_act.yaml"
+    no_act.write_text(yaml.safe_dump({k: v for k, v in doc.items() if k != "act"}))
+    zeroed = tmp_path / "params.yaml"
+    values = yaml.safe_load(open(params))
+    values["parameters"] = {k: (0.0 if k.startswith("init.") else v) for k, v in values["parameters"].items()}
+    zeroed.write_text(yaml.safe_dump(values))
+    _, orig, _ = evaluate_file(params, camp, 7.4)
+    base = _campaign(camp).with_value("simulation.duration", 2.0)
+    out = {}
+    for name, sf in (("with", state), ("without", no_act)):
+        c = base.with_value("simulation.initial_state", {"state_file": str(sf), "forward_speed": 0.0})
+        out[name] = evaluate_file(str(zeroed), c, 2.0)[1]
+    w = out["with"]
+    assert w.time[-1] >= 1.99
+    x0 = orig.com[np.argmin(np.abs(orig.time - 5.4)), 0]
+    x2 = orig.com[np.argmin(np.abs(orig.time - 7.4)), 0]
+    assert abs((w.com[-1, 0] - w.com[0, 0]) - (x2 - x0)) < 0.05
+    assert out["without"].time[-1] < 1.5
 
 
 def test_swing_seed(tmp_path):
@@ -368,8 +405,8 @@ def test_robustness_refuses_bad_arguments(args, name):
 
 def test_lock_probe_pushes_a_locked_forelimb_pair_apart_and_it_comes_back(tmp_path):
     """tools/lock_probe.py: from walk_sup_st20's state at 3 s (forelimbs locked), a 2 deg
-    left-right push of the forelimb joints shrinks by 4 x and to within 0.3 deg of the unpushed replay in 4 s
-    (the lock attracts); a girdle name it does not know exits 2."""
+    left-right push of the forelimb joints halves within 0.5 s and never grows back (the lock
+    attracts); a girdle name it does not know exits 2."""
     result = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
     state = tmp_path / "state.yaml"
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "save_state.py"), result, "--time", "3.0",
@@ -381,8 +418,9 @@ def test_lock_probe_pushes_a_locked_forelimb_pair_apart_and_it_comes_back(tmp_pa
     still, pushed = (r["rows"] for r in out)
     assert all(r["time_simulated"] == 4.0 for r in out)
     assert pushed[0]["fore_asymmetry"] > 1.0 > 0.1 > still[0]["fore_asymmetry"]
-    assert pushed[-1]["fore_asymmetry"] < pushed[0]["fore_asymmetry"] / 4
-    assert abs(pushed[-1]["fore_asymmetry"] - still[-1]["fore_asymmetry"]) < 0.3
+    # the push halves within a window and never grows back (with the state's own activations it
+    # settles at ~0.45 deg; session 10's starts from the controller's excitation let it die out)
+    assert max(r["fore_asymmetry"] for r in pushed[1:]) < pushed[0]["fore_asymmetry"] / 2
     with pytest.raises(ValueError, match="girdle"):
         probe.lock_probe(c, os.path.join(result, "best.yaml"), str(state), "tail", [1.0], 0.5)
     proc = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "lock_probe.py"), result, "--state", str(state),

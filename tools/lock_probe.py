@@ -13,6 +13,9 @@ motion. Session 10: walk_pure_split's locked forelimbs come back from pushes up 
 within 1-2 s (the 5 deg push then falls at 3.6 s, the unpushed row lives the 4 s) and pushes of 10
 deg or more fall within 2 s. The replay from a state is not the original rollout
 continued: the sensor history starts constant, so compare pushes with the unpushed row only.
+Since session 24 a state carries its activations (before, they started from the controller's
+excitation): from walk_sup_st20's state at 3 s a 2 deg push then halves within 0.5 s and settles
+at ~0.45 deg for the 4 s instead of dying out.
 """
 from __future__ import annotations
 
