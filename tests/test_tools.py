@@ -669,6 +669,8 @@ def test_pattern_knockout_finds_the_groups_the_fade_walk_needs(tool_refuses):
     by = {r["group"]: r for r in rows}
     assert len(by) == 25 and by["triceps_long"]["fell"] and by["triceps_long"]["time_simulated"] < 1.0
     assert not by["rect_fem"]["fell"]
+    # the walk's speed (~0.8 m/s) is reported too, and a group it can spare leaves it about unchanged
+    assert whole["mean_speed"] > 0.5 and abs(by["rect_fem"]["mean_speed"] - whole["mean_speed"]) < 0.1
     assert [r["time_simulated"] for r in rows] == sorted(r["time_simulated"] for r in rows)
     assert 0.1 < by["triceps_long"]["amplitude"] < 1.0
     for args, name in ((["--duration", "3"], "controller.feedforward_harmonics"), (["--fraction", "1"], "--fraction")):

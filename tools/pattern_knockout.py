@@ -10,6 +10,9 @@ how long the walk lives without it, shortest first. Groups whose pattern can go 
 can be faded first; those whose loss fells the horse within a stride carry the walk. Session 18,
 on rfade31's 0.29 walk: without triceps_long, supraspin, ecr, serr_thor or lat_dorsi it falls
 within 0.9 s; without rect_fem, lde, brachioceph, pect_asc or triceps_short it walks the 20 s.
+The mean speed shows which groups' pattern brakes the walk and which drives it: session 24, rect46's
+0.175 walk from its state at 5.4 s (--fraction 0.9, 4 s): triceps_long x 0.9 speeds it to 0.94 m/s
+and it falls at 1.6 s (ecr: 0.85 m/s, falls at 3.0 s), glut_med x 0.9 slows it (0.57 m/s at 2-3 s).
 Exit 2 with the reason on bad input.
 """
 from __future__ import annotations
@@ -29,9 +32,9 @@ from reflexctl.rollout import Evaluator  # noqa: E402
 
 
 def knockout_rows(campaign, params_path: str, fraction: float = 0.0) -> tuple[dict, list[dict]]:
-    """({'time_simulated', 'fell'} of the walk as it is, one dict per muscle group: 'group',
-    'amplitude' (largest |pattern| over a stride, at the campaign's scale), 'time_simulated' (s),
-    'fell', 'cost'), the groups sorted by time alive."""
+    """({'time_simulated', 'fell', 'mean_speed'} of the walk as it is, one dict per muscle group:
+    'group', 'amplitude' (largest |pattern| over a stride, at the campaign's scale), 'time_simulated'
+    (s), 'fell', 'cost', 'mean_speed' (m/s, over the time alive)), the groups sorted by time alive."""
     if campaign.controller.feedforward_harmonics == 0:
         raise ConfigError(campaign.context.file, "controller.feedforward_harmonics",
                           "is 0: there is no feedforward pattern to knock out")
@@ -60,9 +63,11 @@ def knockout_rows(campaign, params_path: str, fraction: float = 0.0) -> tuple[di
     for j, g in enumerate(groups):
         members = [i for i, m in enumerate(layout.muscle_names) if layout._pname(m) == g]
         out.append({"group": g, "amplitude": float(amp[members].max()), "time_simulated": float(res.time_simulated[j + 1]),
-                    "fell": bool(res.fell[j + 1]), "cost": float(res.cost[j + 1])})
+                    "fell": bool(res.fell[j + 1]), "cost": float(res.cost[j + 1]),
+                    "mean_speed": float(res.terms["mean_speed"][j + 1])})
     out.sort(key=lambda r: (r["time_simulated"], -r["cost"]))
-    return {"time_simulated": float(res.time_simulated[0]), "fell": bool(res.fell[0])}, out
+    return {"time_simulated": float(res.time_simulated[0]), "fell": bool(res.fell[0]),
+            "mean_speed": float(res.terms["mean_speed"][0])}, out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -77,10 +82,10 @@ def main(argv: list[str] | None = None) -> int:
     params, c, (whole, rows) = done
     state = lambda fell, t: f"fell at {t:6.2f} s" if fell else f"alive  {t:6.2f} s"  # noqa: E731
     print(f"{params}: {c.simulation.duration:g} s at scale {c.controller.feedforward_scale:g}; as it is: "
-          f"{state(whole['fell'], whole['time_simulated'])}")
-    print(f"  group (pattern x {a.fraction:g})   amplitude  outcome")
+          f"{state(whole['fell'], whole['time_simulated'])}, {whole['mean_speed']:.3f} m/s")
+    print(f"  group (pattern x {a.fraction:g})   amplitude  outcome            mean speed")
     for r in rows:
-        print(f"  {r['group']:22s} {r['amplitude']:8.3f}  {state(r['fell'], r['time_simulated'])}")
+        print(f"  {r['group']:22s} {r['amplitude']:8.3f}  {state(r['fell'], r['time_simulated'])}  {r['mean_speed']:.3f} m/s")
     return 0
 
 
