@@ -736,6 +736,10 @@ class OptimizerConfig:
     validation rollouts count as evaluations; history.csv's ``validated`` column is how many
     candidates passed (blank in a generation with none to test). Not with robust_grade_sd,
     robust_frequency_sd or fade_margin (the validation starts draw only the initial state).
+    fade_validate_duration: s (default null: simulation.duration) of the validation rollouts, so a
+    fade can train on a short horizon and still step only on walks that last a long one (session
+    24: from a mid-walk state a 5 s horizon faded 14x faster than rect47's 20 s one, but its
+    candidates below 0.155 lived ~5-6 s when run 20 s). Needs fade_validate > 0.
     gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
     least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
     (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
@@ -775,6 +779,7 @@ class OptimizerConfig:
     evaluate_mean: bool = _leaf(False, _boolean)
     fade_validate: int = _leaf(0, _integer(ge=0, le=64))
     fade_validate_min: int | None = _leaf(None, _integer(nullable=True, ge=1))
+    fade_validate_duration: float | None = _leaf(None, _number(nullable=True, gt=0.0, le=3600.0))  # s
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
     gain_search_gait: float = _leaf(0.005, _number(ge=0.0))
@@ -1109,6 +1114,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
             problems.add(_join(key, "optimizer.fade_validate"), "must be 0 unless optimizer.fade_to is set")
         elif opt.fade_validate_min is not None:
             problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
+        if not opt.fade_validate and opt.fade_validate_duration is not None:
+            problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
         return
     if opt.fade_validate:
         if not opt.fade_needs_gait:
@@ -1126,6 +1133,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
                          f"must be at most optimizer.fade_validate ({opt.fade_validate})")
     elif opt.fade_validate_min is not None:
         problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
+    if not opt.fade_validate and opt.fade_validate_duration is not None:
+        problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to fade)")

@@ -31,6 +31,7 @@ import pickle
 import signal
 import sys
 import time
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -480,13 +481,20 @@ class Optimization:
 
     def _validate(self, st: dict, x: np.ndarray, ok: np.ndarray, ev: Evaluator) -> np.ndarray:
         """(N,) ok restricted to the candidates that also walk (gait term 0) from at least
-        fade_validate_min of the generation's fade_validate fresh starts."""
+        fade_validate_min of the generation's fade_validate fresh starts (rolled out for
+        fade_validate_duration s when that is set, else with ``ev``)."""
         o = self.c.optimizer
         idx = np.flatnonzero(ok)
         d = validation_perturbations(self.c, self.layout, st["generation"])
         rows = self.layout.clip((x[idx][:, None, :] + d[None, :, :]).reshape(len(idx) * len(d), -1))
         t0 = time.perf_counter()
-        walks = (np.asarray(ev.evaluate(rows).terms["gait"]) <= 1e-9).reshape(len(idx), len(d))
+        if o.fade_validate_duration is not None and o.fade_validate_duration != self.settings.duration:
+            settings = dataclasses.replace(self.settings, duration=float(o.fade_validate_duration))
+            with Evaluator(settings, layout_from_campaign(self.c, st["scale"]), self.workers) as longer:
+                res = longer.evaluate(rows)
+        else:
+            res = ev.evaluate(rows)
+        walks = (np.asarray(res.terms["gait"]) <= 1e-9).reshape(len(idx), len(d))
         st["wall_s"] += time.perf_counter() - t0
         st["evaluations"] += len(rows)
         need = o.fade_validate if o.fade_validate_min is None else o.fade_validate_min

@@ -727,3 +727,25 @@ def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
                           capture_output=True, text=True, timeout=300)
     assert more.returncode == 0, more.stderr
     assert len(read_history(history)) == done + 1
+
+
+def test_fade_validate_duration_retests_on_a_longer_horizon(tmp_path):
+    """optimizer.fade_validate_duration: the validation starts are rolled out for that long. With
+    zero spreads they are the campaign's own start, so at the training horizon (0.25 s) the fade
+    steps as without validation; at 3 s the same candidates do not walk (they fall or leave the
+    band), so the scale holds; the longer rollouts are counted like the others. Without
+    fade_validate the field is refused."""
+    zero = dict(fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
+
+    def run(name, **kw):
+        Optimization(_validate_campaign(tmp_path, (0.2, 0.2), **zero, **kw), tmp_path / name, progress=False).run()
+        return read_history(tmp_path / name / "history.csv")
+
+    short = run("short", fade_validate_duration=0.25)
+    assert [h["feedforward_scale"] for h in short] == pytest.approx([0.02, 0.015, 0.01])
+    long = run("long", fade_validate_duration=3.0)
+    assert [h["feedforward_scale"] for h in long] == [0.02] * 3 and [h["validated"] for h in long] == [0, 0, 0]
+    assert long[0]["best"] == short[0]["best"]  # training is untouched (later, the scales differ)
+    assert all(e > 0 and e % 2 == 0 for e in np.diff([0] + [h["evaluations"] for h in long]) - 5)
+    with pytest.raises(ConfigError, match="fade_validate_duration"):
+        _fade_campaign(tmp_path, fade_below=1.0, fade_validate_duration=5.0)
