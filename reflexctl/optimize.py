@@ -26,12 +26,12 @@ equals 6 in one go, bit for bit.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import pickle
 import signal
 import sys
 import time
-import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
