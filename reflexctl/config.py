@@ -78,7 +78,7 @@ SPEED_SOURCES = ("com", "support")  # measures.speed_from
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
      "periodicity": 0.0, "assist": 0.0, "antiphase": 0.0, "feedforward": 0.0,
-     "pitch": 0.0, "split": 0.0}
+     "pitch": 0.0, "split": 0.0, "clearance": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s
@@ -201,7 +201,7 @@ def _join(prefix: str, key: str) -> str:
     return f"{prefix}.{key}" if prefix else key
 
 
-def _hint(name: str, candidates: Sequence[str], *, list_max: int = 12) -> str:
+def _hint(name: str, candidates: Sequence[str], *, list_max: int = 16) -> str:
     """'; did you mean ...?' for a close candidate, else the list of choices when short."""
     lowered = {c.lower(): c for c in candidates}
     match = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
@@ -633,7 +633,11 @@ class MeasuresConfig:
     slope where antiphase is flat (r = 1): over [split_start, duration] s, per girdle the mean of
     log max(|v_L - v_R|, split_floor) (hoof fore-aft velocities relative to the COM, m/s), mapped
     linearly from 1 at log split_floor to 0 at log split_target and averaged over girdles, the
-    window after a fall scoring 1.
+    window after a fall scoring 1. clearance (weight 0 by default) grades how high the hooves
+    lift in swing: every swing of at least min_swing s that ends in a touchdown scores
+    min(1, max(0, 1 - rise / clearance_target)), rise being the hoof's highest point above its
+    lift-off height (m), and the term is the mean over all such swings (1 when there are none):
+    a hoof that skims the floor trips when the gait is perturbed.
     """
 
     target_speed: float = _leaf(1.5, _number(ge=0.0))
@@ -660,6 +664,7 @@ class MeasuresConfig:
     split_start: float = _leaf(1.0, _number(ge=0.0))  # s, start of the split window
     split_floor: float = _leaf(1e-6, _number(gt=0.0))  # m/s: left-right difference floored here (scores 1)
     split_target: float = _leaf(0.3, _number(gt=0.0))  # m/s: log-average difference that scores 0
+    clearance_target: float = _leaf(0.08, _number(gt=0.0))  # m: swing rise above lift-off that scores 0
     speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
 
     @property

@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 WEIGHT_KEYS = ("mcot", "gait", "joint_limit", "effort", "stepping", "alternation", "periodicity", "assist",
-               "antiphase", "feedforward", "pitch", "split")
+               "antiphase", "feedforward", "pitch", "split", "clearance")
 
 
 def cost_of_transport(
@@ -152,6 +152,21 @@ def stepping_term(steps: ArrayLike, target_steps: float) -> np.ndarray:
         raise ValueError("target_steps must be > 0")
     steps = np.asarray(steps, dtype=float)
     return 1.0 - np.minimum(1.0, steps / target_steps).mean(axis=1)
+
+
+def clearance_term(shortfall: ArrayLike, swings: ArrayLike) -> np.ndarray:
+    """Shaping term for hoof clearance in swing, dimensionless in [0, 1]: the mean over all
+    graded swings (every limb) of each swing's shortfall (see :class:`StepCounter`), 0 when
+    every swing lifted its hoof at least the target height above its lift-off, 1 when none
+    lifted it at all or no swing was graded.
+
+    Args:
+        shortfall: summed shortfalls per limb, shape (N, L).
+        swings: graded swings per limb, shape (N, L).
+    """
+    total = np.asarray(shortfall, dtype=float).sum(axis=1)
+    count = np.asarray(swings, dtype=float).sum(axis=1)
+    return np.divide(total, count, out=np.ones(len(total)), where=count > 0)
 
 
 def alternation_term(alone: ArrayLike, duration: float, single_fraction: float) -> np.ndarray:
@@ -464,12 +479,26 @@ class StepCounter:
     swing counts only if the partner was in contact at its lift-off: left and right then
     have to alternate (walk, trot, pace, gallop), while hopping both limbs of a girdle
     together (pronk, bound) earns nothing. Only live simulations are updated.
+
+    When :meth:`update` is given hoof heights, every swing of at least ``min_swing`` s that
+    ends in a touchdown (advancing or not) is also graded for clearance, for
+    :func:`clearance_term`: its rise is the hoof's highest point in the swing above its height
+    at lift-off, m, and its shortfall min(1, max(0, 1 - rise / clearance_target)). ``swings``
+    (N, L) counts them, ``shortfall`` (N, L) sums their shortfalls.
     """
 
     def __init__(self, n: int, limbs: int, threshold: float, min_swing: float = 0.15,
-                 min_advance: float = 0.2, partner: ArrayLike | None = None) -> None:
+                 min_advance: float = 0.2, partner: ArrayLike | None = None,
+                 clearance_target: float = 0.08) -> None:
         if threshold < 0 or min_swing < 0:
             raise ValueError("threshold and min_swing must be >= 0")
+        if clearance_target <= 0:
+            raise ValueError("clearance_target must be > 0")
+        self.clearance_target = float(clearance_target)
+        self.lift_z = np.zeros((n, limbs))
+        self.peak_z = np.zeros((n, limbs))
+        self.swings = np.zeros((n, limbs), dtype=int)
+        self.shortfall = np.zeros((n, limbs))
         self.threshold, self.min_swing, self.min_advance = float(threshold), float(min_swing), float(min_advance)
         self.in_swing = np.zeros((n, limbs), dtype=bool)
         self.swing_start = np.zeros((n, limbs))
@@ -480,16 +509,26 @@ class StepCounter:
             raise ValueError(f"partner must have shape ({limbs},)")
         self.supported = np.ones((n, limbs), dtype=bool)
 
-    def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike, hoof_x: ArrayLike) -> None:
-        """One sample at time t (s): alive (N,) bool, grf_z (N, L) N, hoof_x (N, L) m."""
+    def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike, hoof_x: ArrayLike,
+               hoof_z: ArrayLike | None = None) -> None:
+        """One sample at time t (s): alive (N,) bool, grf_z (N, L) N, hoof_x (N, L) m and,
+        for the clearance grades, hoof_z (N, L) m."""
         alive = np.asarray(alive, dtype=bool)[:, None]
         contact = np.asarray(grf_z, dtype=float) > self.threshold
         x = np.asarray(hoof_x, dtype=float)
         lift = alive & ~self.in_swing & ~contact
         land = alive & self.in_swing & contact
-        good = (land & self.supported & (t - self.swing_start >= self.min_swing)
-                & (x - self.lift_x >= self.min_advance))
+        long_enough = land & (t - self.swing_start >= self.min_swing)
+        good = long_enough & self.supported & (x - self.lift_x >= self.min_advance)
         self.steps += good
+        if hoof_z is not None:
+            z = np.asarray(hoof_z, dtype=float)
+            rise = np.maximum(self.peak_z, z) - self.lift_z
+            self.swings += long_enough
+            self.shortfall += np.where(long_enough, np.clip(1.0 - rise / self.clearance_target, 0.0, 1.0), 0.0)
+            swinging = alive & self.in_swing & ~land
+            self.peak_z = np.where(lift, z, np.where(swinging, np.maximum(self.peak_z, z), self.peak_z))
+            self.lift_z = np.where(lift, z, self.lift_z)
         if self.partner is not None:
             self.supported = np.where(lift, contact[:, self.partner], self.supported)
         self.in_swing = (self.in_swing | lift) & ~land
@@ -603,6 +642,7 @@ class MeasureAccumulator:
         feedforward: ArrayLike | None = None,
         pitch: ArrayLike | None = None,
         split: ArrayLike | None = None,
+        clearance: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
@@ -623,6 +663,7 @@ class MeasureAccumulator:
                 non-study feedforward option, (N,), or None.
             pitch: the :func:`pitch_term` per simulation, rad, (N,), or None.
             split: the :func:`split_term` per simulation, (N,), or None.
+            clearance: the :func:`clearance_term` per simulation, (N,), or None.
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
@@ -636,7 +677,7 @@ class MeasureAccumulator:
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
-                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward", "pitch", "split": as given
+                "stepping", "alternation", "periodicity", "assist", "antiphase", "feedforward", "pitch", "split", "clearance": as given
                     (only when given);
                 "distance": forward COM displacement, m;
                 "mean_speed": distance / time alive, m/s (0 if no time simulated);
@@ -668,7 +709,7 @@ class MeasureAccumulator:
         }
         for name, given in (("stepping", stepping), ("alternation", alternation), ("periodicity", periodicity),
                             ("assist", assist), ("antiphase", antiphase), ("feedforward", feedforward),
-                            ("pitch", pitch), ("split", split)):
+                            ("pitch", pitch), ("split", split), ("clearance", clearance)):
             if given is not None:
                 terms[name] = self._batch(name, given, 1).astype(float)
             elif float(weights.get(name, 0.0)) != 0.0:

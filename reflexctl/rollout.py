@@ -37,7 +37,7 @@ from horse_mjcf.muscle_params import FPMAX, LMAX, model_l0_f0, muscle_mass_from
 from .config import HEIGHT_REFERENCES, SPEED_SOURCES
 from .energetics import BatchMetabolicPower, EnergeticsParams
 from .measures import (ANTIPHASE_SIGNALS, AlternationMeter, GirdlePhaseMeter, GirdleSplitMeter, MeasureAccumulator,
-                       PeriodicityMeter, StepCounter, alternation_term, antiphase_term, joint_limit_torque,
+                       PeriodicityMeter, StepCounter, alternation_term, antiphase_term, clearance_term, joint_limit_torque,
                        mirror_permutation, periodicity_term, pitch_term, split_term, stepping_term)
 from .recording import LIMBS, Recording
 from .reflex import ReflexLayout, SensorMap, SparseGains, excitation
@@ -91,6 +91,7 @@ class SimulationSettings:
     split_start: float = 1.0  # s: the split window runs from here to the end
     split_floor: float = 1e-6  # m/s: left-right hoof velocity difference floored here before the log
     split_target: float = 0.3  # m/s: log-average left-right difference that scores 0
+    clearance_target: float = 0.08  # m: swing rise of a hoof above its lift-off height that scores 0 clearance shortfall
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
@@ -230,6 +231,10 @@ class _Worker:
         self.root_z_adr = m.jnt_qposadr[m.joint("root_z").id]
         self.hoof_geoms = hoof_spheres(m)
         self.hoof_geoms_of = [np.array([g for g in self.hoof_geoms if m.geom_bodyid[g] == b]) for b in self.hoof_body]
+        if len({len(g) for g in self.hoof_geoms_of}) != 1:
+            raise ValueError("every hoof needs the same number of contact spheres")
+        self.hoof_sphere_grid = np.stack(self.hoof_geoms_of)  # (4, S) geom ids per limb
+        self.hoof_sphere_radius = m.geom_size[self.hoof_sphere_grid, 0]  # (4, S) m
         self.limb_dofs = [self._chain_dofs(b) for b in self.hoof_body]
         # qvel address of each initial-state joint (-1: absent), for init.<joint>.vel
         self.offset_dadr = np.array([m.jnt_dofadr[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0
@@ -376,6 +381,11 @@ class _Worker:
         mujoco.mj_forward(m, d)
         return {"qpos": d.qpos.copy(), "qvel": d.qvel.copy(), "act": d.act.copy(), "history": d.history.copy()}
 
+    def hoof_floor_clearance(self, geom_xpos: np.ndarray) -> np.ndarray:
+        """(N, 4) m: height of each hoof's lowest contact-sphere point above the floor (z = 0),
+        from geom_xpos (N, ngeom, 3); slightly negative while a sphere presses into it."""
+        return (geom_xpos[:, self.hoof_sphere_grid, 2] - self.hoof_sphere_radius).min(axis=2)
+
     # -------------------------------------------------------------- rollout
     def run(self, params: np.ndarray, record: bool = False, *, stop_when_all_dead: bool = True,
             return_ctrl: bool = False, return_signals: bool = False, grades: np.ndarray | None = None,
@@ -424,7 +434,7 @@ class _Worker:
         ff = self.layout.feedforward(params)  # None unless the (non-study) feedforward option is on
         batch = mujoco.batch.Batch(m, n, nthread=1)
         fields = ("qpos", "qvel", "act", "ctrl", "history", "time", "sensordata", "actuator_length",
-                  "actuator_velocity", "actuator_force", "subtree_com", "xpos") + (("xfrc_applied",) if s.assisted or sloped else ())
+                  "actuator_velocity", "actuator_force", "subtree_com", "xpos", "geom_xpos") + (("xfrc_applied",) if s.assisted or sloped else ())
         f = {k: batch.bind(k) for k in fields}  # every bound output is copied after each step call
         slope = self.grade_wrench(grades) if sloped else None
         for i in range(n):
@@ -444,7 +454,8 @@ class _Worker:
         every = s.measure_every(record)
         acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
         steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * self.weight, s.min_swing, s.min_advance,
-                            partner=(3, 2, 1, 0) if s.step_needs_support else None)  # LH-RH, LF-RF
+                            partner=(3, 2, 1, 0) if s.step_needs_support else None,  # LH-RH, LF-RF
+                            clearance_target=s.clearance_target)
         grf_z_adr = self.grf_adr + 2
         contact_n = s.contact_threshold_bw * self.weight
         alone = AlternationMeter(n, contact_n)
@@ -536,7 +547,8 @@ class _Worker:
             alive &= ok
             acc.update(alive, np.where(alive, power, 0.0), np.where(alive, qvel[:, 0], 0.0),
                        np.where(alive[:, None], tau, 0.0), u)
-            steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0])
+            steps.update(alive, t_now, f["sensordata"][:, grf_z_adr], f["xpos"][:, self.hoof_body, 0],
+                         self.hoof_floor_clearance(f["geom_xpos"]))
             alone.update(alive, acc.dt, f["sensordata"][:, grf_z_adr])
             rel_hoof_x = f["xpos"][:, self.hoof_body, 0] - com[:, :1]
             phase.update(alive, t_now, rel_hoof_x)
@@ -568,7 +580,7 @@ class _Worker:
                          periodicity=periodic, assist=assist_integral / s.duration, antiphase=antiphase,
                          feedforward=np.divide(ff_integral, time_simulated, out=np.zeros(n), where=time_simulated > 0),
                          pitch=pitch_term(pitch_sq_integral, time_simulated, s.duration, s.max_pitch),
-                         split=split_score,
+                         split=split_score, clearance=clearance_term(steps.shortfall, steps.swings),
                          support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}

@@ -62,7 +62,8 @@ def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
                                   "alternation": 0.0, "periodicity": 0.0, "assist": 0.0,
-                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0, "split": 0.0}
+                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0, "split": 0.0,
+                                  "clearance": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -421,3 +422,10 @@ def test_antiphase_signal_is_velocity_or_position():
     assert campaign_from_dict({"name": "x"}).measures.antiphase_signal == "velocity"
     errors = errors_of({"name": "x", "measures": {"antiphase_signal": "speed"}})
     assert "velocity" in errors["measures.antiphase_signal"] and "position" in errors["measures.antiphase_signal"]
+
+
+def test_clearance_target_must_be_positive():
+    errors = errors_of({"name": "x", "measures": {"clearance_target": 0.0, "weights": {"clearance": 10}}})
+    assert set(errors) == {"measures.clearance_target"} and "> 0" in errors["measures.clearance_target"]
+    c = campaign_from_dict({"name": "x", "measures": {"clearance_target": 0.05, "weights": {"clearance": 10}}})
+    assert c.measures.clearance_target == 0.05 and c.measures.weights["clearance"] == 10.0

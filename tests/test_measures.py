@@ -7,6 +7,7 @@ from reflexctl.measures import (
     AlternationMeter,
     GirdlePhaseMeter,
     antiphase_term,
+    clearance_term,
     split_term,
     GirdleSplitMeter,
     PeriodicityMeter,
@@ -153,6 +154,46 @@ def test_step_counter_counts_real_steps_only():
     x2 = np.floor(times / 0.5) * 0.6 + np.where((times % 0.5) < 0.2, 0.0, 0.6)
     _trace(c, np.array([True]), times, fz2[:, None, None], x2[:, None, None])
     assert c.steps.tolist() == [[2]]
+
+
+def test_step_counter_grades_swing_clearance_from_the_lift_off_height():
+    """One live and one dead simulation, three limbs, 5 ms samples: (0) two 0.3 s swings rising
+    4 cm then 2 cm above a 1 cm lift-off height, landing where they lifted (clearance is graded
+    whether or not the swing advances) -> shortfalls 0.5 and 0.75 of an 8 cm target; (1) a
+    0.1 s swing rising 20 cm -> too short to be graded; (2) a 0.3 s swing rising 10 cm -> 0.
+    The dead simulation grades nothing; without heights nothing is graded."""
+    times = np.arange(0.005, 2.0001, 0.005)
+    fz = np.full((len(times), 3), 1000.0)
+    z = np.full((len(times), 3), 0.01)
+    for a, rise in ((0.2, 0.04), (1.2, 0.02)):
+        s = (times >= a) & (times < a + 0.3)
+        fz[s, 0] = 0.0
+        z[s, 0] = 0.01 + rise * np.sin(np.pi * (times[s] - a) / 0.3)
+    s = (times >= 0.5) & (times < 0.6)
+    fz[s, 1], z[s, 1] = 0.0, 0.21
+    s = (times >= 0.7) & (times < 1.0)
+    fz[s, 2], z[s, 2] = 0.0, 0.01 + 0.1 * np.sin(np.pi * (times[s] - 0.7) / 0.3)
+    c = StepCounter(2, 3, threshold=100.0, min_swing=0.15, clearance_target=0.08)
+    plain = StepCounter(1, 3, threshold=100.0)
+    x = np.zeros(3)
+    for t, f, h in zip(times, fz, z):
+        c.update(np.array([True, False]), t, np.stack([f, f]), np.stack([x, x]), np.stack([h, h]))
+        plain.update(np.array([True]), t, f[None], x[None])
+    assert c.swings.tolist() == [[2, 0, 1], [0, 0, 0]]
+    assert c.shortfall[0] == pytest.approx([0.5 + 0.75, 0.0, 0.0], abs=0.01)
+    assert c.shortfall[1].tolist() == [0.0, 0.0, 0.0]
+    assert plain.swings.sum() == 0
+    assert clearance_term(c.shortfall, c.swings) == pytest.approx([1.25 / 3, 1.0], abs=0.01)
+    with pytest.raises(ValueError, match="clearance_target"):
+        StepCounter(1, 1, 100.0, clearance_target=0.0)
+
+
+def test_clearance_weight_needs_the_term():
+    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
+    with pytest.raises(ValueError, match="clearance"):
+        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "clearance": 5.0})
+    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "clearance": 5.0}, clearance=np.array([0.2]))
+    assert out["cost"][0] == pytest.approx(out["gait"][0] + 1.0)
 
 
 def test_stepping_term():

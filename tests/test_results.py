@@ -87,3 +87,24 @@ def test_lowest_scale_hybrid_walks_20_s():
     assert 0.95 <= metrics["mean_speed"] <= 1.07
     assert min(metrics["strides"].values()) >= 12 and metrics["gait"] == "walk"
     assert metrics["terms"]["feedforward"] > 0.0
+
+
+def test_fading_pattern_lowers_the_hooves_of_the_mid_walk_hybrid(tmp_path):
+    """Session 25's finding behind the clearance term: from its own mid-walk state the 0.13
+    hybrid (walk_snap_fade53_start) lifts its hooves less as the pattern fades; its clearance
+    shortfall (8 cm target) rises from 0.15 to 0.125, where it trips within 4 s."""
+    start = RESULTS / "walk_snap_fade53_start"
+    camp = yaml.safe_load((RESULTS.parent / "walk_snap_fade53.yaml").read_text())
+    camp["simulation"]["initial_state"]["state_file"] = str(start / "state.yaml")
+    camp["controller"]["init_file"] = str(start / "params.yaml")
+    camp["output"] = str(tmp_path)
+    shortfall, fell = {}, {}
+    for scale in (0.15, 0.13, 0.125):
+        camp["controller"]["feedforward_scale"] = scale
+        path = tmp_path / f"c{scale}.yaml"
+        path.write_text(yaml.safe_dump(camp))
+        metrics, _, _ = evaluate_file(str(start / "params.yaml"), str(path), duration=4.0)
+        shortfall[scale], fell[scale] = metrics["terms"]["clearance"], metrics["fell"]
+    assert shortfall[0.15] < shortfall[0.13] < shortfall[0.125]
+    assert shortfall[0.15] < 0.3 and shortfall[0.13] > 0.4
+    assert not fell[0.15] and not fell[0.13] and fell[0.125]

@@ -194,6 +194,22 @@ def test_ground_contact_sets_the_lowest_hoof_on_the_floor():
     assert gaps[False] > 1e-3
 
 
+def test_hoof_floor_clearance_is_each_hoofs_lowest_sphere_above_the_floor():
+    """At 'stand' set on the floor the lowest hoof reads 0 and every hoof stands within 1 cm;
+    raising the trunk 5 cm raises every hoof's reading 5 cm; one hoof's spheres are its own."""
+    w = _Worker(SimulationSettings(duration=0.5, ground_contact=True), ReflexLayout.from_model(build_model(SETTINGS)))
+    d = mujoco.MjData(w.model)
+    d.qpos[:] = w.initial_state(w.layout.mean())["qpos"]
+    mujoco.mj_kinematics(w.model, d)
+    on_floor = w.hoof_floor_clearance(d.geom_xpos[None])[0]
+    assert on_floor.shape == (4,) and abs(on_floor.min()) < 1e-9 and on_floor.max() < 0.01
+    d.qpos[w.root_z_adr] += 0.05
+    mujoco.mj_kinematics(w.model, d)
+    assert w.hoof_floor_clearance(d.geom_xpos[None])[0] == pytest.approx(on_floor + 0.05, abs=1e-9)
+    assert all(set(g) <= set(w.hoof_geoms) and len(g) == 5 for g in w.hoof_sphere_grid)
+    assert [w.model.geom_bodyid[g[0]] for g in w.hoof_sphere_grid] == list(w.hoof_body)
+
+
 def _started(worker, layout, vec):
     st = worker.initial_state(vec)
     d = mujoco.MjData(worker.model)
