@@ -745,6 +745,11 @@ class OptimizerConfig:
     fade can train on a short horizon and still step only on walks that last a long one (session
     24: from a mid-walk state a 5 s horizon faded 14x faster than rect47's 20 s one, but its
     candidates below 0.155 lived ~5-6 s when run 20 s). Needs fade_validate > 0.
+    fade_validate_ahead: true rolls the validation starts out at the scale the step leads to
+    (one fade_step lower) instead of the current one, so the fade steps only onto a candidate that
+    already walks there (session 25: fade54's 0.13 step candidate walked 20 s from 2 of 4 starts
+    at 0.13 and fell at ~3 s from all 4 at 0.125; fade52 then needed 95 generations to walk
+    again at the new scale). Needs fade_validate > 0.
     gain_search_steps: n > 0 (needs controller.feedforward_gain) scores every candidate at the
     least pattern it walks with: its row is rolled out at ff.gain 1, and if it walks there
     (lives the whole duration with the gait term at most gain_search_gait), n bisection steps
@@ -785,6 +790,7 @@ class OptimizerConfig:
     fade_validate: int = _leaf(0, _integer(ge=0, le=64))
     fade_validate_min: int | None = _leaf(None, _integer(nullable=True, ge=1))
     fade_validate_duration: float | None = _leaf(None, _number(nullable=True, gt=0.0, le=3600.0))  # s
+    fade_validate_ahead: bool = _leaf(False, _boolean)  # validate at the scale the step leads to
     gain_search_steps: int = _leaf(0, _integer(ge=0, le=20))
     gain_search_floor: float = _leaf(0.0, _number(ge=0.0, lt=1.0))
     gain_search_gait: float = _leaf(0.005, _number(ge=0.0))
@@ -1121,6 +1127,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
             problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
         if not opt.fade_validate and opt.fade_validate_duration is not None:
             problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
+        if not opt.fade_validate and opt.fade_validate_ahead:
+            problems.add(_join(key, "optimizer.fade_validate_ahead"), "needs optimizer.fade_validate > 0")
         return
     if opt.fade_validate:
         if not opt.fade_needs_gait:
@@ -1140,6 +1148,8 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
         problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
     if not opt.fade_validate and opt.fade_validate_duration is not None:
         problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
+    if not opt.fade_validate and opt.fade_validate_ahead:
+        problems.add(_join(key, "optimizer.fade_validate_ahead"), "needs optimizer.fade_validate > 0")
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to fade)")

@@ -474,24 +474,33 @@ class Optimization:
             ok = self._validate(st, x, ok, ev)
         if ok.sum() < o.fade_count:
             return None
-        st["scale"] = max(o.fade_to, round(st["scale"] - o.fade_step, 10))
+        st["scale"] = self._next_scale(st)
         st["best_cost"] = math.inf  # the best so far is per scale
         st["progress_from"] = st["generation"]
         return int(np.flatnonzero(ok)[np.argmin(costs[ok])])
 
+    def _next_scale(self, st: dict) -> float:
+        """The scale one fade step below st["scale"], not below fade_to."""
+        o = self.c.optimizer
+        return max(o.fade_to, round(st["scale"] - o.fade_step, 10))
+
     def _validate(self, st: dict, x: np.ndarray, ok: np.ndarray, ev: Evaluator) -> np.ndarray:
         """(N,) ok restricted to the candidates that also walk (gait term 0) from at least
         fade_validate_min of the generation's fade_validate fresh starts (rolled out for
-        fade_validate_duration s when that is set, else with ``ev``)."""
+        fade_validate_duration s when that is set, at the next scale under fade_validate_ahead,
+        else with ``ev``)."""
         o = self.c.optimizer
         idx = np.flatnonzero(ok)
         d = validation_perturbations(self.c, self.layout, st["generation"])
         rows = self.layout.clip((x[idx][:, None, :] + d[None, :, :]).reshape(len(idx) * len(d), -1))
         t0 = time.perf_counter()
-        if o.fade_validate_duration is not None and o.fade_validate_duration != self.settings.duration:
-            settings = dataclasses.replace(self.settings, duration=float(o.fade_validate_duration))
-            with Evaluator(settings, layout_from_campaign(self.c, st["scale"]), self.workers) as longer:
-                res = longer.evaluate(rows)
+        longer = o.fade_validate_duration is not None and o.fade_validate_duration != self.settings.duration
+        if longer or o.fade_validate_ahead:
+            settings = (dataclasses.replace(self.settings, duration=float(o.fade_validate_duration)) if longer
+                        else self.settings)
+            scale = self._next_scale(st) if o.fade_validate_ahead else st["scale"]
+            with Evaluator(settings, layout_from_campaign(self.c, scale), self.workers) as other:
+                res = other.evaluate(rows)
         else:
             res = ev.evaluate(rows)
         walks = (np.asarray(res.terms["gait"]) <= 1e-9).reshape(len(idx), len(d))

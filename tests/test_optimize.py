@@ -749,3 +749,29 @@ def test_fade_validate_duration_retests_on_a_longer_horizon(tmp_path):
     assert all(e > 0 and e % 2 == 0 for e in np.diff([0] + [h["evaluations"] for h in long]) - 5)
     with pytest.raises(ConfigError, match="fade_validate_duration"):
         _fade_campaign(tmp_path, fade_below=1.0, fade_validate_duration=5.0)
+
+
+def test_fade_validate_ahead_validates_at_the_scale_the_step_leads_to(tmp_path, monkeypatch):
+    """optimizer.fade_validate_ahead: the validation rollouts run at one fade_step below the
+    current scale (never below fade_to), training at the current one; with zero spreads every
+    candidate still walks there, so the fade steps as before. Without fade_validate it is refused."""
+    import reflexctl.optimize as optimize_module
+
+    built = []
+    real = optimize_module.layout_from_campaign
+
+    def spy(c, feedforward_scale=None):
+        built.append(feedforward_scale)
+        return real(c, feedforward_scale)
+
+    monkeypatch.setattr(optimize_module, "layout_from_campaign", spy)
+    zero = dict(fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
+    c = _validate_campaign(tmp_path, (0.2, 0.2), fade_validate_ahead=True, fade_to=0.012, **zero)
+    Optimization(c, tmp_path / "ahead", progress=False).run()
+    history = read_history(tmp_path / "ahead" / "history.csv")
+    assert [h["feedforward_scale"] for h in history] == pytest.approx([0.02, 0.015, 0.012])
+    # training at 0.02; generation 1 validates at 0.015 and steps; training at 0.015; generation 2
+    # validates at 0.012 (fade_to, not 0.01) and steps; training at 0.012, where the fade is done
+    assert [b for b in built if b is not None] == pytest.approx([0.02, 0.015, 0.015, 0.012, 0.012])
+    with pytest.raises(ConfigError, match="fade_validate_ahead"):
+        _fade_campaign(tmp_path, fade_below=1.0, fade_validate_ahead=True)
