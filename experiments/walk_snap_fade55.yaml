@@ -3,7 +3,9 @@
 # generations), stepped to 0.125 at generation 27 and then fell everywhere (alive 3-7 s of 10),
 # like fade52/53. fade55 weighs clearance 100 and its gate (95) needs the shortfall down to
 # ~0.47 before each step, and steps by 0.0025 (the clearance shortfall rises ~0.1 per 0.005 of
-# scale around 0.13). Otherwise fade54's campaign, from the same 0.13 walk. Rerun to continue.
+# scale around 0.13), and validates its gate candidates at the scale the step leads to
+# (optimizer.fade_validate_ahead: fade54's step candidate fell at ~3 s from all 4 starts at
+# 0.125). Otherwise fade54's campaign, from the same 0.13 walk. Rerun to continue.
 name: walk_snap_fade55
 simulation:
   duration: 10.0
@@ -51,6 +53,7 @@ optimizer:
   fade_validate: 4
   fade_validate_min: 3
   fade_validate_duration: 20.0   # ... each rolled out 20 s, not the 10 s of training
+  fade_validate_ahead: true      # ... at the scale the step leads to
   fade_needs_gait: true
   diagonal: true
   evaluate_mean: true
