@@ -635,8 +635,9 @@ class MeasuresConfig:
     linearly from 1 at log split_floor to 0 at log split_target and averaged over girdles, the
     window after a fall scoring 1. clearance (weight 0 by default) grades how high the hooves
     lift in swing: every swing of at least min_swing s that ends in a touchdown scores
-    min(1, max(0, 1 - rise / clearance_target)), rise being the hoof's highest point above its
-    lift-off height (m), and the term is the mean over all such swings (1 when there are none):
+    min(1, max(0, 1 - rise / clearance_target)), rise being how high the hoof's lowest contact
+    sphere got above its lift-off height (m), and the term is the mean over all such swings (1
+    when there are none):
     a hoof that skims the floor trips when the gait is perturbed.
     """
 
