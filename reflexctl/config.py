@@ -1100,6 +1100,10 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if ctrl.feedforward_gain and opt.fade_to is not None:
         problems.add(_join(key, "controller.feedforward_gain"),
                      "cannot be combined with optimizer.fade_to (the gain and the fade would both lower the pattern)")
+    for name, given in (("fade_validate_duration", opt.fade_validate_duration is not None),
+                        ("fade_validate_ahead", opt.fade_validate_ahead)):
+        if given and not opt.fade_validate:
+            problems.add(_join(key, f"optimizer.{name}"), "needs optimizer.fade_validate > 0")
     if opt.robust_redraw and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.robust_redraw"),
                      "needs optimizer.robust_starts >= 2 (only the perturbed starts are redrawn)")
@@ -1126,10 +1130,6 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
             problems.add(_join(key, "optimizer.fade_validate"), "must be 0 unless optimizer.fade_to is set")
         elif opt.fade_validate_min is not None:
             problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
-        if not opt.fade_validate and opt.fade_validate_duration is not None:
-            problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
-        if not opt.fade_validate and opt.fade_validate_ahead:
-            problems.add(_join(key, "optimizer.fade_validate_ahead"), "needs optimizer.fade_validate > 0")
         return
     if opt.fade_validate:
         if not opt.fade_needs_gait:
@@ -1147,10 +1147,6 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
                          f"must be at most optimizer.fade_validate ({opt.fade_validate})")
     elif opt.fade_validate_min is not None:
         problems.add(_join(key, "optimizer.fade_validate_min"), "needs optimizer.fade_validate > 0")
-    if not opt.fade_validate and opt.fade_validate_duration is not None:
-        problems.add(_join(key, "optimizer.fade_validate_duration"), "needs optimizer.fade_validate > 0")
-    if not opt.fade_validate and opt.fade_validate_ahead:
-        problems.add(_join(key, "optimizer.fade_validate_ahead"), "needs optimizer.fade_validate > 0")
     if ctrl.feedforward_harmonics == 0:
         problems.add(_join(key, "optimizer.fade_to"),
                      "needs controller.feedforward_harmonics > 0 (there is no pattern to fade)")
