@@ -380,6 +380,49 @@ def test_clone_into_a_smaller_pattern_absorbs_the_part_it_loses(tmp_path):
     assert not (tmp_path / "bad.yaml").exists() and not (tmp_path / "st.yaml").exists()
 
 
+MID_WALK = os.path.join(ROOT, "experiments", "results", "walk_snap_fade53_start")  # rectified, 0.13, from a state
+
+
+def _mid_walk_target(tmp_path, name, **controller):
+    c = _campaign(os.path.join(ROOT, "experiments", "walk_snap_fade53.yaml")).to_dict()
+    c["controller"].update(init_file=None, **controller)
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(c))
+    return str(path)
+
+
+def test_clone_of_a_rectified_walk_keeps_its_thresholds(tmp_path):
+    """A rectified layout is linear in C0, KL and KF once its thresholds are fixed: cloning the
+    mid-walk hybrid (rectified, pattern 0.13, started from its state file) into its own layout from
+    the same state gives back its excitations with every L0 unchanged; into a smaller pattern the
+    thresholds stay and the gains move. A window that does not start at the shared state (--start
+    > 0), or a free length offset, is refused and nothing is written."""
+    src = os.path.join(MID_WALK, "params.yaml")
+    src_c = _mid_walk_target(tmp_path, "src.yaml")
+    same = tmp_path / "same.yaml"
+    proc = _clone(tmp_path, src, src_c, str(same), "--campaign", src_c, "--start", "0", "--end", "1")
+    assert proc.returncode == 0, proc.stderr
+    for limb, fit in yaml.safe_load(same.read_text())["clone"]["fit"].items():
+        assert fit["rms"] < 2e-3 and fit["r2"] > 0.999, (limb, fit)
+    given = read_parameter_file(src)
+    small = tmp_path / "s01.yaml"
+    proc = _clone(tmp_path, src, _mid_walk_target(tmp_path, "s01_target.yaml", feedforward_scale=0.1), str(small),
+                  "--campaign", src_c, "--start", "0", "--end", "1")
+    assert proc.returncode == 0, proc.stderr
+    for out in (same, small):
+        got = yaml.safe_load(out.read_text())["parameters"]
+        assert all(got[k] == given[k] for k in given if k.endswith(".L0"))
+    got = yaml.safe_load(small.read_text())["parameters"]
+    assert any(got[k] != given[k] for k in given if k.endswith(".C0") or k.endswith(".KF"))
+    bad = tmp_path / "bad.yaml"
+    for target, args, field in ((_mid_walk_target(tmp_path, "late.yaml", feedforward_scale=0.1), ["--start", "0.5"],
+                                 "state_file"),
+                                (_mid_walk_target(tmp_path, "free.yaml", length_offset="free"), ["--start", "0"],
+                                 "length_offset")):
+        proc = _clone(tmp_path, src, target, str(bad), "--campaign", src_c, "--end", "1", *args)
+        assert proc.returncode == 2 and field in proc.stderr and not bad.exists(), proc.stderr
+
+
 def test_clone_refuses_a_source_that_falls_in_the_window(tmp_path):
     c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
     c["controller"]["init_file"] = None

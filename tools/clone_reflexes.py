@@ -10,11 +10,12 @@ controller may be any form, typically one that is NOT the study's (``feedforward
 coefficients and frequency are copied from the source and the gains are fitted to reproduce u with
 the campaign's pattern added before the clip, so that they absorb the part of the pattern that the
 smaller scale takes away (one step of a fade, made as a fit rather than left to the optimiser; such
-a campaign must start where the source does, not from a state file, so the two patterns keep
-their phase). It is replayed to T1 s (exit 2, nothing written, if it falls
+a campaign must start where the source does, so the two patterns keep their phase: from no state
+file, or from the source's own state file with --start 0). It is replayed to T1 s (exit 2, nothing written, if it falls
 before), recording at every control step the delayed normalised forces F and fibre lengths L the
 controller read and the excitation u it applied. The pure layout of PURE_CAMPAIGN (constant gains:
-no feedforward, no gait state, no length offset) is linear in its gains, so for every muscle the
+no feedforward, no gait state, no length offset or a rectified one whose thresholds L0ref stay the
+source's) is linear in its gains, so for every muscle the
 gains that best reproduce u from F and L over [T0, T1] are a bounded least-squares fit:
 
     min (1/n) sum (C0 + KF F + KL L [+ pattern] - u)^2 + R |theta - theta_ref|^2,   theta within its bounds,
@@ -61,13 +62,27 @@ from reflexctl.rollout import _Worker, build_model  # noqa: E402
 MAX_REFITS = 30  # active-set passes of the censored fit
 
 
-def design(layout: ReflexLayout, F: np.ndarray, L: np.ndarray) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def design(layout: ReflexLayout, F: np.ndarray, L: np.ndarray,
+           ref: np.ndarray | None = None) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Per group of muscles sharing parameters: (muscles (G,), parameter indices (C,), X (T*G, C)),
-    rows muscle-major (all T samples of the first muscle, then the next), F and L (T, M)."""
+    rows muscle-major (all T samples of the first muscle, then the next), F and L (T, M).
+
+    A rectified layout's length signal of pathway (target, source) is max(0, L_source - L0ref) with
+    the threshold L0ref read from ref (P,), held fixed: the law is then linear in C0, KL and KF,
+    and the L0 parameters are not fitted (they keep ref's values)."""
     slots = layout.gain_slots()
+    rectified = layout.length_offset == "rectified"
+    if rectified and ref is None:
+        raise ValueError("a rectified layout needs ref for its length thresholds")
+    threshold = {}
+    if rectified:
+        for ti, si, ki in zip(*slots["L0"]):
+            threshold[(int(ti), int(si))] = float(ref[ki])
     signal = {"C0": None, "KF": F, "KL": L}
     touches: dict[int, set] = {}  # parameter -> target muscles
     for kind, (t, _, k) in slots.items():
+        if kind == "L0":
+            continue
         for ti, ki in zip(t, k):
             touches.setdefault(int(ki), set()).add(int(ti))
     groups: list[set] = []  # muscles linked by shared parameters
@@ -86,11 +101,19 @@ def design(layout: ReflexLayout, F: np.ndarray, L: np.ndarray) -> list[tuple[np.
         X = np.zeros((T * len(muscles), len(params)))
         row_of = {int(m): r for r, m in enumerate(muscles)}
         for kind, (t, s, k) in slots.items():
+            if kind == "L0":
+                continue
             for ti, si, ki in zip(t, s, k):
                 if int(ti) not in row_of:
                     continue
                 rows = slice(row_of[int(ti)] * T, (row_of[int(ti)] + 1) * T)
-                X[rows, col[int(ki)]] += 1.0 if signal[kind] is None else signal[kind][:, si]
+                if signal[kind] is None:
+                    x = 1.0
+                elif kind == "KL" and rectified:
+                    x = np.maximum(L[:, si] - threshold[(int(ti), int(si))], 0.0)
+                else:
+                    x = signal[kind][:, si]
+                X[rows, col[int(ki)]] += x
         out.append((muscles, params, X))
     return out
 
@@ -101,8 +124,8 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
     (a layout's own feedforward pattern at the samples' times, or None) added before the clip;
     also the fitted excitation (T, M), clipped to [0, 1]. ref (P,): the ridge's reference values,
     and the values every parameter that is not a gain keeps."""
-    if layout.length_offset != "none" or layout.gait_state:
-        raise ValueError("the fitted layout must have no length offset or gait state")
+    if layout.length_offset == "free" or layout.gait_state:
+        raise ValueError("the fitted layout must have no free length offset and no gait state")
     if layout.feedforward_harmonics and bias is None:
         raise ValueError("a layout with a feedforward pattern needs that pattern as the bias")
     bias = np.zeros_like(u) if bias is None else bias
@@ -110,7 +133,7 @@ def fit_gains(layout: ReflexLayout, F: np.ndarray, L: np.ndarray, u: np.ndarray,
     theta = np.clip(ref, lo, hi).astype(float)
     T = u.shape[0]
     fitted = np.zeros_like(u)
-    for muscles, params, X in design(layout, F, L):
+    for muscles, params, X in design(layout, F, L, theta):
         y = u[:, muscles].T.reshape(-1)
         b = bias[:, muscles].T.reshape(-1)
         ridge_rows = np.sqrt(ridge) * np.eye(len(params))
@@ -228,17 +251,24 @@ def main(argv: list[str] | None = None) -> int:
         if a.dagger < 0:
             raise ValueError(f"--dagger {a.dagger} must be >= 0")
         src_layout, pure = layout_from_campaign(src_c), layout_from_campaign(pure_c)
-        if pure.length_offset != "none" or pure.gait_state:
+        if pure.length_offset == "free" or pure.gait_state:
             raise ValueError(f"{a.pure_campaign}: controller: the pure campaign must have length_offset none "
-                             "and gait_state false")
+                             "or rectified (its thresholds then stay the source's) and gait_state false")
         if pure.feedforward_harmonics and pure.feedforward_harmonics != src_layout.feedforward_harmonics:
             raise ValueError(f"{a.pure_campaign}: controller.feedforward_harmonics: must be 0 (pure) or the "
                              f"source's ({src_layout.feedforward_harmonics}), whose pattern it keeps, "
                              f"got {pure.feedforward_harmonics}")
         if pure.feedforward_harmonics and (pure_from_state or a.state):
-            raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
-                             "source's pattern must start where the source does (no state file, no --state), "
-                             "so that the two patterns keep their phase")
+            src_state = src_c.simulation.initial_state.state_file
+            same_start = (pure_from_state and not a.state and a.start == 0.0 and src_state is not None
+                          and Path(src_state).resolve() == Path(
+                              pure_campaign(a.pure_campaign, keep_state=True)[0].simulation.initial_state.state_file
+                          ).resolve())
+            if not same_start:
+                raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
+                                 "source's pattern must start where the source does (no state file and no --state, "
+                                 "or the source's own state file with --start 0), so that the two patterns keep "
+                                 "their phase")
         if src_layout.muscle_names != pure.muscle_names:
             raise ValueError(f"{a.pure_campaign}: model.variant: its muscles differ from the source's")
         if a.dagger and src_layout.gait_state:
