@@ -83,3 +83,43 @@ def test_bad_input_is_refused_before_any_work(tmp_path):
         proc = _fade(tmp_path, tmpl, source, "--scales", *scales)
         assert proc.returncode == 2 and said in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
     assert not (tmp_path / "out").exists()
+
+
+def _validated_template(tmp_path, gate):
+    """The tiny template as a one-step fade: a candidate at ``gate`` is validated on 2 fresh starts."""
+    source, template = _files(tmp_path, None)
+    c = yaml.safe_load(open(template))
+    c["measures"].update(target_speed=1.0, speed_tolerance=10.0)  # any live 0.4 s rollout walks
+    c["optimizer"].update(fade_step=0.05, fade_below=gate, fade_validate=2, fade_validate_min=1, fade_to=0.0,
+                          fade_needs_gait=True)
+    path = tmp_path / f"validated_{gate:g}.yaml"
+    path.write_text(yaml.safe_dump(c))
+    return source, str(path)
+
+
+def test_validated_stages_chain_through_the_validated_candidate(tmp_path):
+    """--validated: each stage is one fade step (fade_to one fade_step below its scale) that ends
+    once a candidate passes the validation, and that candidate (fade_reached/) is the next stage's
+    source; a stage whose candidates never meet the gate ends the fade (exit 1). Without
+    optimizer.fade_validate, or with a scale 0 stage, it exits 2 before any work."""
+    source, template = _validated_template(tmp_path, 1.0e9)
+    proc = _fade(tmp_path, template, source, "--scales", "0.5", "0.3", "--validated", "--generations", "3")
+    assert proc.returncode == 0, proc.stderr
+    out = tmp_path / "out"
+    name = "fade_feedforward_scale-{}_seed-1118"
+    for scale, to in (("0.5", 0.45), ("0.3", 0.25)):
+        stage = yaml.safe_load((out / f"{name.format(scale)}.campaign.yaml").read_text())
+        assert stage["optimizer"]["fade_to"] == to
+        assert (out / name.format(scale) / "fade_reached" / "best.yaml").exists()
+    second = yaml.safe_load((out / f"{name.format('0.3')}.clone.yaml").read_text())["clone"]
+    assert second["source"] == str((out / name.format("0.5") / "fade_reached" / "best.yaml").resolve())
+    (tmp_path / "never").mkdir()
+    source, never = _validated_template(tmp_path / "never", -1.0e9)
+    proc = _fade(tmp_path, never, source, "--scales", "0.5", "0.3", "--validated", "--out", str(tmp_path / "n"))
+    assert proc.returncode == 1 and "no candidate passed the validation" in proc.stderr, proc.stderr
+    assert not (tmp_path / "n" / name.format("0.3")).exists()
+    for tmpl, scales, said in ((os.path.join(tmp_path, "template.yaml"), ["0.5"], "optimizer.fade_validate"),
+                               (template, ["0.5", "0"], "--scales")):
+        proc = _fade(tmp_path, tmpl, source, "--scales", *scales, "--validated", "--out", str(tmp_path / "bad"))
+        assert proc.returncode == 2 and said in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    assert not (tmp_path / "bad").exists()

@@ -1,6 +1,6 @@
 """Fade a feedforward pattern out in steps, each step made as a fit and then optimised.
 
-    python tools/clone_fade.py CAMPAIGN SOURCE --scales S1 S2 ... [--source-campaign C]
+    python tools/clone_fade.py CAMPAIGN SOURCE --scales S1 S2 ... [--source-campaign C] [--validated]
                                [--start T0] [--dagger N] [--ridge R] [--workers W] [--out DIR]
 
 CAMPAIGN is the stage template: a campaign with the feedforward option (NOT the study's controller
@@ -18,6 +18,13 @@ scale. For each scale S in turn:
    out of generations;
 3. a stage that ends above target_fitness ends the fade (later stages would start from a failed
    best); otherwise its best is the next stage's source.
+
+With --validated the template needs ``optimizer.fade_validate`` (and its ``fade_step``) instead of
+target_fitness: each stage (scale S > 0) runs as a fade of one step, ``fade_to`` = S - fade_step,
+and ends once that step is made, i.e. once a candidate passed the fade's validation (20 s walks
+from fresh starts, say, where target_fitness only sees one generation's draws); that candidate
+(``<stage>/fade_reached/``) is the next stage's source. A stage that runs out of generations
+without the step ends the fade. The pure stage (scale 0) is not part of such a fade.
 
 Running the same command again continues: a stage with a checkpoint resumes from it (finished ones
 return at once; ``--generations`` larger than the campaign's continues a stage that missed), and
@@ -46,15 +53,25 @@ def stage_name(name: str, scale: float, seed: int) -> str:
     return f"{name}_feedforward_scale-{scale:g}_seed-{seed}"
 
 
-def stage_campaign(template: dict, scale: float, clone: Path, generations: int | None) -> dict:
-    """The template's campaign (as a dict) for one stage: pattern at ``scale``, started from ``clone``."""
+def stage_campaign(template: dict, scale: float, clone: Path, generations: int | None,
+                   validated: bool = False) -> dict:
+    """The template's campaign (as a dict) for one stage: pattern at ``scale``, started from ``clone``
+    (validated: a fade of one step, ``fade_to`` one ``fade_step`` below, stopped once it is made)."""
     doc = {**template, "controller": {**template["controller"], "feedforward_scale": float(scale),
                                       "init_file": str(clone.resolve()), "init_use": "best"}}
     doc.pop("sweep", None)
     doc.pop("seeds", None)
+    doc["optimizer"] = dict(doc["optimizer"])
     if generations is not None:
-        doc["optimizer"] = {**doc["optimizer"], "max_generations": int(generations)}
+        doc["optimizer"]["max_generations"] = int(generations)
+    if validated:
+        doc["optimizer"].update(fade_to=step_target(scale, doc["optimizer"]["fade_step"]), target_fitness=1.0e300)
     return doc
+
+
+def step_target(scale: float, step: float) -> float:
+    """The scale one validated step leads to (not below 0), rounded as the fade rounds."""
+    return max(0.0, round(scale - step, 10))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -69,12 +86,20 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=None)
     p.add_argument("--generations", type=int, default=None, help="max generations a stage (default: the campaign's)")
     p.add_argument("--out", help="folder for the stages (default: the campaign's output)")
+    p.add_argument("--validated", action="store_true",
+                   help="end each stage at its first validated fade step (template: optimizer.fade_validate)")
     a = p.parse_args(argv)
     try:
         c = _campaign(a.campaign)
         if not c.controller.feedforward_harmonics:
             raise ValueError(f"{a.campaign}: controller.feedforward_harmonics: must be > 0 (there is no pattern to fade)")
-        if c.optimizer.target_fitness is None:
+        if a.validated:
+            if not c.optimizer.fade_validate:
+                raise ValueError(f"{a.campaign}: optimizer.fade_validate: must be > 0 with --validated "
+                                 "(the validation that ends a stage)")
+            if any(s <= 0 for s in a.scales):
+                raise ValueError(f"--scales {a.scales}: must be > 0 with --validated (a stage is one fade step)")
+        elif c.optimizer.target_fitness is None:
             raise ValueError(f"{a.campaign}: optimizer.target_fitness: must be set (the cost that ends a stage)")
         bad = [s for s in a.scales if s < 0]
         if bad or any(b <= s for b, s in zip(a.scales, a.scales[1:])):
@@ -96,7 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     for scale in a.scales:
         name = stage_name(c.name, scale, c.optimizer.seed)
         clone, camp_path, run_dir = out / f"{name}.clone.yaml", out / f"{name}.campaign.yaml", out / name
-        atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations), sort_keys=False))
+        atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations, a.validated),
+                                               sort_keys=False))
         if not clone.exists():
             rc = clone_reflexes.main([source, str(camp_path), str(clone), "--campaign", source_campaign,
                                       "--start", str(a.start), "--dagger", str(a.dagger), "--ridge", str(a.ridge)])
@@ -109,6 +135,14 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         if not st["stop"]:  # interrupted
             return 1
+        if a.validated:
+            if st["scale"] > stage.optimizer.fade_to:
+                print(f"{name}: no candidate passed the validation in {st['generation']} generations; the fade "
+                      f"stops here (rerun with a larger --generations to continue this stage)", file=sys.stderr)
+                return 1
+            source = str(run_dir / "fade_reached" / "best.yaml")
+            source_campaign = str(run_dir / "fade_reached" / "campaign.yaml")
+            continue
         if not st["best_cost"] <= stage.optimizer.target_fitness:
             print(f"{name}: best {st['best_cost']:.4g} did not reach optimizer.target_fitness "
                   f"{stage.optimizer.target_fitness:g}; the fade stops here (rerun with a larger --generations "
