@@ -1,10 +1,12 @@
 # Issue 6, session 26: THE STUDY'S CONTROLLER (constant gains and offsets, rectified length
-# reflexes, no pattern). The last stage of the cloned fade (walk_snap_cfade58.yaml): the last
-# stage's validated candidate refitted without its pattern (tools/clone_reflexes.py; thresholds
-# kept), optimised from the same mid-walk state. Rerun to continue.
+# reflexes, no pattern), the last stage of the cloned fade: cfade62's settings (20 s from the
+# mid-walk state, half-size perturbations) started from the pure clone of the fade's last
+# candidate (python tools/clone_reflexes.py CANDIDATE walk_snap_pure59.yaml
+# results/walk_snap_pure59_start/clone.yaml --campaign ITS_CAMPAIGN --start 0 --ridge 1e-6).
+# Rerun to continue.
 name: walk_snap_pure59
 simulation:
-  duration: 10.0
+  duration: 20.0
   dt: 0.001
   control_dt: 0.005
   initial_state:
@@ -38,9 +40,9 @@ optimizer:
   robust_starts: 4
   robust_redraw: true
   robust_seed: 5901
-  robust_speed_sd: 0.025
-  robust_angle_sd: 0.005   # fade52: 0.01; from mid-walk 0.01 rad moves the stance hooves ~1 cm (1 of 4 starts live 20 s)
-  robust_velocity_sd: 0.05
+  robust_speed_sd: 0.0125
+  robust_angle_sd: 0.0025   # cfade58: 0.005
+  robust_velocity_sd: 0.025
   diagonal: true
   evaluate_mean: true
 output: ../runs
