@@ -89,6 +89,20 @@ def test_lowest_scale_hybrid_walks_20_s():
     assert metrics["terms"]["feedforward"] > 0.0
 
 
+def test_cloned_fade_walk_at_pattern_scale_01_walks_20_s():
+    """walk_snap_cfade61's validated 0.1 candidate (NOT the study's controller: the pattern at 0.1 of
+    its size, a fade step made as a fit and trained on 20 s from the mid-walk state) walks 20 s from
+    its own start: no fall, a "walk" at ~0.56 m/s with >= 9 strides per limb. Guards the furthest
+    robust point of the cloned fade (the restart point of the next stage)."""
+    run = RESULTS / "walk_snap_cfade61_s01"
+    campaign = yaml.safe_load((run / "campaign.yaml").read_text())
+    assert campaign["controller"]["feedforward_scale"] == pytest.approx(0.1)
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert 0.50 <= metrics["mean_speed"] <= 0.62
+    assert min(metrics["strides"].values()) >= 9 and metrics["gait"] == "walk"
+
+
 def test_fading_pattern_lowers_the_hooves_of_the_mid_walk_hybrid(tmp_path):
     """Session 25's finding behind the clearance term: from its own mid-walk state the 0.13
     hybrid (walk_snap_fade53_start) lifts its hooves less as the pattern fades; its clearance
