@@ -74,18 +74,25 @@ def test_committed_hybrid_walk_walks_20_s_at_target_speed():
     assert metrics["cost"] == pytest.approx(committed["cost"], rel=SAME_WALK_REL)
 
 
+def _hybrid_walks_20_s(name: str, scale: float, speed: tuple, strides: int) -> dict:
+    """Replay committed hybrid results/<name> (pattern at ``scale``) for 20 s from its own start:
+    no fall, speed within ``speed`` (m/s), a "walk" with >= ``strides`` strides per limb; its metrics."""
+    run = RESULTS / name
+    campaign = yaml.safe_load((run / "campaign.yaml").read_text())
+    assert campaign["controller"]["feedforward_scale"] == pytest.approx(scale)
+    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
+    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
+    assert speed[0] <= metrics["mean_speed"] <= speed[1]
+    assert min(metrics["strides"].values()) >= strides and metrics["gait"] == "walk"
+    return metrics
+
+
 def test_lowest_scale_hybrid_walks_20_s():
     """walk_stand20_rfade25's 0.305 step candidate (seed 2501; NOT the study's controller: the
     feedforward pattern at 0.31 of its size) walks 20 s from its own start: no fall, a "walk" with
     >= 12 strides per limb at its ~1.0 m/s (below the 1.125 m/s issue 6 needs at 1.25: the speed
     the fade lost), with the pattern still present. Guards the fade's furthest stable point."""
-    run = RESULTS / "walk_stand20_rfade25_s031"
-    campaign = yaml.safe_load((run / "campaign.yaml").read_text())
-    assert campaign["controller"]["feedforward_scale"] == pytest.approx(0.31)
-    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
-    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
-    assert 0.95 <= metrics["mean_speed"] <= 1.07
-    assert min(metrics["strides"].values()) >= 12 and metrics["gait"] == "walk"
+    metrics = _hybrid_walks_20_s("walk_stand20_rfade25_s031", 0.31, (0.95, 1.07), 12)
     assert metrics["terms"]["feedforward"] > 0.0
 
 
@@ -94,13 +101,7 @@ def test_cloned_fade_walk_at_pattern_scale_01_walks_20_s():
     its size, a fade step made as a fit and trained on 20 s from the mid-walk state) walks 20 s from
     its own start: no fall, a "walk" at ~0.56 m/s with >= 9 strides per limb. Guards the furthest
     robust point of the cloned fade (the restart point of the next stage)."""
-    run = RESULTS / "walk_snap_cfade61_s01"
-    campaign = yaml.safe_load((run / "campaign.yaml").read_text())
-    assert campaign["controller"]["feedforward_scale"] == pytest.approx(0.1)
-    metrics, _, _ = evaluate_file(str(run / "best.yaml"), str(run / "campaign.yaml"), duration=20.0)
-    assert not metrics["fell"] and metrics["time_simulated"] == 20.0
-    assert 0.50 <= metrics["mean_speed"] <= 0.62
-    assert min(metrics["strides"].values()) >= 9 and metrics["gait"] == "walk"
+    _hybrid_walks_20_s("walk_snap_cfade61_s01", 0.1, (0.50, 0.62), 9)
 
 
 def test_fading_pattern_lowers_the_hooves_of_the_mid_walk_hybrid(tmp_path):
