@@ -243,6 +243,10 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"{a.source}: a parameter file needs --campaign")
         src_c = _campaign(camp_path)
         pure_c, pure_from_state = pure_campaign(a.pure_campaign)
+        # with its own state file, which a kept pattern or --dagger starts from (unless --state writes the
+        # start): it must exist then, checked before any work
+        needs_own = pure_from_state and not a.state and (pure_c.controller.feedforward_harmonics or a.dagger)
+        pure_own = pure_campaign(a.pure_campaign, keep_state=True)[0] if needs_own else None
         end = src_c.simulation.duration if a.end is None else a.end
         if not 0.0 <= a.start < end:
             raise ValueError(f"--start {a.start} must be >= 0 and before the window end {end}")
@@ -260,10 +264,8 @@ def main(argv: list[str] | None = None) -> int:
                              f"got {pure.feedforward_harmonics}")
         if pure.feedforward_harmonics and (pure_from_state or a.state):
             src_state = src_c.simulation.initial_state.state_file
-            same_start = (pure_from_state and not a.state and a.start == 0.0 and src_state is not None
-                          and Path(src_state).resolve() == Path(
-                              pure_campaign(a.pure_campaign, keep_state=True)[0].simulation.initial_state.state_file
-                          ).resolve())
+            same_start = (pure_own is not None and a.start == 0.0 and src_state is not None
+                          and Path(src_state).resolve() == Path(pure_own.simulation.initial_state.state_file).resolve())
             if not same_start:
                 raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
                                  "source's pattern must start where the source does (no state file and no --state, "
@@ -315,12 +317,8 @@ def main(argv: list[str] | None = None) -> int:
                 name = model.joint(j).name
                 qpos[model.jnt_qposadr[j]], qvel[model.jnt_dofadr[j]] = state_doc["qpos"][name], state_doc["qvel"][name]
             pure_settings = dataclasses.replace(pure_settings, state_qpos=tuple(qpos), state_qvel=tuple(qvel))
-        elif pure_from_state:  # the campaign's own state file, which must exist then
-            try:
-                pure_settings = settings_from_campaign(pure_campaign(a.pure_campaign, keep_state=True)[0])
-            except ConfigError as err:
-                print(format_errors(err), file=sys.stderr)
-                return 2
+        elif pure_own is not None:  # the campaign's own state file
+            pure_settings = settings_from_campaign(pure_own)
         if pure_from_state:
             pure_settings = dataclasses.replace(pure_settings, duration=end - a.start)
         # the clone's clock starts at the window start when it starts from a state
