@@ -423,6 +423,32 @@ def test_clone_of_a_rectified_walk_keeps_its_thresholds(tmp_path):
         assert proc.returncode == 2 and field in proc.stderr and not bad.exists(), proc.stderr
 
 
+def test_clone_from_the_source_state_keeps_its_start(tmp_path):
+    """A clone into a campaign that starts from the source's own state file, window from 0 s, starts
+    where the source did: the source's init.* (deltas to that same state) are kept, and the clone
+    into its own layout retraces the source (same joint angles after 1 s). Zeroing them, as before,
+    started it 2-17 mrad / mrad/s off, which the fragile walks of a fade do not survive."""
+    from reflexctl.cli import evaluate_file
+
+    res = os.path.join(ROOT, "experiments", "results", "walk_snap_cfade62_s0075v")  # init.* != 0, from a state
+    src, src_c = os.path.join(res, "best.yaml"), os.path.join(res, "campaign.yaml")
+    c = _campaign(src_c).to_dict()
+    c["controller"]["init_file"] = None
+    c["simulation"]["duration"] = 1.0
+    target = tmp_path / "own.yaml"
+    target.write_text(yaml.safe_dump(c))
+    out = tmp_path / "clone.yaml"
+    proc = _clone(tmp_path, src, str(target), str(out), "--campaign", src_c, "--start", "0", "--end", "1")
+    assert proc.returncode == 0, proc.stderr
+    given, got = read_parameter_file(src), yaml.safe_load(out.read_text())["parameters"]
+    init = [k for k in given if k.startswith("init.")]
+    assert max(abs(given[k]) for k in init) > 1e-3
+    assert all(got[k] == given[k] for k in init)
+    _, rec_src, _ = evaluate_file(src, str(target), 1.0)
+    _, rec_clone, _ = evaluate_file(str(out), str(target), 1.0)
+    assert np.abs(rec_clone.qpos[-1] - rec_src.qpos[-1]).max() < 1e-4
+
+
 def test_clone_refuses_a_source_that_falls_in_the_window(tmp_path):
     c = _campaign(os.path.join(RESULT, "campaign.yaml")).to_dict()
     c["controller"]["init_file"] = None

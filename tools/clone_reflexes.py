@@ -24,8 +24,9 @@ shared gains (symmetric layouts) fitted to both sides' samples at once, theta_re
 value of the same name (else the layout default). A sample where u sits at the clip (0 or 1)
 costs nothing while the fit lies beyond it (clip(fit) = u): the loss is convex and solved by
 active-set refits. OUT is a parameter file for PURE_CAMPAIGN
-(``init.*`` copied from the source where the names match, else the campaign's defaults; always
-the campaign's defaults when it starts from a state file, since they are then deltas to it) with a
+(``init.*`` copied from the source where the names match, else the campaign's defaults; the
+campaign's defaults when it starts from a state file other than the source's or from a window after
+0 s, since they are then deltas to that other start) with a
 ``clone`` section: the window, the fit's RMS error and R^2 per limb; and the source file's CMA-ES
 ``std`` for the names the two share, so an optimisation started from the clone explores at the
 source's scale (times ``controller.init_std_scale``) rather than at the layout's default spreads. --state writes the source's
@@ -216,6 +217,17 @@ def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     return out
 
 
+def state_file_of(path: str) -> Path | None:
+    """The resolved simulation.initial_state.state_file a campaign names (relative to the campaign's
+    folder), whether or not it exists yet; None without one."""
+    raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    init = ((raw.get("simulation") or {}).get("initial_state") if isinstance(raw, dict)
+            and isinstance(raw.get("simulation"), dict) else None)
+    if not isinstance(init, dict) or init.get("state_file") is None:
+        return None
+    return (Path(path).resolve().parent / str(init["state_file"])).resolve()
+
+
 def pure_campaign(path: str, keep_state: bool = False):
     """The pure campaign validated without its controller.init_file and (unless keep_state)
     initial_state.state_file, which this tool writes, so they may not exist yet (the fit needs
@@ -262,10 +274,12 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"{a.pure_campaign}: controller.feedforward_harmonics: must be 0 (pure) or the "
                              f"source's ({src_layout.feedforward_harmonics}), whose pattern it keeps, "
                              f"got {pure.feedforward_harmonics}")
+        # the clone starts where the source did: the same state file, the window from 0 (the source's
+        # init.* are then deltas to that same state and are kept)
+        src_state = src_c.simulation.initial_state.state_file
+        same_start = (pure_from_state and not a.state and a.start == 0.0 and src_state is not None
+                      and Path(src_state).resolve() == state_file_of(a.pure_campaign))
         if pure.feedforward_harmonics and (pure_from_state or a.state):
-            src_state = src_c.simulation.initial_state.state_file
-            same_start = (pure_own is not None and a.start == 0.0 and src_state is not None
-                          and Path(src_state).resolve() == Path(pure_own.simulation.initial_state.state_file).resolve())
             if not same_start:
                 raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
                                  "source's pattern must start where the source does (no state file and no --state, "
@@ -291,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
     t = np.arange(out["ctrl"].shape[1]) * dtc  # time each control step's excitation was computed
     window = (t >= a.start - 1e-9) & (t < end - 1e-9)
     F, L, u = out["F"][0, window], out["L"][0, window], out["ctrl"][0, window]
-    if pure_from_state:  # init.* are deltas to that state: the campaign's
+    if pure_from_state and not same_start:  # init.* are deltas to another state: the campaign's
         values = {k: v for k, v in values.items() if not k.startswith("init.")}
     ref, _, _ = pure.from_dict(values)
     theta, fitted = fit_gains(pure, F, L, u, ref, a.ridge, pattern_at(pure, ref, t[window]))
