@@ -104,6 +104,13 @@ def test_cloned_fade_walk_at_pattern_scale_01_walks_20_s():
     _hybrid_walks_20_s("walk_snap_cfade61_s01", 0.1, (0.50, 0.62), 9)
 
 
+def test_cloned_fade_walk_at_pattern_scale_00625_walks_20_s():
+    """walk_snap_cfade64's 0.0625 best (NOT the study's controller: the pattern at 0.0625 of its size,
+    chained with the clone that keeps the source's start) walks 20 s from its own start: no fall, a
+    "walk" at ~0.55 m/s with >= 9 strides per limb. Guards the lowest scale the cloned fade has walked."""
+    _hybrid_walks_20_s("walk_snap_cfade64_s00625", 0.0625, (0.49, 0.61), 9)
+
+
 def test_fading_pattern_lowers_the_hooves_of_the_mid_walk_hybrid(tmp_path):
     """Session 25's finding behind the clearance term: from its own mid-walk state the 0.13
     hybrid (walk_snap_fade53_start) lifts its hooves less as the pattern fades; its clearance
