@@ -56,27 +56,31 @@ def cmd_optimize(a) -> int:
     return 0
 
 
-def campaign_for_output(path: str, keep_state: bool = True) -> tuple["Campaign", bool]:
+def campaign_for_output(path: str, keep_state: bool = True) -> tuple["Campaign", Path | None]:
     """(campaign of path validated without its controller.init_file and, unless keep_state, its
-    simulation.initial_state.state_file, whether it starts from a state file): for a tool that
-    writes those files, which the campaign may already name before they exist."""
+    simulation.initial_state.state_file; the state file it names, resolved against its folder as the
+    loader does, whether or not it exists yet, or None): for a tool that writes those files, which
+    the campaign may already name before they exist."""
     import yaml
 
-    from .config import campaign_from_dict
+    from .config import campaign_from_dict, resolve_path
 
     with open(path, encoding="utf-8") as fh:
         raw = yaml.safe_load(fh)
     if not isinstance(raw, dict):
-        return _campaign(path), False  # let the loader name the problem
+        return _campaign(path), None  # let the loader name the problem
     ctrl = raw.get("controller") if isinstance(raw.get("controller"), dict) else {}
     init = (raw.get("simulation") or {}).get("initial_state") if isinstance(raw.get("simulation"), dict) else None
-    from_state = isinstance(init, dict) and init.get("state_file") is not None
+    named = init.get("state_file") if isinstance(init, dict) else None
+    if named is not None and not isinstance(named, (str, os.PathLike)):
+        return _campaign(path), None  # let the loader name the problem
+    base = Path(path).resolve().parent
+    state = resolve_path(base, named) if named is not None else None
     raw = {**raw, "controller": {k: v for k, v in ctrl.items() if k != "init_file"}}
     if isinstance(init, dict) and not keep_state:
         raw["simulation"] = {**raw["simulation"], "initial_state": {k: v for k, v in init.items() if k != "state_file"}}
     muscles, joints = model_names()
-    return (campaign_from_dict(raw, file=str(path), base_dir=Path(path).resolve().parent, muscles=muscles,
-                               joints=joints), from_state)
+    return (campaign_from_dict(raw, file=str(path), base_dir=base, muscles=muscles, joints=joints), state)
 
 
 def evaluate_file(params_path: str, campaign_path: str | Campaign | None, duration: float | None,

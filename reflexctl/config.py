@@ -297,6 +297,12 @@ def _run_name(value: Any, key: str, problems: _Problems) -> str:
     return value
 
 
+def resolve_path(base_dir: Path, value: str | os.PathLike) -> Path:
+    """A campaign's path field resolved the way the loader does: ``~`` expanded, relative to
+    ``base_dir`` (the campaign's folder)."""
+    return (Path(base_dir) / Path(os.fspath(value)).expanduser()).resolve()
+
+
 def _path(*, must_exist: bool, nullable: bool) -> Check:
     """A path resolved against the campaign's folder; optionally an existing file."""
 
@@ -305,7 +311,7 @@ def _path(*, must_exist: bool, nullable: bool) -> Check:
             return None
         if not isinstance(value, (str, os.PathLike)) or not os.fspath(value):
             raise _Invalid(f"must be a path{_or_null(nullable)}, got {_describe(value)}")
-        path = (problems.context.base_dir / Path(os.fspath(value)).expanduser()).resolve()
+        path = resolve_path(problems.context.base_dir, value)
         if must_exist and path.is_dir():
             raise _Invalid(f"is a directory, not a file: {path}")
         if must_exist and not path.is_file():

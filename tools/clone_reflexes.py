@@ -217,21 +217,10 @@ def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     return out
 
 
-def state_file_of(path: str) -> Path | None:
-    """The resolved simulation.initial_state.state_file a campaign names (relative to the campaign's
-    folder), whether or not it exists yet; None without one."""
-    raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    init = ((raw.get("simulation") or {}).get("initial_state") if isinstance(raw, dict)
-            and isinstance(raw.get("simulation"), dict) else None)
-    if not isinstance(init, dict) or init.get("state_file") is None:
-        return None
-    return (Path(path).resolve().parent / str(init["state_file"])).resolve()
-
-
 def pure_campaign(path: str, keep_state: bool = False):
     """The pure campaign validated without its controller.init_file and (unless keep_state)
     initial_state.state_file, which this tool writes, so they may not exist yet (the fit needs
-    neither); and whether it starts from a state file."""
+    neither); and the state file it starts from (resolved) or None."""
     return campaign_for_output(path, keep_state)
 
 
@@ -254,7 +243,8 @@ def main(argv: list[str] | None = None) -> int:
         if camp_path is None:
             raise ValueError(f"{a.source}: a parameter file needs --campaign")
         src_c = _campaign(camp_path)
-        pure_c, pure_from_state = pure_campaign(a.pure_campaign)
+        pure_c, pure_state = pure_campaign(a.pure_campaign)
+        pure_from_state = pure_state is not None
         # with its own state file, which a kept pattern or --dagger starts from (unless --state writes the
         # start): it must exist then, checked before any work
         needs_own = pure_from_state and not a.state and (pure_c.controller.feedforward_harmonics or a.dagger)
@@ -278,7 +268,7 @@ def main(argv: list[str] | None = None) -> int:
         # init.* are then deltas to that same state and are kept)
         src_state = src_c.simulation.initial_state.state_file
         same_start = (pure_from_state and not a.state and a.start == 0.0 and src_state is not None
-                      and Path(src_state).resolve() == state_file_of(a.pure_campaign))
+                      and Path(src_state).resolve() == pure_state)
         if pure.feedforward_harmonics and (pure_from_state or a.state):
             if not same_start:
                 raise ValueError(f"{a.pure_campaign}: simulation.initial_state.state_file: a campaign that keeps the "
