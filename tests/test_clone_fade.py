@@ -6,7 +6,7 @@ import sys
 
 import yaml
 
-from reflexctl.cli import _campaign
+from reflexctl.cli import _campaign, evaluate_file
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HYBRID = os.path.join(ROOT, "experiments", "results", "walk_stand10_fade_s065")  # 2 harmonics, scale 0.65
@@ -51,11 +51,20 @@ def test_each_stage_starts_from_the_clone_of_the_previous_best(tmp_path):
     second = yaml.safe_load((out / f"{name.format('0.3')}.clone.yaml").read_text())["clone"]
     assert first["source"] == os.path.realpath(os.path.join(HYBRID, "best.yaml"))
     assert second["source"] == str((out / name.format("0.5") / "best.yaml").resolve())
+    # each new clone is replayed once from its stage's start, and the line says what evaluate finds
+    for scale in ("0.5", "0.3"):
+        stage = name.format(scale)
+        lines = [ln for ln in proc.stderr.splitlines() if ln.startswith(f"{stage}: the clone lives ")]
+        assert len(lines) == 1, proc.stderr
+        m, _, _ = evaluate_file(str(out / f"{stage}.clone.yaml"), str(out / stage / "campaign.yaml"), None,
+                                record=False)
+        assert lines[0].split("lives ")[1].startswith(f"{m['time_simulated']:.2f} s of 0.4 s")
     # rerun: finished stages return at once, nothing is redone
     history = (out / name.format("0.3") / "history.csv").read_text()
     proc = _fade(tmp_path, template, source, "--scales", "0.5", "0.3")
     assert proc.returncode == 0, proc.stderr
     assert (out / name.format("0.3") / "history.csv").read_text() == history
+    assert "the clone lives" not in proc.stderr  # clones already written are not replayed again
 
 
 def test_a_stage_that_misses_the_target_ends_the_fade(tmp_path):

@@ -12,7 +12,9 @@ scale. For each scale S in turn:
 1. ``tools/clone_reflexes.py`` refits the previous best's gains for the pattern at scale S
    (the part of the pattern that the step takes away is absorbed by the reflexes; --dagger N
    rounds of dataset aggregation; the clone keeps the source's CMA-ES std), written to
-   ``DIR/<stage>.clone.yaml`` with the stage campaign ``DIR/<stage>.campaign.yaml``;
+   ``DIR/<stage>.clone.yaml`` with the stage campaign ``DIR/<stage>.campaign.yaml``, and replayed
+   once from the stage's own start: "<stage>: the clone lives T s of D s" says how far the fit
+   alone carries the walk at the new scale (what the stage's optimisation starts from);
 2. CMA-ES runs the stage campaign in ``DIR/<stage>/`` (``<stage>`` =
    ``<name>_feedforward_scale-<S>_seed-<seed>``) until its best reaches target_fitness or it runs
    out of generations;
@@ -43,7 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import yaml  # noqa: E402
 
 import clone_reflexes  # noqa: E402  (tools/ sibling)
-from reflexctl.cli import _campaign, _params_of  # noqa: E402
+from reflexctl.cli import _campaign, _params_of, evaluate_file  # noqa: E402
 from reflexctl.config import ConfigError, format_errors  # noqa: E402
 from reflexctl.optimize import Optimization, run_to  # noqa: E402
 from reflexctl.results import atomic_write  # noqa: E402
@@ -67,6 +69,14 @@ def stage_campaign(template: dict, scale: float, clone: Path, generations: int |
     if validated:
         doc["optimizer"].update(fade_to=step_target(scale, doc["optimizer"]["fade_step"]), target_fitness=1.0e300)
     return doc
+
+
+def clone_lifetime_line(name: str, stage, clone: Path) -> str:
+    """One line: how long the clone lives (s) from the stage campaign's own start, its mean speed
+    (m/s) and cost, replayed once for the stage's duration."""
+    m, _, _ = evaluate_file(str(clone), stage, None, record=False)
+    return (f"{name}: the clone lives {m['time_simulated']:.2f} s of {stage.simulation.duration:g} s "
+            f"from the stage's start ({m['mean_speed']:.2f} m/s, cost {m['cost']:.4g})")
 
 
 def step_target(scale: float, step: float) -> float:
@@ -129,6 +139,7 @@ def main(argv: list[str] | None = None) -> int:
             if rc:
                 print(f"{name}: the clone of {source} failed; the fade stops", file=sys.stderr)
                 return rc
+            print(clone_lifetime_line(name, _campaign(str(camp_path)), clone), file=sys.stderr)
         stage = _campaign(str(camp_path))
         st = run_to(Optimization(stage, run_dir, workers=a.workers), a.generations)
         print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
