@@ -46,7 +46,7 @@ import yaml  # noqa: E402
 
 import clone_reflexes  # noqa: E402  (tools/ sibling)
 from reflexctl.cli import _campaign, _params_of, evaluate_file  # noqa: E402
-from reflexctl.config import ConfigError, format_errors  # noqa: E402
+from reflexctl.config import Campaign, ConfigError, format_errors  # noqa: E402
 from reflexctl.optimize import Optimization, run_to  # noqa: E402
 from reflexctl.results import atomic_write  # noqa: E402
 
@@ -71,7 +71,7 @@ def stage_campaign(template: dict, scale: float, clone: Path, generations: int |
     return doc
 
 
-def clone_lifetime_line(name: str, stage, clone: Path) -> str:
+def clone_lifetime_line(name: str, stage: Campaign, clone: Path) -> str:
     """One line: how long the clone lives (s) from the stage campaign's own start, its mean speed
     (m/s) and cost, replayed once for the stage's duration."""
     m, _, _ = evaluate_file(str(clone), stage, None, record=False)
@@ -133,14 +133,16 @@ def main(argv: list[str] | None = None) -> int:
         clone, camp_path, run_dir = out / f"{name}.clone.yaml", out / f"{name}.campaign.yaml", out / name
         atomic_write(camp_path, yaml.safe_dump(stage_campaign(template, scale, clone, a.generations, a.validated),
                                                sort_keys=False))
-        if not clone.exists():
+        fresh = not clone.exists()
+        if fresh:
             rc = clone_reflexes.main([source, str(camp_path), str(clone), "--campaign", source_campaign,
                                       "--start", str(a.start), "--dagger", str(a.dagger), "--ridge", str(a.ridge)])
             if rc:
                 print(f"{name}: the clone of {source} failed; the fade stops", file=sys.stderr)
                 return rc
-            print(clone_lifetime_line(name, _campaign(str(camp_path)), clone), file=sys.stderr)
         stage = _campaign(str(camp_path))
+        if fresh:
+            print(clone_lifetime_line(name, stage, clone), file=sys.stderr)
         st = run_to(Optimization(stage, run_dir, workers=a.workers), a.generations)
         print(f"{name}: {st['stop'] or 'stopped'} after {st['generation']} generations, best {st['best_cost']:.4g}",
               file=sys.stderr)
