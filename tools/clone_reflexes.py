@@ -217,13 +217,6 @@ def limb_fit(layout: ReflexLayout, u: np.ndarray, fitted: np.ndarray) -> dict:
     return out
 
 
-def pure_campaign(path: str, keep_state: bool = False):
-    """The pure campaign validated without its controller.init_file and (unless keep_state)
-    initial_state.state_file, which this tool writes, so they may not exist yet (the fit needs
-    neither); and the state file it starts from (resolved) or None."""
-    return campaign_for_output(path, keep_state)
-
-
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("source")
@@ -243,12 +236,13 @@ def main(argv: list[str] | None = None) -> int:
         if camp_path is None:
             raise ValueError(f"{a.source}: a parameter file needs --campaign")
         src_c = _campaign(camp_path)
-        pure_c, pure_state = pure_campaign(a.pure_campaign)
+        # validated without the files this tool writes (init_file, state_file), which may not exist yet
+        pure_c, pure_state = campaign_for_output(a.pure_campaign, keep_state=False)
         pure_from_state = pure_state is not None
         # with its own state file, which a kept pattern or --dagger starts from (unless --state writes the
         # start): it must exist then, checked before any work
         needs_own = pure_from_state and not a.state and (pure_c.controller.feedforward_harmonics or a.dagger)
-        pure_own = pure_campaign(a.pure_campaign, keep_state=True)[0] if needs_own else None
+        pure_own = campaign_for_output(a.pure_campaign)[0] if needs_own else None
         end = src_c.simulation.duration if a.end is None else a.end
         if not 0.0 <= a.start < end:
             raise ValueError(f"--start {a.start} must be >= 0 and before the window end {end}")
