@@ -709,6 +709,13 @@ class OptimizerConfig:
     (rise over run, + downhill; the campaign's own start stays level; drawn with the starts, so
     redrawn with them), so that a gait must regulate its speed: session 17's fade walks fell
     within 3-10 s on a 0.2 % grade either way (default 0: level ground; needs robust_starts >= 2).
+    robust_parameter_sd: > 0 also moves every parameter that is not an init.* one (gains,
+    offsets, pattern coefficients, in their own units) of each perturbed start by N(0,
+    robust_parameter_sd), drawn with the starts (redrawn with them), and of every fade_validate
+    start too, so that a gait must survive a slightly different controller and not only a
+    slightly different start: session 28's best fade walk (cfade64's mean at generation 162) lived
+    20 s from 5 of 6 perturbed starts but 3.8-13.5 s with its parameters moved by N(0, 0.001),
+    and every fade step's clone is such a move (default 0; needs robust_starts >= 2).
     robust_frequency_sd: > 0 also runs each perturbed start's feedforward clock at ff.frequency x
     (1 + N(0, robust_frequency_sd)) (drawn with the starts, on a stream of its own), so that a hybrid
     walk must live on a clock a little off its own: session 17 found every fade walk strides at its
@@ -786,6 +793,7 @@ class OptimizerConfig:
     robust_seed: int = _leaf(0, _integer(ge=0))
     robust_redraw: bool = _leaf(False, _boolean)
     robust_grade_sd: float = _leaf(0.0, _number(ge=0.0, le=0.2))  # rise over run
+    robust_parameter_sd: float = _leaf(0.0, _number(ge=0.0, le=1.0))  # each parameter's own units
     robust_frequency_sd: float = _leaf(0.0, _number(ge=0.0, le=0.2))  # relative, of ff.frequency
     fade_to: float | None = _leaf(None, _number(nullable=True, ge=0.0))
     fade_step: float = _leaf(0.005, _number(gt=0.0))
@@ -1116,6 +1124,9 @@ def _check_fade(values: dict[str, Any], key: str, problems: _Problems) -> None:
     if opt.robust_grade_sd > 0 and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.robust_grade_sd"),
                      "needs optimizer.robust_starts >= 2 (only the perturbed starts are put on a slope)")
+    if opt.robust_parameter_sd > 0 and opt.robust_starts < 2:
+        problems.add(_join(key, "optimizer.robust_parameter_sd"),
+                     "needs optimizer.robust_starts >= 2 (only the perturbed starts get other parameters)")
     if opt.robust_frequency_sd > 0 and opt.robust_starts < 2:
         problems.add(_join(key, "optimizer.robust_frequency_sd"),
                      "needs optimizer.robust_starts >= 2 (only the perturbed starts run on another clock)")

@@ -153,10 +153,10 @@ def start_point(c: Campaign, layout: ReflexLayout) -> StartPoint:
     return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
 
 
-def _init_spreads(o: OptimizerConfig, layout: ReflexLayout) -> np.ndarray:
-    """(P,) the robust_* spread of each parameter: speed, joint velocities and joint angles of
-    the init.* parameters, 0 for every other."""
-    sd = np.zeros(layout.size)
+def _start_spreads(o: OptimizerConfig, layout: ReflexLayout) -> np.ndarray:
+    """(P,) the robust_* spread of each parameter in its own units: speed, joint velocities and
+    joint angles of the init.* parameters, robust_parameter_sd for every other parameter."""
+    sd = np.full(layout.size, float(o.robust_parameter_sd))
     for i, n in enumerate(layout.names):
         if n == "init.forward_speed":
             sd[i] = o.robust_speed_sd
@@ -169,24 +169,25 @@ def _init_spreads(o: OptimizerConfig, layout: ReflexLayout) -> np.ndarray:
 
 def start_perturbations(c: Campaign, layout: ReflexLayout, generation: int | None = None) -> np.ndarray:
     """(K, P) offsets added to each candidate's parameters for its K starts (optimizer.robust_starts):
-    row 0 zero (the campaign's own start), the others normal draws on the init.* parameters only
-    (speed, angle and velocity spreads of the optimizer section) from optimizer.robust_seed, or,
+    row 0 zero (the campaign's own start), the others normal draws on the init.* parameters (speed,
+    angle and velocity spreads of the optimizer section) and, with robust_parameter_sd > 0, on every
+    other parameter too, from optimizer.robust_seed, or,
     with ``generation`` (optimizer.robust_redraw), from (robust_seed, generation)."""
     o = c.optimizer
     seed = o.robust_seed if generation is None else [o.robust_seed, int(generation)]
-    d = np.random.default_rng(seed).standard_normal((o.robust_starts, layout.size)) * _init_spreads(o, layout)
+    d = np.random.default_rng(seed).standard_normal((o.robust_starts, layout.size)) * _start_spreads(o, layout)
     d[0] = 0.0
     return d
 
 
 def validation_perturbations(c: Campaign, layout: ReflexLayout, generation: int) -> np.ndarray:
     """(V, P) offsets of optimizer.fade_validate's V fresh starts for ``generation``: every row a
-    normal draw on the init.* parameters with the robust_* spreads (as ``start_perturbations``,
+    normal draw with the robust_* spreads (as ``start_perturbations``, parameters included,
     none of them the campaign's own start), from (robust_seed, generation, 3), a stream no
     training start is drawn from."""
     o = c.optimizer
     rng = np.random.default_rng([o.robust_seed, int(generation), 3])
-    return rng.standard_normal((o.fade_validate, layout.size)) * _init_spreads(o, layout)
+    return rng.standard_normal((o.fade_validate, layout.size)) * _start_spreads(o, layout)
 
 
 def start_grades(c: Campaign, generation: int | None = None) -> np.ndarray | None:

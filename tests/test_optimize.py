@@ -527,6 +527,37 @@ def test_robust_grades_put_the_perturbed_starts_on_slopes(tmp_path):
     assert "optimizer.robust_grade_sd" in dict(info.value.errors)
 
 
+def test_robust_parameter_sd_gives_the_perturbed_starts_other_controllers(tmp_path):
+    """optimizer.robust_parameter_sd: every parameter that is not init.* of each perturbed start
+    (and of each validation start) moves by N(0, sd) in its own units; start 0 is the candidate
+    itself; the init.* draws are the same as without it; the scores change; needs >= 2 starts."""
+    from reflexctl.config import ConfigError
+    from reflexctl.optimize import layout_from_campaign, start_perturbations, validation_perturbations
+
+    plain = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2)
+    moved = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2, robust_parameter_sd=0.02)
+    lay = layout_from_campaign(moved)
+    init = np.array([n.startswith("init.") for n in lay.names])
+    d, d0 = start_perturbations(moved, lay, 1), start_perturbations(plain, lay, 1)
+    assert not d[0].any() and np.all(d[1:, ~init] != 0) and not d0[:, ~init].any()
+    np.testing.assert_array_equal(d[:, init], d0[:, init])
+    assert np.std(d[1:, ~init]) == pytest.approx(0.02, rel=0.2)
+    assert not np.array_equal(d, start_perturbations(moved, lay, 2))
+    a = read_history(Optimization(plain, tmp_path / "plain", progress=False).run() and tmp_path / "plain" / "history.csv")
+    b = read_history(Optimization(moved, tmp_path / "moved", progress=False).run() and tmp_path / "moved" / "history.csv")
+    assert [r["median"] for r in a] != [r["median"] for r in b]
+    fade = campaign_from_dict({"name": "v", "controller": {"feedforward_harmonics": 1, "optimize_initial_state": True},
+                               "optimizer": {"robust_starts": 4, "robust_redraw": True, "fade_to": 0.0, "fade_below": 1,
+                                             "fade_needs_gait": True, "fade_validate": 3,
+                                             "robust_parameter_sd": 0.01}})
+    v = validation_perturbations(fade, layout_from_campaign(fade), 1)
+    assert np.all(v[:, ~np.array([n.startswith("init.") for n in layout_from_campaign(fade).names])] != 0)
+    for bad in ({"robust_parameter_sd": 0.01}, {"robust_starts": 2, "robust_parameter_sd": -0.01}):
+        with pytest.raises(ConfigError) as info:
+            _campaign(tmp_path, **bad)
+        assert "optimizer.robust_parameter_sd" in dict(info.value.errors)
+
+
 def _ff_campaign(tmp_path, controller=None, **opt):
     return campaign_from_dict({"name": "t", "simulation": {"duration": 0.25},
                                "controller": {"feedforward_harmonics": 1, **(controller or {})},

@@ -46,13 +46,16 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
         campaign = campaign.with_value("optimizer.robust_redraw", False)
     if starts < 2 and campaign.optimizer.robust_grade_sd > 0:  # ... and no perturbed start to tilt
         campaign = campaign.with_value("optimizer.robust_grade_sd", 0.0)
+    if starts < 2 and campaign.optimizer.robust_parameter_sd > 0:  # ... nor one to give other parameters
+        campaign = campaign.with_value("optimizer.robust_parameter_sd", 0.0)
     c = campaign.with_value("optimizer.robust_starts", int(starts))
     if feedforward_scale is not None:
         if c.controller.feedforward_harmonics == 0:
             raise ConfigError(c.context.file, "controller.feedforward_harmonics",
                               "is 0: there is no feedforward pattern for --feedforward-scale to scale")
         c = c.with_value("controller.feedforward_scale", float(feedforward_scale))
-    for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd", "robust_grade_sd"):
+    for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd", "robust_grade_sd",
+                "robust_parameter_sd"):
         c = c.with_value(f"optimizer.{key}", getattr(c.optimizer, key) * spread_scale)
     layout = layout_from_campaign(c)
     values = read_parameter_file(params_path)
