@@ -347,6 +347,24 @@ def test_robustness_spread_scale_zero_replays_the_nominal_start():
     assert moved["starts"]["cost"][0] != moved["nominal"]["cost"][0]
 
 
+def test_robustness_starts_carry_the_campaigns_parameter_noise():
+    """A campaign with optimizer.robust_parameter_sd: its perturbed starts also move the gains
+    (scaled by --spread-scale like the other spreads, so 0 replays the nominal rollout), and one
+    start (--starts 1) replays without the option's need for perturbed starts getting in the way."""
+    rob = _tool("robustness")
+    walk = os.path.join(EXPERIMENTS, "results", "walk_stand20_rfade25_s031")
+    c = _campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 1.5)
+    for key in ("robust_speed_sd", "robust_angle_sd", "robust_velocity_sd"):
+        c = c.with_value(f"optimizer.{key}", 0.0)
+    c = c.with_value("optimizer.robust_parameter_sd", 0.02)
+    moved = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 2, 0)
+    assert moved["starts"]["cost"][0] != moved["nominal"]["cost"][0]
+    same = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 2, 0, spread_scale=0.0)
+    assert same["starts"]["cost"][0] == same["nominal"]["cost"][0]
+    one = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 1, 0)
+    assert one["nominal"]["cost"][0] == moved["nominal"]["cost"][0] and len(one["starts"]["cost"]) == 0
+
+
 def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale():
     """tools/robustness.py --feedforward-scale: at the campaign's own scale it replays the default
     rollout exactly; at a smaller one the pattern is smaller and the rollout differs; it is the same
