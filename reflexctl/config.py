@@ -715,7 +715,10 @@ class OptimizerConfig:
     start too, so that a gait must survive a slightly different controller and not only a
     slightly different start: session 28's best fade walk (cfade64's mean at generation 162) lived
     20 s from 5 of 6 perturbed starts but 3.8-13.5 s with its parameters moved by N(0, 0.001),
-    and every fade step's clone is such a move (default 0; needs robust_starts >= 2).
+    and every fade step's clone is such a move (default 0; needs robust_starts >= 2). Session 29:
+    trained 61 generations at 3e-4 (experiments/walk_snap_prob69.yaml) it lived 20 s in 19 of 20
+    draws of 3e-4 (before: 8 of 20), yet its clones one fade step on lived no longer (10.5 s
+    against 8.2 s): a clone's error is not a random parameter draw.
     robust_frequency_sd: > 0 also runs each perturbed start's feedforward clock at ff.frequency x
     (1 + N(0, robust_frequency_sd)) (drawn with the starts, on a stream of its own), so that a hybrid
     walk must live on a clock a little off its own: session 17 found every fade walk strides at its
