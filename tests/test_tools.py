@@ -363,6 +363,9 @@ def test_robustness_starts_carry_the_campaigns_parameter_noise():
     assert same["starts"]["cost"][0] == same["nominal"]["cost"][0]
     one = rob.robustness_rows(c, os.path.join(walk, "best.yaml"), 0, 0.0, 1, 0)
     assert one["nominal"]["cost"][0] == moved["nominal"]["cost"][0] and len(one["starts"]["cost"]) == 0
+    clocked = c.with_value("optimizer.robust_frequency_sd", 0.01)  # needs perturbed starts too
+    assert rob.robustness_rows(clocked, os.path.join(walk, "best.yaml"), 0, 0.0, 1, 0)["nominal"]["cost"][0] == \
+        one["nominal"]["cost"][0]
 
 
 def test_robustness_feedforward_scale_replays_the_hybrid_at_another_scale():

@@ -42,12 +42,11 @@ def robustness_rows(campaign, params_path: str, draws: int, eps: float, starts: 
     spread_scale."""
     if draws < 0 or eps < 0 or starts < 1 or spread_scale < 0:
         raise ValueError("draws, eps and spread_scale must be >= 0 and starts >= 1")
-    if starts < 2 and campaign.optimizer.robust_redraw:  # one start: nothing to redraw
-        campaign = campaign.with_value("optimizer.robust_redraw", False)
-    if starts < 2 and campaign.optimizer.robust_grade_sd > 0:  # ... and no perturbed start to tilt
-        campaign = campaign.with_value("optimizer.robust_grade_sd", 0.0)
-    if starts < 2 and campaign.optimizer.robust_parameter_sd > 0:  # ... nor one to give other parameters
-        campaign = campaign.with_value("optimizer.robust_parameter_sd", 0.0)
+    if starts < 2:  # one start: switch off what only perturbed starts have (the campaign check needs >= 2)
+        for key, off in (("robust_redraw", False), ("robust_grade_sd", 0.0), ("robust_parameter_sd", 0.0),
+                         ("robust_frequency_sd", 0.0), ("fade_margin", 0.0)):
+            if getattr(campaign.optimizer, key) != off:
+                campaign = campaign.with_value(f"optimizer.{key}", off)
     c = campaign.with_value("optimizer.robust_starts", int(starts))
     if feedforward_scale is not None:
         if c.controller.feedforward_harmonics == 0:
