@@ -628,7 +628,11 @@ class MeasuresConfig:
     s: 0 for a gait that repeats exactly, 1 for one that never comes back. speed_from: "com"
     (default, SCONE's gait measure: the integral of the per-step COM speed score) or "support":
     the gait measure of the mean speed min(COM distance, mean hoof distance) / time alive, so
-    that leaning or gliding the trunk over planted hooves earns no speed credit. antiphase
+    that leaning or gliding the trunk over planted hooves earns no speed credit. speed_start
+    (s, default 0, below simulation.duration): the gait term scores only the run from this time
+    on (per-step scores, or the distances and time alive, from speed_start; normalised by
+    duration - speed_start), so that coasting on a pushed start's speed earns nothing; the
+    reported mean_speed and MCOT still cover the whole run. antiphase
     (weight 0 by default) grades left-right phase smoothly: over [antiphase_start, duration] s,
     per girdle the correlation r of the left and right hooves' fore-aft velocities
     (antiphase_signal: velocity) or positions (position; also follows slow drifts of where the
@@ -673,6 +677,7 @@ class MeasuresConfig:
     split_target: float = _leaf(0.3, _number(gt=0.0))  # m/s: log-average difference that scores 0
     clearance_target: float = _leaf(0.08, _number(gt=0.0))  # m: swing rise above lift-off that scores 0
     speed_from: str = _leaf("com", _choice(SPEED_SOURCES))
+    speed_start: float = _leaf(0.0, _number(ge=0.0))  # s: the gait term scores the run from here on
 
     @property
     def speed_range(self) -> tuple[float, float]:
@@ -1068,6 +1073,10 @@ def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -
     sim, meas = values.get("simulation"), values.get("measures")
     if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
         return
+    if meas.speed_start >= sim.duration:
+        problems.add(_join(key, "measures.speed_start"),
+                     f"must be < simulation.duration ({sim.duration:g} s): the gait term scores the run from "
+                     f"there on, got {meas.speed_start:g}")
     for term in ("periodicity", "antiphase", "split"):
         start = getattr(meas, f"{term}_start")
         if meas.weights.get(term, 0.0) > 0 and start >= sim.duration:

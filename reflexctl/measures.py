@@ -545,7 +545,7 @@ class MeasureAccumulator:
     Accumulated, each shape (N,):
         energy: metabolic energy, J.
         time_alive: simulated time, s.
-        speed_score_integral: integral of :func:`speed_score`, s.
+        speed_score_integral: integral of :func:`speed_score` from ``speed_start`` on, s.
         joint_limit_integral: integral of sum_j max(0, |tau_j| - threshold), N m s.
         effort2_integral, effort3_integral: integrals of sum_m u^2 and sum_m u^3, s.
     """
@@ -557,9 +557,12 @@ class MeasureAccumulator:
         v_min: float,
         v_max: float,
         limit_torque_threshold: float = 0.0,
+        speed_start: float = 0.0,
     ) -> None:
         """Args: n simulations, dt step, s; [v_min, v_max] target speed, m/s;
-        limit_torque_threshold, N m, below which joint-limit torque is free."""
+        limit_torque_threshold, N m, below which joint-limit torque is free; speed_start, s:
+        the gait (speed) term scores only the steps from this time on, so that the coast of a
+        pushed start earns nothing."""
         if n < 1:
             raise ValueError("n must be >= 1")
         if dt <= 0:
@@ -568,11 +571,15 @@ class MeasureAccumulator:
             raise ValueError(f"v_min ({v_min}) must be <= v_max ({v_max})")
         if limit_torque_threshold < 0:
             raise ValueError("limit_torque_threshold must be >= 0")
+        if speed_start < 0:
+            raise ValueError("speed_start must be >= 0")
         self.n = int(n)
         self.dt = float(dt)
         self.v_min = float(v_min)
         self.v_max = float(v_max)
         self.limit_torque_threshold = float(limit_torque_threshold)
+        self.speed_start = float(speed_start)
+        self.elapsed = 0.0  # s: end time of the last step integrated
         zeros = lambda: np.zeros(self.n)  # noqa: E731
         self.energy = zeros()
         self.time_alive = zeros()
@@ -614,10 +621,13 @@ class MeasureAccumulator:
         u = np.clip(self._batch("excitation", excitation, 2).astype(float), 0.0, 1.0)
 
         excess = row_sum(np.maximum(0.0, np.abs(tau) - self.limit_torque_threshold))
+        # The step covers (elapsed, elapsed + dt]; it is scored when it starts at speed_start or later.
+        scored = self.elapsed >= self.speed_start - 1e-9 * self.dt
+        self.elapsed += self.dt
         increments = (
             (self.energy, power),
             (self.time_alive, np.ones(self.n)),
-            (self.speed_score_integral, speed_score(vx, self.v_min, self.v_max)),
+            (self.speed_score_integral, speed_score(vx, self.v_min, self.v_max) * float(scored)),
             (self.joint_limit_integral, excess),
             (self.effort2_integral, row_sum(u**2)),
             (self.effort3_integral, row_sum(u**3)),
@@ -644,6 +654,7 @@ class MeasureAccumulator:
         split: ArrayLike | None = None,
         clearance: ArrayLike | None = None,
         support_distance: ArrayLike | None = None,
+        com_x_speed_start: ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
         """Per-term measures and their weighted sum, each shape (N,).
 
@@ -667,13 +678,18 @@ class MeasureAccumulator:
             support_distance: forward displacement of the hooves (mean over limbs), m, (N,), or
                 None. When given, "gait" is the closed form :func:`gait_score` of the mean
                 speed min(COM distance, support distance) / time alive: a trunk that leans or
-                glides forward over planted hooves earns no speed credit.
+                glides forward over planted hooves earns no speed credit. With speed_start > 0
+                both distances (this one measured by the caller) and the time run from
+                speed_start, and the gait term is normalised by duration - speed_start.
+            com_x_speed_start: forward COM position at speed_start, m, (N,); needed with
+                support_distance when speed_start > 0 (default com_x_start).
 
         Returns:
             dict with
                 "mcot": metabolic cost of transport, J/(kg m) (distance at least 1 m);
                 "gait": 1 - integral of per-step speed score / duration, in [0, 2]
-                    (unsimulated time after a fall scores 0);
+                    (unsimulated time after a fall scores 0; from speed_start on, over
+                    duration - speed_start);
                 "joint_limit": joint-limit torque integral / duration, N m s per s;
                 "effort": effort integral / duration (sum over muscles of u^p, mean
                     over the full duration, unsimulated time counting 0);
@@ -695,12 +711,22 @@ class MeasureAccumulator:
         effort_integral = (
             self.effort2_integral if effort_exponent == 2 else self.effort3_integral
         )
+        if not 0 <= self.speed_start < duration:
+            raise ValueError(f"speed_start ({self.speed_start:g} s) must be < duration ({duration:g} s)")
+        window = duration - self.speed_start  # s: the part of the run whose speed is scored
         if support_distance is None:
-            gait = 1.0 - self.speed_score_integral / duration
+            gait = 1.0 - self.speed_score_integral / window
         else:
-            travelled = np.minimum(distance, self._batch("support_distance", support_distance, 1).astype(float))
-            speed = np.divide(travelled, self.time_alive, out=np.zeros(self.n), where=self.time_alive > 0)
-            gait = gait_score(self.time_alive, duration, speed, self.v_min, self.v_max)
+            if com_x_speed_start is None:
+                if self.speed_start > 0:
+                    raise ValueError("support_distance with speed_start > 0 needs com_x_speed_start")
+                com_window = distance
+            else:
+                com_window = end - self._batch("com_x_speed_start", com_x_speed_start, 1).astype(float)
+            travelled = np.minimum(com_window, self._batch("support_distance", support_distance, 1).astype(float))
+            t_window = np.maximum(self.time_alive - self.speed_start, 0.0)
+            speed = np.divide(travelled, t_window, out=np.zeros(self.n), where=t_window > 0)
+            gait = gait_score(t_window, window, speed, self.v_min, self.v_max)
         terms = {
             "mcot": cost_of_transport(self.energy, body_mass, distance),
             "gait": gait,

@@ -71,7 +71,7 @@ def settings_from_campaign(c: Campaign) -> SimulationSettings:
         periodicity_mirror=c.measures.periodicity_mirror, antiphase_start=c.measures.antiphase_start,
         antiphase_signal=c.measures.antiphase_signal, antiphase_floor=c.measures.antiphase_floor,
         split_start=c.measures.split_start, split_floor=c.measures.split_floor, split_target=c.measures.split_target,
-        clearance_target=c.measures.clearance_target, speed_from=c.measures.speed_from,
+        clearance_target=c.measures.clearance_target, speed_from=c.measures.speed_from, speed_start=c.measures.speed_start,
         ground_contact=c.simulation.initial_state.ground_contact,
         stance_at_rest=c.simulation.initial_state.stance_at_rest,
         joint_velocities=dict(c.simulation.initial_state.joint_velocities), state_qpos=qpos, state_qvel=qvel, state_act=act,

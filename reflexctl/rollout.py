@@ -93,6 +93,7 @@ class SimulationSettings:
     split_target: float = 0.3  # m/s: log-average left-right difference that scores 0
     clearance_target: float = 0.08  # m: swing rise of a hoof above its lift-off height that scores 0 clearance shortfall
     speed_from: str = "com"  # "com": gait scores the COM speed; "support": min(COM, mean hoof) distance / time
+    speed_start: float = 0.0  # s: the gait (speed) term scores the run from here on (a pushed start's coast is free)
     contact_threshold_bw: float = 0.02  # vertical GRF above this fraction of body weight is contact
     assist_height_stiffness: float = 0.0  # N/m: training aid, upward torso force toward the stand's root height
     assist_height_damping: float = 0.0  # N s/m
@@ -109,6 +110,8 @@ class SimulationSettings:
             raise ValueError(f"height_reference must be one of {HEIGHT_REFERENCES}, got {self.height_reference!r}")
         if self.speed_from not in SPEED_SOURCES:
             raise ValueError(f"speed_from must be one of {SPEED_SOURCES}, got {self.speed_from!r}")
+        if not 0 <= self.speed_start < self.duration:
+            raise ValueError(f"speed_start must be in [0, duration ({self.duration:g} s)), got {self.speed_start!r}")
         if self.antiphase_signal not in ANTIPHASE_SIGNALS:
             raise ValueError(f"antiphase_signal must be one of {ANTIPHASE_SIGNALS}, got {self.antiphase_signal!r}")
         if not 0 < self.split_floor < self.split_target:
@@ -452,7 +455,11 @@ class _Worker:
         ctrl_hist = np.zeros((n, s.n_control, m.nu)) if return_ctrl or return_signals else None
         sig_hist = (np.zeros((n, s.n_control, m.nu)), np.zeros((n, s.n_control, m.nu))) if return_signals else None
         every = s.measure_every(record)
-        acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold)
+        acc = MeasureAccumulator(n, s.dt * s.control_steps * every, s.v_min, s.v_max, s.limit_torque_threshold,
+                                 speed_start=s.speed_start)
+        # COM and hoof x where the speed window starts (the start itself unless speed_start > 0)
+        com_x_window, hoof_window = com0[:, 0].copy(), hoof0.copy()
+        window_open = s.speed_start <= 0
         steps = StepCounter(n, len(self.hoof_body), s.contact_threshold_bw * self.weight, s.min_swing, s.min_advance,
                             partner=(3, 2, 1, 0) if s.step_needs_support else None,  # LH-RH, LF-RF
                             clearance_target=s.clearance_target)
@@ -556,6 +563,9 @@ class _Worker:
             pitch_sq_integral += np.where(alive, (qpos[:, self.pitch_adr] - self.stand_pitch) ** 2, 0.0) * acc.dt
             last_com = np.where(alive[:, None], com, last_com)
             last_hoof = np.where(alive[:, None], f["xpos"][:, self.hoof_body, 0], last_hoof)
+            if not window_open and acc.elapsed >= s.speed_start - 1e-9 * acc.dt:
+                # the accumulator scores the steps after this sample: measure distances from here
+                com_x_window, hoof_window, window_open = last_com[:, 0].copy(), last_hoof.copy(), True
             if rec is not None:
                 rec.add(step, t_now, f, u, force, Ln, self.grf_adr, self.hoof_body, power)
             if stop_when_all_dead and not alive.any():
@@ -581,7 +591,8 @@ class _Worker:
                          feedforward=np.divide(ff_integral, time_simulated, out=np.zeros(n), where=time_simulated > 0),
                          pitch=pitch_term(pitch_sq_integral, time_simulated, s.duration, s.max_pitch),
                          split=split_score, clearance=clearance_term(steps.shortfall, steps.swings),
-                         support_distance=(last_hoof - hoof0).mean(axis=1) if s.speed_from == "support" else None)
+                         support_distance=(last_hoof - hoof_window).mean(axis=1) if s.speed_from == "support" else None,
+                         com_x_speed_start=com_x_window)
         out = {"terms": {k: v for k, v in res.items() if k != "cost"}, "cost": res["cost"],
                "fell": ~alive, "time_simulated": time_simulated}
         if rec is not None:

@@ -231,7 +231,9 @@ def test_impossible_values(data, key, text):
      ({"split_start": 4.0, "weights": {"split": 10.0}}, 4.0, "measures.split_start",
       "when the split weight is > 0"),
      ({"split_floor": 0.5, "split_target": 0.3}, 4.0, "measures.split_target", "must be > split_floor"),
-     ({"split_floor": 0.0}, 4.0, "measures.split_floor", "must be > 0")],
+     ({"split_floor": 0.0}, 4.0, "measures.split_floor", "must be > 0"),
+     ({"speed_start": 4.0}, 4.0, "measures.speed_start", "must be < simulation.duration"),
+     ({"speed_start": -1.0}, 4.0, "measures.speed_start", "must be >= 0")],
 )
 def test_periodicity_and_antiphase_windows_must_fit(measures, duration, key, text):
     errors = errors_of({"name": "x", "simulation": {"duration": duration}, "measures": measures})

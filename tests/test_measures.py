@@ -349,6 +349,40 @@ def test_support_distance_caps_the_speed_credit():
     assert plain["gait"][0] == pytest.approx(1.0 - speed_score(0.5, 0.9, 1.6))  # per-step COM score
 
 
+def test_speed_start_scores_only_the_speed_after_it():
+    """A coast: 1.5 m/s for the first 2 s, then 0.5 m/s for 2 s (band 0.9-1.6). Without
+    speed_start the per-step score averages the two halves; with speed_start 2 s only the slow
+    half counts, over a 2 s window. The support form measures its distances (and the time alive)
+    from speed_start as well; a row that fell before speed_start has no scored time (gait 1).
+    The reported mean speed still covers the whole run."""
+    def coast(speed_start):
+        acc = MeasureAccumulator(2, 0.01, 0.9, 1.6, speed_start=speed_start)
+        for k in range(400):
+            alive = np.array([True, k < 150])
+            acc.update(alive, np.full(2, 500.0), np.full(2, 1.5 if k < 200 else 0.5), np.zeros((2, 1)),
+                       np.zeros((2, 1)))
+        return acc
+    end = np.array([4.0, 2.25])  # COM x at termination, m
+    plain = coast(0.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0})
+    late = coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0})
+    slow, fast = speed_score(0.5, 0.9, 1.6), speed_score(1.5, 0.9, 1.6)
+    assert plain["gait"][0] == pytest.approx(1.0 - (fast + slow) / 2)
+    assert late["gait"][0] == pytest.approx(1.0 - slow)
+    assert late["gait"][1] == pytest.approx(1.0)  # fell at 1.5 s: nothing scored after 2 s
+    assert plain["gait"][1] == pytest.approx(1.0 - fast * 1.5 / 4.0)
+    np.testing.assert_allclose(late["mean_speed"], plain["mean_speed"])
+    support = coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0},
+                                support_distance=np.array([1.0, 0.0]), com_x_speed_start=np.array([3.0, 2.25]))
+    assert support["gait"][0] == pytest.approx(gait_score(2.0, 2.0, 1.0 / 2.0, 0.9, 1.6))
+    assert support["gait"][1] == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="com_x_speed_start"):
+        coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0}, support_distance=np.ones(2))
+    with pytest.raises(ValueError, match="speed_start"):
+        coast(2.0).result(np.zeros(2), end, 2.0, 500.0, {"gait": 1.0})
+    with pytest.raises(ValueError, match="speed_start"):
+        MeasureAccumulator(2, 0.01, 0.9, 1.6, speed_start=-1.0)
+
+
 def _hoof_swings(times, phases, amplitude=0.4):
     """(T, 4) hoof fore-aft positions relative to the COM, m: sinusoids at 1 Hz with the given
     phase per limb (fractions of a cycle, LIMB_ORDER), offset fore (+0.7) and hind (-0.7)."""

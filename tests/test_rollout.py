@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from reflexctl.bench import default_population, replay
+from reflexctl.measures import gait_score, speed_score
 from reflexctl.reflex import ReflexLayout
 from reflexctl.rollout import Evaluator, SimulationSettings, _Worker, build_model
 
@@ -453,6 +454,38 @@ def test_settings_refuse_unknown_height_reference_and_speed_source():
         SimulationSettings(height_reference="floor")
     with pytest.raises(ValueError, match="speed_from"):
         SimulationSettings(speed_from="trunk")
+
+
+def test_speed_start_scores_only_the_run_after_it(layout):
+    """A limp horse pushed at 1.4 m/s (band 1.2-1.6 m/s) pitches forward and speeds up. With
+    speed_start 0.3 s the gait term is what the recording gives for the run after 0.3 s alone:
+    in the COM form 1 - (sum of per-step speed scores x dt after 0.3 s) / 0.3 s, in the support
+    form the gait score of min(COM, mean hoof) travel from the sample at 0.3 s to the end, over
+    0.3 s. speed_start 0 is the default bit for bit; one at or past the duration is refused."""
+    lay = ReflexLayout.from_model(build_model(SETTINGS), forward_speed=1.4)
+    push = np.zeros((1, lay.size))
+    push[0, lay.index("init.forward_speed")] = 1.4
+    base = dict(duration=0.6, min_com_height=0.0, v_min=1.2, v_max=1.6, ground_contact=True, weights={"gait": 1.0})
+    gait = {}
+    for source in ("com", "support"):
+        for t in (0.0, 0.3):
+            out = _Worker(SimulationSettings(**base, speed_from=source, speed_start=t), lay).run(push, record=True)
+            gait[source, t], rec = out["terms"]["gait"][0], out["recordings"][0]
+        default = _Worker(SimulationSettings(**base, speed_from=source), lay).run(push)
+        assert default["terms"]["gait"][0] == gait[source, 0.0]
+        assert abs(gait[source, 0.3] - gait[source, 0.0]) > 0.01
+        dt = rec.time[1] - rec.time[0]
+        k = int(np.argmin(np.abs(rec.time - 0.3)))
+        assert rec.time[k] == pytest.approx(0.3)
+        if source == "com":
+            scored = rec.time > 0.3 + dt / 2
+            expected = 1.0 - speed_score(rec.qvel[scored, 0], 1.2, 1.6).sum() * dt / 0.3
+        else:
+            travel = min(rec.com[-1, 0] - rec.com[k, 0], (rec.hoof_pos[-1, :, 0] - rec.hoof_pos[k, :, 0]).mean())
+            expected = gait_score(0.3, 0.3, travel / 0.3, 1.2, 1.6)
+        assert gait[source, 0.3] == pytest.approx(expected, rel=1e-9), source
+    with pytest.raises(ValueError, match="speed_start"):
+        SimulationSettings(duration=0.6, speed_start=0.6)
 
 
 # ------------------------------------------------------------------------------ slopes
