@@ -1069,7 +1069,8 @@ def _check_periodicity_lags(values: dict[str, Any], key: str, problems: _Problem
 
 
 def _check_term_windows(values: dict[str, Any], key: str, problems: _Problems) -> None:
-    """A weighted periodicity or antiphase term needs its window to start before the end of the run."""
+    """The gait term's speed window, and a weighted periodicity, antiphase or split term's window,
+    must start before the end of the run."""
     sim, meas = values.get("simulation"), values.get("measures")
     if not isinstance(sim, SimulationConfig) or not isinstance(meas, MeasuresConfig):
         return
