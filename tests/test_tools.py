@@ -1,5 +1,6 @@
 """Diagnostic tools under tools/ that write files (not the rendering ones: test_render.py)."""
 
+import csv
 import importlib.util
 import os
 import subprocess
@@ -713,3 +714,63 @@ def test_bench_fallen_rows_runs_a_generation_both_ways_with_identical_results(ca
     assert 0 < alive < 12.0  # some of the 8 x 1.5 row-s fell
     assert bench.main([result, "--candidates", "0"]) == 2
     assert bench.main([os.path.join(EXPERIMENTS, "nowhere")]) == 2
+
+
+def test_tracking_scores_closed_forms():
+    """tools/track_shoot.py's per-sample score: 0 on the reference, min(1, mean squared error in
+    scale units), 1 after a fall."""
+    ts = _tool("track_shoot")
+    time = np.array([0.1, 0.2, 0.3, 0.4])
+    scale = np.array([0.1, 0.2])
+    ref = np.zeros((4, 2))
+    values = np.zeros((3, 4, 2))
+    values[1, :, 0] = 0.05  # half a scale on one of two channels: 0.25 / 2 per sample
+    values[2, :, :] = 1.0  # far off: capped at 1
+    alive = np.array([0.4, 0.4, 0.4])
+    assert np.allclose(ts.tracking_scores(time, values, alive, ref, scale), [0.0, 0.125, 1.0])
+    # row 0 falls at 0.2 s: its last two samples score 1
+    assert np.allclose(ts.tracking_scores(time, values, np.array([0.2, 0.4, 0.4]), ref, scale), [0.5, 0.125, 1.0])
+
+
+def test_track_shoot_copies_its_source_resumes_bit_for_bit_and_refuses_bad_input(tmp_path):
+    """A pure source tracked by its own parameters scores near 0 from its saved states, far
+    better than the CMA-ES samples around it; a resumed run writes what an uninterrupted one
+    does; a different command on the same folder and bad arguments are refused (exit 2) before
+    anything is written."""
+    src = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    camp = yaml.safe_load(open(os.path.join(src, "campaign.yaml")))
+    camp["controller"]["init_file"] = os.path.join(src, "best.yaml")
+    camp["controller"]["init_std_scale"] = 1.0
+    camp.pop("sweep", None)
+    pure = tmp_path / "pure.yaml"
+    pure.write_text(yaml.safe_dump(camp))
+    tool = os.path.join(ROOT, "tools", "track_shoot.py")
+
+    def run(out, *extra):
+        return subprocess.run([sys.executable, tool, src, str(pure), str(out), "--starts", "2.0", "3.1", "--window",
+                               "0.2", "--popsize", "4", "--sigma", "3", "--seed", "5", "--workers", "1", *extra],
+                              capture_output=True, text=True, timeout=300)
+
+    whole = run(tmp_path / "whole", "--generations", "3")
+    assert whole.returncode == 0, whole.stderr
+    with open(tmp_path / "whole" / "history.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 3
+    first = rows[0]
+    assert float(first["mean_cost"]) < 0.05  # generation 1's mean is the source itself
+    assert float(first["median"]) > 2 * float(first["mean_cost"])
+    assert (tmp_path / "whole" / "states" / "start_1.yaml").exists()
+    # the written campaign replays the best from start 0 with reflexctl's own loader
+    c = _campaign(str(tmp_path / "whole" / "campaign.yaml"))
+    assert c.simulation.duration == 20.0 and c.simulation.initial_state.state_file.name == "start_0.yaml"
+
+    assert run(tmp_path / "split", "--generations", "1").returncode == 0
+    resumed = run(tmp_path / "split", "--generations", "3")
+    assert resumed.returncode == 0, resumed.stderr
+    for name in ("history.csv", "best.yaml", "mean.yaml"):
+        assert (tmp_path / "split" / name).read_text() == (tmp_path / "whole" / name).read_text(), name
+
+    other = run(tmp_path / "split", "--generations", "4", "--sigma", "2")
+    assert other.returncode == 2 and "sigma" in other.stderr
+    bad = run(tmp_path / "bad", "--generations", "1", "--window", "0")
+    assert bad.returncode == 2 and "--window" in bad.stderr and not (tmp_path / "bad").exists()

@@ -1,0 +1,341 @@
+"""Multiple-shooting tracking: tune a pure controller to follow a reference gait from many mid-gait states.
+
+    python tools/track_shoot.py SOURCE PURE_CAMPAIGN OUT_DIR --starts T1 T2 ... --window W
+        [--source-campaign C] [--init PARAMS] [--generations G] [--popsize N] [--sigma S]
+        [--seed SEED] [--workers 2]
+
+Why: a pure (constant-gain) controller started from a fast walk's state falls within its first
+step (session 30: 0.74 s from the hybrid walk at 1.54 m/s), and a horizon scored by time alive
+and speed gives CMA-ES almost nothing to climb there. Here the score is dense instead: SOURCE (any
+controller, typically a hybrid walk; a run folder or a parameter file) is replayed once, its
+states at the K start times are saved (joint positions and velocities, activations: the form
+``tools/save_state.py`` writes), and every candidate of PURE_CAMPAIGN's layout is rolled out from
+each of them for W s. Each control sample scores min(1, mean over channels of ((x - x_ref) /
+scale)^2), x_ref the source's own trajectory from the same start: the hinge joint angles
+(TRACK_SCALE_ANGLE rad), the trunk height (TRACK_SCALE_HEIGHT m) and pitch (TRACK_SCALE_PITCH rad)
+and the forward speed (TRACK_SCALE_SPEED m/s); samples after a fall score 1. The cost of a
+candidate is the mean over its samples and starts, 0 for a perfect copy of the source, 1 for a
+controller that falls at once. Short windows from many phases keep the rollouts short of the chaos
+that makes long horizons rugged (multiple shooting); a longer window is a later stage started from
+this one's best (``--init OUT/best.yaml``).
+
+PURE_CAMPAIGN must be the study's controller (no feedforward pattern, no gait state) and gives the
+model, time steps, termination and layout; its x0 and spreads come from its init_file as in
+``reflexctl optimize`` (``--init`` replaces x0). The init.* parameters (deltas to the start
+state) are held at 0 and the campaign's initial-state rules (ground_contact, stance_at_rest,
+joint_velocities) are off: each start is the source's own state.
+
+OUT_DIR gets ``states/start_<k>.yaml``, ``campaign.yaml`` (PURE_CAMPAIGN from start 0, 20 s: replay
+with ``reflexctl evaluate OUT/best.yaml --campaign OUT/campaign.yaml``), ``history.csv`` (per
+generation: best, median, the CMA-ES mean's cost, sigma, the best's time alive per start),
+``best.yaml``, ``mean.yaml`` and ``checkpoint.pkl``. Rerunning the same command resumes from the
+checkpoint (bit for bit: resume == uninterrupted); a different command on the same OUT_DIR is
+refused. Exit 2 with a message naming the input on any bad argument, before anything is written.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import pickle
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import cma
+import numpy as np
+import yaml
+
+from reflexctl.cli import _params_of, evaluate_file
+from reflexctl.config import ConfigError
+from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_point
+from reflexctl.results import atomic_write
+from reflexctl.rollout import Evaluator, build_model
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from save_state import state_at  # noqa: E402
+
+TRACK_SCALE_ANGLE = 0.1  # rad (~6 deg), hinge joints
+TRACK_SCALE_HEIGHT = 0.03  # m, trunk (root_z)
+TRACK_SCALE_PITCH = 0.05  # rad, trunk pitch
+TRACK_SCALE_SPEED = 0.2  # m/s, forward speed (root_x velocity)
+HISTORY_FIELDS = ["generation", "evaluations", "best", "median", "mean_cost", "sigma", "best_so_far",
+                  "best_alive"]
+
+
+class Channels:
+    """What is tracked: qpos addresses (C - 1,), the root_x qvel address, and the scale of each channel (C,)."""
+
+    def __init__(self, model):
+        q, scale = [], []
+        for j in range(model.njnt):
+            name = model.joint(j).name
+            if name == "root_x":
+                continue
+            q.append(model.jnt_qposadr[j])
+            scale.append(TRACK_SCALE_HEIGHT if name == "root_z" else TRACK_SCALE_PITCH if name == "root_pitch"
+                         else TRACK_SCALE_ANGLE)
+        self.qadr = np.array(q, dtype=int)
+        self.vx_adr = int(model.jnt_dofadr[model.joint("root_x").id])
+        self.scale = np.array(scale + [TRACK_SCALE_SPEED])
+
+    def of(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
+        """(..., C) tracked values of (..., nq) positions and (..., nv) velocities."""
+        return np.concatenate([qpos[..., self.qadr], qvel[..., self.vx_adr, None]], axis=-1)
+
+
+def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref: np.ndarray,
+                    scale: np.ndarray) -> np.ndarray:
+    """(N,) mean per-sample score of N rollouts against one reference.
+
+    time (S,) s of the S samples after t = 0; values (N, S, C) the rollouts' tracked channels;
+    alive (N,) s each lived; ref (S, C) the reference at the same times; scale (C,). A sample
+    scores min(1, mean_c ((x - ref) / scale)^2), 1 after the row's fall."""
+    err = np.mean(((values - ref[None]) / scale) ** 2, axis=-1)  # (N, S)
+    score = np.minimum(1.0, err)
+    score[time[None, :] > alive[:, None] + 1e-9] = 1.0
+    return score.mean(axis=1)
+
+
+_EV: list | None = None
+_REF: list | None = None
+_CH: Channels | None = None
+
+
+def _init_worker(settings_list, layout, refs):
+    global _EV, _REF, _CH
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _EV = [Evaluator(s, layout, workers=1) for s in settings_list]
+    _REF = refs
+    _CH = Channels(_EV[0].model)
+
+
+def _score_task(args):
+    k, x = args
+    res = _EV[k].evaluate(x, record=True)
+    time = res.recordings[0].time
+    values = np.stack([_CH.of(r.qpos, r.qvel) for r in res.recordings])
+    return tracking_scores(time, values, res.time_simulated, _REF[k], _CH.scale), res.time_simulated
+
+
+class Scorer:
+    """Scores (N, P) candidates from every start: (N, K) tracking costs and (N, K) time alive."""
+
+    def __init__(self, settings_list, layout, refs, workers: int):
+        self.k, self.workers = len(settings_list), workers
+        if workers > 1:
+            self.pool = mp.get_context("fork").Pool(workers, initializer=_init_worker,
+                                                    initargs=(settings_list, layout, refs))
+        else:
+            self.pool = None
+            _init_worker(settings_list, layout, refs)
+
+    def __call__(self, x: np.ndarray):
+        n = x.shape[0]
+        parts = [np.arange(n)[w::self.workers] for w in range(self.workers)] if n > 1 else [np.arange(n)]
+        tasks = [(k, x[idx]) for k in range(self.k) for idx in parts if len(idx)]
+        done = self.pool.map(_score_task, tasks) if self.pool else [_score_task(t) for t in tasks]
+        cost, alive = np.zeros((n, self.k)), np.zeros((n, self.k))
+        i = 0
+        for k in range(self.k):
+            for idx in parts:
+                if len(idx):
+                    cost[idx, k], alive[idx, k] = done[i]
+                    i += 1
+        return cost, alive
+
+    def close(self):
+        if self.pool is not None:
+            self.pool.terminate()
+            self.pool.join()
+
+
+def _tracking_campaign(path: str):
+    """(raw dict, Campaign) of the pure campaign with its start made the source's own state: no
+    forward speed, pitch or joint offsets added (the init.* parameters are deltas to the state, and
+    their layout means and bounds then centre on 0), no set-down, planted-hoof or fixed joint
+    velocities. Raises ConfigError naming the file."""
+    from reflexctl.config import FILE_KEY, campaign_from_dict
+    from reflexctl.cli import model_names
+
+    file = Path(path)
+    try:
+        raw = yaml.safe_load(file.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise ConfigError(str(file), FILE_KEY, f"cannot read: {exc}") from None
+    if not isinstance(raw, dict):
+        raise ConfigError(str(file), FILE_KEY, "not a mapping")
+    sim = raw.setdefault("simulation", {})
+    if not isinstance(sim, dict) or not isinstance(sim.setdefault("initial_state", {}), dict):
+        raise ConfigError(str(file), "simulation.initial_state", "must be a mapping")
+    sim["initial_state"].update(state_file=None, forward_speed=0.0, pitch=0.0, joint_offsets={},
+                                ground_contact=False, stance_at_rest=False, joint_velocities={})
+    muscles, joints = model_names()
+    camp = campaign_from_dict(raw, file=str(file), base_dir=file.absolute().parent, muscles=muscles, joints=joints)
+    return raw, camp
+
+
+def _fail(msg: str) -> int:
+    print(f"track_shoot: {msg}", file=sys.stderr)
+    return 2
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("source")
+    p.add_argument("pure_campaign")
+    p.add_argument("out")
+    p.add_argument("--source-campaign")
+    p.add_argument("--starts", type=float, nargs="+", required=True, help="start times in the source's run, s")
+    p.add_argument("--window", type=float, required=True, help="rollout length from each start, s")
+    p.add_argument("--init", help="parameter file for x0 (default: the campaign's init_file)")
+    p.add_argument("--generations", type=int, default=100, help="total generations (a resume goes on to it)")
+    p.add_argument("--popsize", type=int, default=24)
+    p.add_argument("--sigma", type=float, default=0.5, help="CMA-ES step size on the campaign's spreads")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--workers", type=int, default=2)
+    a = p.parse_args(argv)
+
+    if a.window <= 0:
+        return _fail(f"--window: must be > 0 s, got {a.window}")
+    if any(t < 0 for t in a.starts):
+        return _fail(f"--starts: times must be >= 0 s, got {a.starts}")
+    if a.popsize < 2 or a.generations < 1 or a.sigma <= 0 or a.workers < 1:
+        return _fail("--popsize >= 2, --generations >= 1, --sigma > 0 and --workers >= 1 are needed")
+    try:
+        raw, camp = _tracking_campaign(a.pure_campaign)
+        params, src_camp = _params_of(a.source)
+    except (ConfigError, FileNotFoundError) as exc:
+        return _fail(str(exc))
+    src_camp = a.source_campaign or src_camp
+    if camp.controller.feedforward_harmonics or camp.controller.gait_state:
+        return _fail(f"{a.pure_campaign}: controller: must be the study's pure controller "
+                     "(feedforward_harmonics 0, gait_state false)")
+    out = Path(a.out)
+    key = {"source": str(Path(params).resolve()), "source_campaign": str(Path(src_camp).resolve()) if src_camp else None,
+           "pure_campaign": str(Path(a.pure_campaign).resolve()), "starts": list(a.starts), "window": a.window,
+           "init": str(Path(a.init).resolve()) if a.init else None, "popsize": a.popsize, "sigma": a.sigma,
+           "seed": a.seed}
+    ckpt = out / "checkpoint.pkl"
+    state = None
+    if ckpt.exists():
+        state = pickle.loads(ckpt.read_bytes())
+        if state["key"] != key:
+            diff = [k for k in key if state["key"].get(k) != key[k]]
+            return _fail(f"{ckpt}: made by a different command ({', '.join(diff)} differ); use another OUT_DIR")
+
+    layout = layout_from_campaign(camp)
+    sp = start_point(camp, layout)
+    x0, s0, free = sp.x0.copy(), sp.s0.copy(), sp.free.copy()
+    if a.init:
+        try:
+            x0, _, _ = layout.read_file(a.init, base=x0)
+        except (ValueError, OSError) as exc:
+            return _fail(f"--init: {exc}")
+    held = np.array([n.startswith("init.") for n in layout.names])
+    x0[held] = 0.0
+    free &= ~held
+    lo, hi = layout.bounds()
+
+    # the reference: the source replayed once, through the last window
+    horizon = max(a.starts) + a.window + 0.05
+    _, rec, _ = evaluate_file(str(params), src_camp, horizon)
+    if rec.time[-1] < horizon - 0.05:
+        return _fail(f"{a.source}: the source falls at {rec.time[-1]:.3f} s, before the last window ends")
+    model = build_model(settings_from_campaign(camp))
+    ch = Channels(model)
+    base = settings_from_campaign(camp)
+    dtc = base.dt * base.control_steps
+    n_samples = int(round(a.window / dtc))
+    settings_list, refs, states = [], [], []
+    for t in a.starts:
+        st = state_at(rec, model, t)
+        i0 = int(np.searchsorted(rec.time, st["time"] - 1e-9))
+        ref_idx = i0 + 1 + np.arange(n_samples)
+        refs.append(ch.of(rec.qpos[ref_idx], rec.qvel[ref_idx]))
+        qpos = np.zeros(model.nq)
+        qvel = np.zeros(model.nv)
+        for j in range(model.njnt):
+            name = model.joint(j).name
+            qpos[model.jnt_qposadr[j]] = st["qpos"][name]
+            qvel[model.jnt_dofadr[j]] = st["qvel"][name]
+        act = [st["act"][model.actuator(i).name] for i in range(model.nu)]
+        settings_list.append(replace(base, duration=a.window, speed_start=0.0, state_qpos=tuple(qpos),
+                                     state_qvel=tuple(qvel), state_act=tuple(act)))
+        states.append(st)
+
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "states").mkdir(exist_ok=True)
+    for k, st in enumerate(states):
+        doc = {"source": {"parameters": key["source"], "campaign": key["source_campaign"], "time": st["time"]},
+               **{f: st[f] for f in ("qpos", "qvel", "act")}}
+        atomic_write(out / "states" / f"start_{k}.yaml", yaml.safe_dump(doc, sort_keys=False))
+    raw.pop("sweep", None)
+    raw["name"] = f"{raw.get('name', 'track')}_track"
+    raw["simulation"]["duration"] = 20.0
+    raw["simulation"]["initial_state"]["state_file"] = "states/start_0.yaml"
+    raw.setdefault("controller", {}).pop("init_file", None)
+    raw["output"] = "../runs"
+    atomic_write(out / "campaign.yaml", "# written by tools/track_shoot.py: " + json.dumps(key) + "\n"
+                 + yaml.safe_dump(raw, sort_keys=False))
+
+    # CMA-ES in z = (x - x0) / s0 over the free parameters, as reflexctl optimize searches
+    zlo, zhi = (lo[free] - x0[free]) / s0[free], (hi[free] - x0[free]) / s0[free]
+    if state is None:
+        np.random.seed(a.seed)
+        es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), a.sigma, {
+            "popsize": a.popsize, "seed": a.seed, "bounds": [list(zlo), list(zhi)], "verbose": -9,
+            "maxiter": 10**9, "tolflatfitness": 10**9, "tolfun": 0, "tolfunhist": 0, "tolx": 0,
+            "tolstagnation": 10**9, "CMA_diagonal": bool(camp.optimizer.diagonal)})
+        state = {"key": key, "es": es, "rng": np.random.get_state(), "generation": 0, "best_f": np.inf,
+                 "best_x": None, "best_alive": None, "history": []}
+
+    def full(z):
+        x = np.tile(x0, (len(z), 1))
+        x[:, free] = x0[free] + s0[free] * np.asarray(z)
+        return layout.clip(x)
+
+    scorer = Scorer(settings_list, layout, refs, a.workers)
+    try:
+        while state["generation"] < a.generations:
+            es = state["es"]
+            np.random.set_state(state["rng"])  # pycma samples from numpy's global generator
+            zs = es.ask()
+            cands = full(np.array(zs + [es.result.xfavorite]))  # the candidates, then the CMA-ES mean
+            cost, alive = scorer(cands)
+            f = cost.mean(axis=1)
+            es.tell(zs, list(f[:-1]))
+            state["rng"] = np.random.get_state()
+            g = state["generation"] = state["generation"] + 1
+            i = int(np.argmin(f))
+            if f[i] < state["best_f"]:
+                state["best_f"], state["best_x"], state["best_alive"] = float(f[i]), cands[i], alive[i].tolist()
+            state["history"].append([g, g * (a.popsize + 1) * len(a.starts), float(f[:-1].min()),
+                                     float(np.median(f[:-1])), float(f[-1]), float(es.sigma), state["best_f"],
+                                     " ".join(f"{v:.3f}" for v in state["best_alive"])])
+            sd = s0.copy()
+            sd[free] = s0[free] * es.stds
+            layout.write_file(out / "best.yaml", state["best_x"], extra={
+                "tracking_cost": state["best_f"], "alive_per_start": state["best_alive"], "generation": g,
+                "window": a.window, "starts": list(a.starts), "source": key["source"], "std": layout.to_dict(sd)})
+            layout.write_file(out / "mean.yaml", cands[-1], extra={
+                "tracking_cost": float(f[-1]), "generation": g, "alive_per_start": alive[-1].tolist(),
+                "std": layout.to_dict(sd)})
+            atomic_write(out / "history.csv", ",".join(HISTORY_FIELDS) + "\n"
+                         + "".join(",".join(str(v) for v in row) + "\n" for row in state["history"]))
+            # continue from the checkpoint's bytes, as a resumed run does (pycma's state is not
+            # bit-identical across a pickle round trip)
+            blob = pickle.dumps(state)
+            atomic_write(ckpt, blob)
+            state = pickle.loads(blob)
+            print(f"gen {g}: best {f[:-1].min():.4f} median {np.median(f[:-1]):.4f} mean {f[-1]:.4f} "
+                  f"best so far {state['best_f']:.4f} alive {state['history'][-1][-1]}", flush=True)
+    finally:
+        scorer.close()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
