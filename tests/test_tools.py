@@ -730,6 +730,9 @@ def test_tracking_scores_closed_forms():
     assert np.allclose(ts.tracking_scores(time, values, alive, ref, scale), [0.0, 0.125, 1.0])
     # row 0 falls at 0.2 s: its last two samples score 1
     assert np.allclose(ts.tracking_scores(time, values, np.array([0.2, 0.4, 0.4]), ref, scale), [0.5, 0.125, 1.0])
+    # a batch that all fell stops early: the samples it did not simulate score 1
+    assert np.allclose(ts.tracking_scores(time, values[:, :3], np.array([0.3, 0.3, 0.3]), ref, scale),
+                       [0.25, (3 * 0.125 + 1) / 4, 1.0])
 
 
 def test_track_shoot_copies_its_source_resumes_bit_for_bit_and_refuses_bad_input(tmp_path):

@@ -88,11 +88,16 @@ def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref
                     scale: np.ndarray) -> np.ndarray:
     """(N,) mean per-sample score of N rollouts against one reference.
 
-    time (S,) s of the S samples after t = 0; values (N, S, C) the rollouts' tracked channels;
-    alive (N,) s each lived; ref (S, C) the reference at the same times; scale (C,). A sample
-    scores min(1, mean_c ((x - ref) / scale)^2), 1 after the row's fall."""
-    err = np.mean(((values - ref[None]) / scale) ** 2, axis=-1)  # (N, S)
-    score = np.minimum(1.0, err)
+    time (S,) s of the reference's S samples after t = 0; ref (S, C) the reference there; values
+    (N, S', C) the rollouts' tracked channels at the first S' <= S of those times (a batch whose
+    rows have all fallen stops early); alive (N,) s each lived; scale (C,). A sample scores
+    min(1, mean_c ((x - ref) / scale)^2), 1 after the row's fall and where it was not simulated."""
+    n, s_done = values.shape[0], values.shape[1]
+    if s_done > len(time):
+        raise ValueError(f"values: {s_done} samples, more than the reference's {len(time)}")
+    score = np.ones((n, len(time)))
+    err = np.mean(((values - ref[None, :s_done]) / scale) ** 2, axis=-1)  # (N, S')
+    score[:, :s_done] = np.minimum(1.0, err)
     score[time[None, :] > alive[:, None] + 1e-9] = 1.0
     return score.mean(axis=1)
 
@@ -100,24 +105,26 @@ def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref
 _EV: list | None = None
 _REF: list | None = None
 _CH: Channels | None = None
+_TIME: np.ndarray | None = None
 
 
 def _init_worker(settings_list, layout, refs):
-    global _EV, _REF, _CH
+    global _EV, _REF, _CH, _TIME
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _EV = [Evaluator(s, layout, workers=1) for s in settings_list]
     _REF = refs
     _CH = Channels(_EV[0].model)
+    s = settings_list[0]
+    _TIME = (np.arange(len(refs[0])) + 1) * s.dt * s.control_steps  # the samples' times, s
 
 
 def _score_task(args):
     k, x = args
     res = _EV[k].evaluate(x, record=True)
-    time = res.recordings[0].time
     values = np.stack([_CH.of(r.qpos, r.qvel) for r in res.recordings])
-    return tracking_scores(time, values, res.time_simulated, _REF[k], _CH.scale), res.time_simulated
+    return tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale), res.time_simulated
 
 
 class Scorer:
