@@ -775,5 +775,39 @@ def test_track_shoot_copies_its_source_resumes_bit_for_bit_and_refuses_bad_input
 
     other = run(tmp_path / "split", "--generations", "4", "--sigma", "2")
     assert other.returncode == 2 and "sigma" in other.stderr
+    # an input file that changed since the checkpoint (here the campaign) is refused too
+    pure.write_text(pure.read_text() + "\n# edited\n")
+    edited = run(tmp_path / "split", "--generations", "4")
+    assert edited.returncode == 2 and "contents" in edited.stderr
     bad = run(tmp_path / "bad", "--generations", "1", "--window", "0")
     assert bad.returncode == 2 and "--window" in bad.stderr and not (tmp_path / "bad").exists()
+    missing = run(tmp_path / "bad", "--generations", "1", "--init", str(tmp_path / "nope.yaml"))
+    assert missing.returncode == 2 and "--init" in missing.stderr and not (tmp_path / "bad").exists()
+
+
+def test_track_shoot_levenberg_marquardt_lowers_the_loss_and_resumes_exactly(tmp_path):
+    """--method lm: each accepted iteration lowers the robust loss; 1 + resume + 1 == 2."""
+    src = os.path.join(EXPERIMENTS, "results", "walk_sup_st20")
+    camp = yaml.safe_load(open(os.path.join(src, "campaign.yaml")))
+    camp["controller"]["init_file"] = os.path.join(src, "best.yaml")
+    camp["controller"]["free"] = ["vasti.*", "gastroc.*", "glut_med.*"]  # a few parameters: a cheap Jacobian
+    camp.pop("sweep", None)
+    pure = tmp_path / "pure.yaml"
+    pure.write_text(yaml.safe_dump(camp))
+    tool = os.path.join(ROOT, "tools", "track_shoot.py")
+
+    def run(out, gens):
+        return subprocess.run([sys.executable, tool, src, str(pure), str(out), "--starts", "2.0", "--window", "0.3",
+                               "--method", "lm", "--generations", str(gens), "--workers", "1", "--fd-step", "0.1"],
+                              capture_output=True, text=True, timeout=300)
+
+    assert run(tmp_path / "whole", 2).returncode == 0
+    assert run(tmp_path / "split", 1).returncode == 0
+    assert run(tmp_path / "split", 2).returncode == 0
+    for name in ("history.csv", "best.yaml"):
+        assert (tmp_path / "split" / name).read_text() == (tmp_path / "whole" / name).read_text(), name
+    with open(tmp_path / "whole" / "history.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 2
+    losses = [float(r["loss"]) for r in rows]
+    assert losses[1] <= losses[0] and any(r["accepted"] == "1" for r in rows)

@@ -35,6 +35,7 @@ refused. Exit 2 with a message naming the input on any bad argument, before anyt
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import multiprocessing as mp
 import pickle
@@ -120,15 +121,31 @@ def _init_worker(settings_list, layout, refs):
     _TIME = (np.arange(len(refs[0])) + 1) * s.dt * s.control_steps  # the samples' times, s
 
 
+def robust_residuals(values: np.ndarray, ref: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """(N, S * C) residuals whose sum of squares is sum over samples of log(1 + E), E the sample's
+    mean squared error in scale units (Cauchy loss: ~E while small, slowly saturating once the
+    rollout has parted from the reference; smooth, so Levenberg-Marquardt can fit it). values
+    (N, S', C) with S' <= S (a batch stopped early repeats its last sample); ref (S, C)."""
+    n, s_done = values.shape[:2]
+    if s_done < len(ref):
+        values = np.concatenate([values, np.repeat(values[:, -1:], len(ref) - s_done, axis=1)], axis=1)
+    r = (values - ref[None]) / scale  # (N, S, C)
+    e = np.mean(r ** 2, axis=-1)
+    w = np.sqrt(np.log1p(e) / np.maximum(e, 1e-300) / r.shape[-1])
+    return (r * w[..., None]).reshape(n, -1)
+
+
 def _score_task(args):
-    k, x = args
+    k, x, with_residuals = args
     res = _EV[k].evaluate(x, record=True)
     values = np.stack([_CH.of(r.qpos, r.qvel) for r in res.recordings])
-    return tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale), res.time_simulated
+    out = (tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale), res.time_simulated)
+    return out + (robust_residuals(values, _REF[k], _CH.scale),) if with_residuals else out
 
 
 class Scorer:
-    """Scores (N, P) candidates from every start: (N, K) tracking costs and (N, K) time alive."""
+    """Scores (N, P) candidates from every start: (N, K) tracking costs, (N, K) time alive and,
+    with residuals=True, (N, K * S * C) robust residuals (``robust_residuals``, start by start)."""
 
     def __init__(self, settings_list, layout, refs, workers: int):
         self.k, self.workers = len(settings_list), workers
@@ -139,18 +156,25 @@ class Scorer:
             self.pool = None
             _init_worker(settings_list, layout, refs)
 
-    def __call__(self, x: np.ndarray):
+    def __call__(self, x: np.ndarray, residuals: bool = False):
         n = x.shape[0]
         parts = [np.arange(n)[w::self.workers] for w in range(self.workers)] if n > 1 else [np.arange(n)]
-        tasks = [(k, x[idx]) for k in range(self.k) for idx in parts if len(idx)]
+        parts = [idx for idx in parts if len(idx)]
+        tasks = [(k, x[idx], residuals) for k in range(self.k) for idx in parts]
         done = self.pool.map(_score_task, tasks) if self.pool else [_score_task(t) for t in tasks]
         cost, alive = np.zeros((n, self.k)), np.zeros((n, self.k))
+        resid = [None] * self.k
         i = 0
         for k in range(self.k):
             for idx in parts:
-                if len(idx):
-                    cost[idx, k], alive[idx, k] = done[i]
-                    i += 1
+                cost[idx, k], alive[idx, k] = done[i][:2]
+                if residuals:
+                    if resid[k] is None:
+                        resid[k] = np.zeros((n, done[i][2].shape[1]))
+                    resid[k][idx] = done[i][2]
+                i += 1
+        if residuals:
+            return cost, alive, np.concatenate(resid, axis=1)
         return cost, alive
 
     def close(self):
@@ -203,6 +227,11 @@ def main(argv=None) -> int:
     p.add_argument("--sigma", type=float, default=0.5, help="CMA-ES step size on the campaign's spreads")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--method", choices=("cma", "lm"), default="cma",
+                   help="cma: CMA-ES on the capped score; lm: Levenberg-Marquardt on the robust residuals")
+    p.add_argument("--fd-step", type=float, default=0.02, help="lm: finite-difference step, in spreads")
+    p.add_argument("--lm-lambda", type=float, default=0.01, help="lm: initial damping (x diag(J^T J))")
+    p.add_argument("--max-step", type=float, default=3.0, help="lm: largest step of any parameter, in spreads")
     a = p.parse_args(argv)
 
     if a.window <= 0:
@@ -211,6 +240,8 @@ def main(argv=None) -> int:
         return _fail(f"--starts: times must be >= 0 s, got {a.starts}")
     if a.popsize < 2 or a.generations < 1 or a.sigma <= 0 or a.workers < 1:
         return _fail("--popsize >= 2, --generations >= 1, --sigma > 0 and --workers >= 1 are needed")
+    if a.fd_step <= 0 or a.lm_lambda <= 0 or a.max_step <= 0:
+        return _fail("--fd-step, --lm-lambda and --max-step must be > 0")
     try:
         raw, camp = _tracking_campaign(a.pure_campaign)
         params, src_camp = _params_of(a.source)
@@ -220,11 +251,21 @@ def main(argv=None) -> int:
     if camp.controller.feedforward_harmonics or camp.controller.gait_state:
         return _fail(f"{a.pure_campaign}: controller: must be the study's pure controller "
                      "(feedforward_harmonics 0, gait_state false)")
+    inputs = (("source", params), ("source_campaign", src_camp), ("pure_campaign", a.pure_campaign),
+              ("init_file", camp.controller.init_file), ("init", a.init))
+    for name, f in inputs:
+        if f is not None and not Path(f).is_file():
+            return _fail(f"{'--init' if name == 'init' else name}: no such file: {f}")
     out = Path(a.out)
     key = {"source": str(Path(params).resolve()), "source_campaign": str(Path(src_camp).resolve()) if src_camp else None,
            "pure_campaign": str(Path(a.pure_campaign).resolve()), "starts": list(a.starts), "window": a.window,
            "init": str(Path(a.init).resolve()) if a.init else None, "popsize": a.popsize, "sigma": a.sigma,
-           "seed": a.seed}
+           "seed": a.seed, "method": a.method,
+           # a resume must see the same inputs: a changed file (an --init still being written by a
+           # running optimisation, say) is refused rather than silently giving another x0
+           "contents": {name: hashlib.sha256(Path(f).read_bytes()).hexdigest() for name, f in inputs if f}}
+    if a.method == "lm":
+        key.update(fd_step=a.fd_step, lm_lambda=a.lm_lambda, max_step=a.max_step)
     ckpt = out / "checkpoint.pkl"
     state = None
     if ckpt.exists():
@@ -288,8 +329,11 @@ def main(argv=None) -> int:
     atomic_write(out / "campaign.yaml", "# written by tools/track_shoot.py: " + json.dumps(key) + "\n"
                  + yaml.safe_dump(raw, sort_keys=False))
 
-    # CMA-ES in z = (x - x0) / s0 over the free parameters, as reflexctl optimize searches
+    # the search runs in z = (x - x0) / s0 over the free parameters, as reflexctl optimize's does
     zlo, zhi = (lo[free] - x0[free]) / s0[free], (hi[free] - x0[free]) / s0[free]
+    if a.method == "lm":
+        return _run_lm(a, state, key, out, layout, x0, s0, free, zlo, zhi,
+                       Scorer(settings_list, layout, refs, a.workers))
     if state is None:
         np.random.seed(a.seed)
         es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), a.sigma, {
@@ -339,6 +383,73 @@ def main(argv=None) -> int:
             state = pickle.loads(blob)
             print(f"gen {g}: best {f[:-1].min():.4f} median {np.median(f[:-1]):.4f} mean {f[-1]:.4f} "
                   f"best so far {state['best_f']:.4f} alive {state['history'][-1][-1]}", flush=True)
+    finally:
+        scorer.close()
+    return 0
+
+
+LM_HISTORY_FIELDS = ["iteration", "evaluations", "loss", "tracking_cost", "lambda", "step", "accepted", "alive"]
+
+
+def _run_lm(a, state, key, out: Path, layout, x0, s0, free, zlo, zhi, scorer) -> int:
+    """Levenberg-Marquardt on the robust residuals: a forward-difference Jacobian (one rollout per
+    free parameter, ``--fd-step`` spreads), then 5 damped Gauss-Newton steps (lambda x 10^-2 ..
+    10^2, each capped at ``--max-step`` spreads and kept in the bounds) tried in one batch; the
+    best is taken if it lowers the loss (lambda becomes its damping), else lambda x 100. Loss:
+    sum over starts and samples of log(1 + E); history.csv also has the capped tracking cost of
+    the CMA-ES method. Deterministic; the checkpoint holds z and lambda, so a resume is exact."""
+    f_dim = int(free.sum())
+
+    def full(z):
+        x = np.tile(x0, (len(z), 1))
+        x[:, free] = x0[free] + s0[free] * np.asarray(z)
+        return layout.clip(x)
+
+    if state is None:
+        state = {"key": key, "z": np.zeros(f_dim), "lambda": a.lm_lambda, "generation": 0, "history": []}
+    ckpt = out / "checkpoint.pkl"
+    try:
+        while state["generation"] < a.generations:
+            z, lam = state["z"], state["lambda"]
+            rows = np.vstack([z[None], z[None] + a.fd_step * np.eye(f_dim)])
+            cost, alive, r = scorer(full(rows), residuals=True)
+            r0, jac = r[0], (r[1:] - r[0]) / a.fd_step  # (D,), (F, D)
+            loss0 = float(r0 @ r0)
+            gram, grad = jac @ jac.T, jac @ r0
+            diag = np.diag(gram) + 1e-9 * np.trace(gram) / f_dim
+            lams = lam * 10.0 ** np.arange(-2, 3)
+            steps = []
+            for lj in lams:
+                d = -np.linalg.solve(gram + lj * np.diag(diag), grad)
+                d *= min(1.0, a.max_step / max(np.abs(d).max(), 1e-300))
+                steps.append(np.clip(z + d, zlo, zhi))
+            t_cost, t_alive, t_r = scorer(full(np.array(steps)), residuals=True)
+            t_loss = np.einsum("ij,ij->i", t_r, t_r)
+            predicted = [float(np.sum((r0 + (st - z) @ jac) ** 2)) for st in steps]  # the linear model's
+            print("  trial losses " + " ".join(f"{v:.2f}" for v in t_loss) + " | predicted "
+                  + " ".join(f"{v:.2f}" for v in predicted), flush=True)
+            j = int(np.argmin(t_loss))
+            accepted = bool(t_loss[j] < loss0)
+            if accepted:
+                state["z"], state["lambda"] = steps[j], float(lams[j])
+                best_cost, best_alive, loss = float(t_cost[j].mean()), t_alive[j], float(t_loss[j])
+            else:
+                state["lambda"] = lam * 100.0
+                best_cost, best_alive, loss = float(cost[0].mean()), alive[0], loss0
+            g = state["generation"] = state["generation"] + 1
+            state["history"].append([g, g * (f_dim + 6) * len(a.starts), loss, best_cost, state["lambda"],
+                                     float(np.abs(steps[j] - z).max()), int(accepted),
+                                     " ".join(f"{v:.3f}" for v in best_alive)])
+            layout.write_file(out / "best.yaml", full(state["z"][None])[0], extra={
+                "tracking_cost": best_cost, "tracking_loss": loss, "alive_per_start": [float(v) for v in best_alive],
+                "iteration": g, "window": a.window, "starts": list(a.starts), "source": key["source"],
+                "std": layout.to_dict(s0)})
+            atomic_write(out / "history.csv", ",".join(LM_HISTORY_FIELDS) + "\n"
+                         + "".join(",".join(str(v) for v in row) + "\n" for row in state["history"]))
+            atomic_write(ckpt, pickle.dumps(state))
+            print(f"iteration {g}: loss {loss0:.2f} -> {loss:.2f} tracking cost {best_cost:.4f} lambda "
+                  f"{state['lambda']:.3g} {'accepted' if accepted else 'rejected'} alive {state['history'][-1][-1]}",
+                  flush=True)
     finally:
         scorer.close()
     return 0
