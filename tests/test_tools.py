@@ -730,6 +730,9 @@ def test_tracking_scores_closed_forms():
     assert np.allclose(ts.tracking_scores(time, values, alive, ref, scale), [0.0, 0.125, 1.0])
     # row 0 falls at 0.2 s: its last two samples score 1
     assert np.allclose(ts.tracking_scores(time, values, np.array([0.2, 0.4, 0.4]), ref, scale), [0.5, 0.125, 1.0])
+    # with alive_cap 0.5 a live sample scores at most 0.5: row 2 (far off, alive) scores 0.5, but 1 once fallen
+    assert np.allclose(ts.tracking_scores(time, values, np.array([0.4, 0.4, 0.2]), ref, scale, alive_cap=0.5),
+                       [0.0, 0.125, 0.75])
     # a batch that all fell stops early: the samples it did not simulate score 1
     assert np.allclose(ts.tracking_scores(time, values[:, :3], np.array([0.3, 0.3, 0.3]), ref, scale),
                        [0.25, (3 * 0.125 + 1) / 4, 1.0])
