@@ -725,13 +725,18 @@ def test_tracking_scores_closed_forms():
     ref = np.zeros((4, 2))
     values = np.zeros((3, 4, 2))
     values[1, :, 0] = 0.05  # half a scale on one of two channels: 0.25 / 2 per sample
-    values[2, :, :] = 1.0  # far off: capped at 1
+    values[2, :, 0] = 1.0  # far off (at the reference's speed, the last channel): capped at 1
     alive = np.array([0.4, 0.4, 0.4])
     assert np.allclose(ts.tracking_scores(time, values, alive, ref, scale), [0.0, 0.125, 1.0])
     # row 0 falls at 0.2 s: its last two samples score 1
     assert np.allclose(ts.tracking_scores(time, values, np.array([0.2, 0.4, 0.4]), ref, scale), [0.5, 0.125, 1.0])
     # with alive_cap 0.5 a live sample scores at most 0.5: row 2 (far off, alive) scores 0.5, but 1 once fallen
     assert np.allclose(ts.tracking_scores(time, values, np.array([0.4, 0.4, 0.2]), ref, scale, alive_cap=0.5),
+                       [0.0, 0.125, 0.75])
+    # ... but not while it stands still: the last channel is the forward speed, 0.6 m/s off scores 1
+    slow = values.copy()
+    slow[2, 2:, -1] = -0.6
+    assert np.allclose(ts.tracking_scores(time, slow, np.array([0.4, 0.4, 0.4]), ref, scale, alive_cap=0.5),
                        [0.0, 0.125, 0.75])
     # a batch that all fell stops early: the samples it did not simulate score 1
     assert np.allclose(ts.tracking_scores(time, values[:, :3], np.array([0.3, 0.3, 0.3]), ref, scale),

@@ -86,7 +86,7 @@ class Channels:
 
 
 def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref: np.ndarray,
-                    scale: np.ndarray, alive_cap: float = 1.0) -> np.ndarray:
+                    scale: np.ndarray, alive_cap: float = 1.0, speed_band: float = 0.5) -> np.ndarray:
     """(N,) mean per-sample score of N rollouts against one reference.
 
     time (S,) s of the reference's S samples after t = 0; ref (S, C) the reference there; values
@@ -94,13 +94,18 @@ def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref
     rows have all fallen stops early); alive (N,) s each lived; scale (C,). A sample scores
     min(alive_cap, mean_c ((x - ref) / scale)^2), 1 after the row's fall and where it was not
     simulated: with alive_cap < 1 a rollout that has parted from the reference still earns
-    1 - alive_cap a sample for staying up."""
+    1 - alive_cap a sample for staying up, but only while it keeps going: a sample whose forward
+    speed (the last channel) is more than speed_band m/s off the reference's scores 1 then (else
+    standing still would pay)."""
     n, s_done = values.shape[0], values.shape[1]
     if s_done > len(time):
         raise ValueError(f"values: {s_done} samples, more than the reference's {len(time)}")
     score = np.ones((n, len(time)))
     err = np.mean(((values - ref[None, :s_done]) / scale) ** 2, axis=-1)  # (N, S')
     score[:, :s_done] = np.minimum(alive_cap, err)
+    if alive_cap < 1.0:
+        off = np.abs(values[:, :, -1] - ref[None, :s_done, -1]) > speed_band
+        score[:, :s_done][off] = 1.0
     score[time[None, :] > alive[:, None] + 1e-9] = 1.0
     return score.mean(axis=1)
 
@@ -110,11 +115,12 @@ _REF: list | None = None
 _CH: Channels | None = None
 _TIME: np.ndarray | None = None
 _ALIVE_CAP = 1.0
+_SPEED_BAND = 0.5
 
 
-def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0):
-    global _EV, _REF, _CH, _TIME, _ALIVE_CAP
-    _ALIVE_CAP = alive_cap
+def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0, speed_band: float = 0.5):
+    global _EV, _REF, _CH, _TIME, _ALIVE_CAP, _SPEED_BAND
+    _ALIVE_CAP, _SPEED_BAND = alive_cap, speed_band
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -143,7 +149,8 @@ def _score_task(args):
     k, x, with_residuals = args
     res = _EV[k].evaluate(x, record=True)
     values = np.stack([_CH.of(r.qpos, r.qvel) for r in res.recordings])
-    out = (tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale, _ALIVE_CAP), res.time_simulated)
+    out = (tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale, _ALIVE_CAP, _SPEED_BAND),
+           res.time_simulated)
     return out + (robust_residuals(values, _REF[k], _CH.scale),) if with_residuals else out
 
 
@@ -151,14 +158,14 @@ class Scorer:
     """Scores (N, P) candidates from every start: (N, K) tracking costs, (N, K) time alive and,
     with residuals=True, (N, K * S * C) robust residuals (``robust_residuals``, start by start)."""
 
-    def __init__(self, settings_list, layout, refs, workers: int, alive_cap: float = 1.0):
+    def __init__(self, settings_list, layout, refs, workers: int, alive_cap: float = 1.0, speed_band: float = 0.5):
         self.k, self.workers = len(settings_list), workers
         if workers > 1:
             self.pool = mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                                    initargs=(settings_list, layout, refs, alive_cap))
+                                                    initargs=(settings_list, layout, refs, alive_cap, speed_band))
         else:
             self.pool = None
-            _init_worker(settings_list, layout, refs, alive_cap)
+            _init_worker(settings_list, layout, refs, alive_cap, speed_band)
 
     def __call__(self, x: np.ndarray, residuals: bool = False):
         n = x.shape[0]
@@ -233,6 +240,8 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--alive-cap", type=float, default=1.0,
                    help="most a sample scores while the rollout is up (< 1: staying up pays once tracking is lost)")
+    p.add_argument("--speed-band", type=float, default=0.5,
+                   help="with --alive-cap < 1: a live sample this far (m/s) off the reference's speed scores 1")
     p.add_argument("--method", choices=("cma", "lm"), default="cma",
                    help="cma: CMA-ES on the capped score; lm: Levenberg-Marquardt on the robust residuals")
     p.add_argument("--fd-step", type=float, default=0.02, help="lm: finite-difference step, in spreads")
@@ -248,6 +257,8 @@ def main(argv=None) -> int:
         return _fail("--popsize >= 2, --generations >= 1, --sigma > 0 and --workers >= 1 are needed")
     if not 0 < a.alive_cap <= 1:
         return _fail(f"--alive-cap: must be in (0, 1], got {a.alive_cap}")
+    if a.speed_band <= 0:
+        return _fail(f"--speed-band: must be > 0 m/s, got {a.speed_band}")
     if a.fd_step <= 0 or a.lm_lambda <= 0 or a.max_step <= 0:
         return _fail("--fd-step, --lm-lambda and --max-step must be > 0")
     try:
@@ -269,6 +280,7 @@ def main(argv=None) -> int:
            "pure_campaign": str(Path(a.pure_campaign).resolve()), "starts": list(a.starts), "window": a.window,
            "init": str(Path(a.init).resolve()) if a.init else None, "popsize": a.popsize, "sigma": a.sigma,
            "seed": a.seed, "method": a.method, "alive_cap": a.alive_cap,
+           "speed_band": a.speed_band,
            # a resume must see the same inputs: a changed file (an --init still being written by a
            # running optimisation, say) is refused rather than silently giving another x0
            "contents": {name: hashlib.sha256(Path(f).read_bytes()).hexdigest() for name, f in inputs if f}}
@@ -278,7 +290,7 @@ def main(argv=None) -> int:
     state = None
     if ckpt.exists():
         state = pickle.loads(ckpt.read_bytes())
-        made = {"alive_cap": 1.0, **state["key"]}  # checkpoints from before --alive-cap had none
+        made = {"alive_cap": 1.0, "speed_band": 0.5, **state["key"]}  # older checkpoints had neither
         if made != key:
             diff = [k for k in key if made.get(k) != key[k]]
             return _fail(f"{ckpt}: made by a different command ({', '.join(diff)} differ); use another OUT_DIR")
@@ -342,7 +354,7 @@ def main(argv=None) -> int:
     zlo, zhi = (lo[free] - x0[free]) / s0[free], (hi[free] - x0[free]) / s0[free]
     if a.method == "lm":
         return _run_lm(a, state, key, out, layout, x0, s0, free, zlo, zhi,
-                       Scorer(settings_list, layout, refs, a.workers, a.alive_cap))
+                       Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band))
     if state is None:
         np.random.seed(a.seed)
         es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), a.sigma, {
@@ -357,7 +369,7 @@ def main(argv=None) -> int:
         x[:, free] = x0[free] + s0[free] * np.asarray(z)
         return layout.clip(x)
 
-    scorer = Scorer(settings_list, layout, refs, a.workers, a.alive_cap)
+    scorer = Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band)
     try:
         while state["generation"] < a.generations:
             es = state["es"]
