@@ -2,7 +2,7 @@
 
     python tools/track_shoot.py SOURCE PURE_CAMPAIGN OUT_DIR --starts T1 T2 ... --window W
         [--source-campaign C] [--init PARAMS] [--generations G] [--popsize N] [--sigma S]
-        [--seed SEED] [--workers 2]
+        [--seed SEED] [--workers 2] [--alive-cap A --speed-band B] [--method cma|lm]
 
 Why: a pure (constant-gain) controller started from a fast walk's state falls within its first
 step (session 30: 0.74 s from the hybrid walk at 1.54 m/s), and a horizon scored by time alive
@@ -17,7 +17,12 @@ and the forward speed (TRACK_SCALE_SPEED m/s); samples after a fall score 1. The
 candidate is the mean over its samples and starts, 0 for a perfect copy of the source, 1 for a
 controller that falls at once. Short windows from many phases keep the rollouts short of the chaos
 that makes long horizons rugged (multiple shooting); a longer window is a later stage started from
-this one's best (``--init OUT/best.yaml``).
+this one's best (``--init OUT/best.yaml``). With ``--alive-cap A`` < 1 a live sample scores at most
+A while its forward speed stays within ``--speed-band`` m/s of the source's (else 1), so that once
+a window is long enough to lose the track, staying up and going on still pays, and standing still
+does not (session 31: without the band a 2 s stage learnt to stop). ``--method lm`` replaces
+CMA-ES by Levenberg-Marquardt on a smooth (Cauchy) form of the same errors (``_run_lm``); it prints
+each trial step's loss beside the linear model's prediction.
 
 PURE_CAMPAIGN must be the study's controller (no feedforward pattern, no gait state) and gives the
 model, time steps, termination and layout; its x0 and spreads come from its init_file as in
