@@ -389,13 +389,15 @@ def main(argv=None) -> int:
             i = int(np.argmin(f))
             if f[i] < state["best_f"]:
                 state["best_f"], state["best_x"], state["best_alive"] = float(f[i]), cands[i], alive[i].tolist()
+                state["best_generation"] = g
             state["history"].append([g, g * (a.popsize + 1) * len(a.starts), float(f[:-1].min()),
                                      float(np.median(f[:-1])), float(f[-1]), float(es.sigma), state["best_f"],
                                      " ".join(f"{v:.3f}" for v in state["best_alive"])])
             sd = s0.copy()
             sd[free] = s0[free] * es.stds
             layout.write_file(out / "best.yaml", state["best_x"], extra={
-                "tracking_cost": state["best_f"], "alive_per_start": state["best_alive"], "generation": g,
+                "tracking_cost": state["best_f"], "alive_per_start": state["best_alive"],
+                "generation": state.get("best_generation", g), "written_at_generation": g,
                 "window": a.window, "starts": list(a.starts), "source": key["source"], "std": layout.to_dict(sd)})
             layout.write_file(out / "mean.yaml", cands[-1], extra={
                 "tracking_cost": float(f[-1]), "generation": g, "alive_per_start": alive[-1].tolist(),
