@@ -55,6 +55,7 @@ import yaml
 from reflexctl.cli import _params_of, evaluate_file
 from reflexctl.config import ConfigError
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_point
+from reflexctl.reflex import read_state_file
 from reflexctl.results import atomic_write
 from reflexctl.rollout import Evaluator, build_model
 
@@ -323,29 +324,24 @@ def main(argv=None) -> int:
     base = settings_from_campaign(camp)
     dtc = base.dt * base.control_steps
     n_samples = int(round(a.window / dtc))
-    settings_list, refs, states = [], [], []
+    refs, states = [], []
     for t in a.starts:
         st = state_at(rec, model, t)
         i0 = int(np.searchsorted(rec.time, st["time"] - 1e-9))
-        ref_idx = i0 + 1 + np.arange(n_samples)
-        refs.append(ch.of(rec.qpos[ref_idx], rec.qvel[ref_idx]))
-        qpos = np.zeros(model.nq)
-        qvel = np.zeros(model.nv)
-        for j in range(model.njnt):
-            name = model.joint(j).name
-            qpos[model.jnt_qposadr[j]] = st["qpos"][name]
-            qvel[model.jnt_dofadr[j]] = st["qvel"][name]
-        act = [st["act"][model.actuator(i).name] for i in range(model.nu)]
-        settings_list.append(replace(base, duration=a.window, speed_start=0.0, state_qpos=tuple(qpos),
-                                     state_qvel=tuple(qvel), state_act=tuple(act)))
+        refs.append(ch.of(rec.qpos[i0 + 1 + np.arange(n_samples)], rec.qvel[i0 + 1 + np.arange(n_samples)]))
         states.append(st)
 
     out.mkdir(parents=True, exist_ok=True)
     (out / "states").mkdir(exist_ok=True)
+    settings_list = []
     for k, st in enumerate(states):
         doc = {"source": {"parameters": key["source"], "campaign": key["source_campaign"], "time": st["time"]},
                **{f: st[f] for f in ("qpos", "qvel", "act")}}
-        atomic_write(out / "states" / f"start_{k}.yaml", yaml.safe_dump(doc, sort_keys=False))
+        path = atomic_write(out / "states" / f"start_{k}.yaml", yaml.safe_dump(doc, sort_keys=False))
+        # each start is read back the way a campaign's state_file is, so OUT/campaign.yaml replays it exactly
+        qpos, qvel, act = read_state_file(path, model)
+        settings_list.append(replace(base, duration=a.window, speed_start=0.0, state_qpos=tuple(qpos),
+                                     state_qvel=tuple(qvel), state_act=tuple(act)))
     raw.pop("sweep", None)
     raw["name"] = f"{raw.get('name', 'track')}_track"
     raw["simulation"]["duration"] = 20.0
