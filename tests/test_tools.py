@@ -742,6 +742,19 @@ def test_tracking_scores_closed_forms():
     assert np.allclose(ts.tracking_scores(time, values[:, :3], np.array([0.3, 0.3, 0.3]), ref, scale),
                        [0.25, (3 * 0.125 + 1) / 4, 1.0])
 
+    # the channels: 14 hinges, trunk height and pitch, then (with hoof_scale) each hoof's height and
+    # its place ahead of the trunk, and the forward speed last
+    model = build_model(settings_from_campaign(_campaign(os.path.join(EXPERIMENTS, "quickstart.yaml"))))
+    plain, hooves = ts.Channels(model), ts.Channels(model, hoof_scale=0.04)
+    rng = np.random.default_rng(0)
+    qpos, qvel, hoof = rng.normal(size=(5, model.nq)), rng.normal(size=(5, model.nv)), rng.normal(size=(5, 4, 3))
+    a, b = plain.of(qpos, qvel), hooves.of(qpos, qvel, hoof)
+    x = qpos[:, model.jnt_qposadr[model.joint("root_x").id]]
+    assert a.shape == (5, len(plain.scale)) and b.shape == (5, len(plain.scale) + 8) == (5, len(hooves.scale))
+    assert np.array_equal(b[:, :-9], a[:, :-1]) and np.array_equal(b[:, -1], a[:, -1])
+    assert np.array_equal(b[:, -9:-5], hoof[:, :, 2]) and np.allclose(b[:, -5:-1], hoof[:, :, 0] - x[:, None])
+    assert np.all(hooves.scale[-9:-1] == 0.04) and hooves.scale[-1] == ts.TRACK_SCALE_SPEED
+
 
 def test_track_shoot_copies_its_source_resumes_bit_for_bit_and_refuses_bad_input(tmp_path):
     """A pure source tracked by its own parameters scores near 0 from its saved states, far
@@ -791,6 +804,16 @@ def test_track_shoot_copies_its_source_resumes_bit_for_bit_and_refuses_bad_input
     assert bad.returncode == 2 and "--window" in bad.stderr and not (tmp_path / "bad").exists()
     missing = run(tmp_path / "bad", "--generations", "1", "--init", str(tmp_path / "nope.yaml"))
     assert missing.returncode == 2 and "--init" in missing.stderr and not (tmp_path / "bad").exists()
+    bad_hoof = run(tmp_path / "bad", "--generations", "1", "--hoof-scale", "-0.05")
+    assert bad_hoof.returncode == 2 and "--hoof-scale" in bad_hoof.stderr and not (tmp_path / "bad").exists()
+
+    # with the hooves tracked too, the source still copies itself (the rollouts' hoof positions are
+    # the source recording's), and the hooves add cost to the samples around it
+    hoof = run(tmp_path / "hoof", "--generations", "1", "--hoof-scale", "0.05")
+    assert hoof.returncode == 0, hoof.stderr
+    with open(tmp_path / "hoof" / "history.csv") as fh:
+        h = next(csv.DictReader(fh))
+    assert float(h["mean_cost"]) < 0.05 and float(h["median"]) > 2 * float(h["mean_cost"])
 
 
 def test_track_shoot_levenberg_marquardt_lowers_the_loss_and_resumes_exactly(tmp_path):

@@ -2,7 +2,7 @@
 
     python tools/track_shoot.py SOURCE PURE_CAMPAIGN OUT_DIR --starts T1 T2 ... --window W
         [--source-campaign C] [--init PARAMS] [--generations G] [--popsize N] [--sigma S]
-        [--seed SEED] [--workers 2] [--alive-cap A --speed-band B] [--method cma|lm]
+        [--seed SEED] [--workers 2] [--alive-cap A --speed-band B] [--hoof-scale H] [--method cma|lm]
 
 Why: a pure (constant-gain) controller started from a fast walk's state falls within its first
 step (session 30: 0.74 s from the hybrid walk at 1.54 m/s), and a horizon scored by time alive
@@ -20,7 +20,10 @@ that makes long horizons rugged (multiple shooting); a longer window is a later 
 this one's best (``--init OUT/best.yaml``). With ``--alive-cap A`` < 1 a live sample scores at most
 A while its forward speed stays within ``--speed-band`` m/s of the source's (else 1), so that once
 a window is long enough to lose the track, staying up and going on still pays, and standing still
-does not (session 31: without the band a 2 s stage learnt to stop). ``--method lm`` replaces
+does not (session 31: without the band a 2 s stage learnt to stop). ``--hoof-scale H`` > 0 adds
+8 channels at H m: each hoof's height and its fore-aft place relative to the trunk, so that a
+controller whose joints roughly follow but whose hooves scuff the ground in swing (track83's hind
+hooves) pays for it. ``--method lm`` replaces
 CMA-ES by Levenberg-Marquardt on a smooth (Cauchy) form of the same errors (``_run_lm``); it prints
 each trial step's loss beside the linear model's prediction.
 
@@ -71,9 +74,11 @@ HISTORY_FIELDS = ["generation", "evaluations", "best", "median", "mean_cost", "s
 
 
 class Channels:
-    """What is tracked: qpos addresses (C - 1,), the root_x qvel address, and the scale of each channel (C,)."""
+    """What is tracked: qpos addresses, the root_x qvel address and, with hoof_scale > 0, the four
+    hooves' height and fore-aft place relative to the trunk (root_x); scale (C,) of each channel,
+    forward speed last. C = 15 (+ 8 with the hooves)."""
 
-    def __init__(self, model):
+    def __init__(self, model, hoof_scale: float = 0.0):
         q, scale = [], []
         for j in range(model.njnt):
             name = model.joint(j).name
@@ -83,12 +88,18 @@ class Channels:
             scale.append(TRACK_SCALE_HEIGHT if name == "root_z" else TRACK_SCALE_PITCH if name == "root_pitch"
                          else TRACK_SCALE_ANGLE)
         self.qadr = np.array(q, dtype=int)
+        self.x_adr = int(model.jnt_qposadr[model.joint("root_x").id])
         self.vx_adr = int(model.jnt_dofadr[model.joint("root_x").id])
-        self.scale = np.array(scale + [TRACK_SCALE_SPEED])
+        self.hoof_scale = hoof_scale
+        self.scale = np.array(scale + [hoof_scale] * (8 if hoof_scale > 0 else 0) + [TRACK_SCALE_SPEED])
 
-    def of(self, qpos: np.ndarray, qvel: np.ndarray) -> np.ndarray:
-        """(..., C) tracked values of (..., nq) positions and (..., nv) velocities."""
-        return np.concatenate([qpos[..., self.qadr], qvel[..., self.vx_adr, None]], axis=-1)
+    def of(self, qpos: np.ndarray, qvel: np.ndarray, hoof_pos: np.ndarray | None = None) -> np.ndarray:
+        """(..., C) tracked values of (..., nq) positions, (..., nv) velocities and (..., 4, 3) hoof
+        positions (m, world; needed only with hoof_scale > 0)."""
+        parts = [qpos[..., self.qadr]]
+        if self.hoof_scale > 0:
+            parts += [hoof_pos[..., :, 2], hoof_pos[..., :, 0] - qpos[..., self.x_adr, None]]
+        return np.concatenate(parts + [qvel[..., self.vx_adr, None]], axis=-1)
 
 
 def tracking_scores(time: np.ndarray, values: np.ndarray, alive: np.ndarray, ref: np.ndarray,
@@ -124,7 +135,8 @@ _ALIVE_CAP = 1.0
 _SPEED_BAND = 0.5
 
 
-def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0, speed_band: float = 0.5):
+def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0, speed_band: float = 0.5,
+                 hoof_scale: float = 0.0):
     global _EV, _REF, _CH, _TIME, _ALIVE_CAP, _SPEED_BAND
     _ALIVE_CAP, _SPEED_BAND = alive_cap, speed_band
     import signal
@@ -132,7 +144,7 @@ def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0, speed_band
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _EV = [Evaluator(s, layout, workers=1) for s in settings_list]
     _REF = refs
-    _CH = Channels(_EV[0].model)
+    _CH = Channels(_EV[0].model, hoof_scale)
     s = settings_list[0]
     _TIME = (np.arange(len(refs[0])) + 1) * s.dt * s.control_steps  # the samples' times, s
 
@@ -154,7 +166,7 @@ def robust_residuals(values: np.ndarray, ref: np.ndarray, scale: np.ndarray) -> 
 def _score_task(args):
     k, x, with_residuals = args
     res = _EV[k].evaluate(x, record=True)
-    values = np.stack([_CH.of(r.qpos, r.qvel) for r in res.recordings])
+    values = np.stack([_CH.of(r.qpos, r.qvel, r.hoof_pos) for r in res.recordings])
     out = (tracking_scores(_TIME, values, res.time_simulated, _REF[k], _CH.scale, _ALIVE_CAP, _SPEED_BAND),
            res.time_simulated)
     return out + (robust_residuals(values, _REF[k], _CH.scale),) if with_residuals else out
@@ -164,14 +176,15 @@ class Scorer:
     """Scores (N, P) candidates from every start: (N, K) tracking costs, (N, K) time alive and,
     with residuals=True, (N, K * S * C) robust residuals (``robust_residuals``, start by start)."""
 
-    def __init__(self, settings_list, layout, refs, workers: int, alive_cap: float = 1.0, speed_band: float = 0.5):
+    def __init__(self, settings_list, layout, refs, workers: int, alive_cap: float = 1.0, speed_band: float = 0.5,
+                 hoof_scale: float = 0.0):
         self.k, self.workers = len(settings_list), workers
+        init = (settings_list, layout, refs, alive_cap, speed_band, hoof_scale)
         if workers > 1:
-            self.pool = mp.get_context("fork").Pool(workers, initializer=_init_worker,
-                                                    initargs=(settings_list, layout, refs, alive_cap, speed_band))
+            self.pool = mp.get_context("fork").Pool(workers, initializer=_init_worker, initargs=init)
         else:
             self.pool = None
-            _init_worker(settings_list, layout, refs, alive_cap, speed_band)
+            _init_worker(*init)
 
     def __call__(self, x: np.ndarray, residuals: bool = False):
         n = x.shape[0]
@@ -248,6 +261,8 @@ def main(argv=None) -> int:
                    help="most a sample scores while the rollout is up (< 1: staying up pays once tracking is lost)")
     p.add_argument("--speed-band", type=float, default=0.5,
                    help="with --alive-cap < 1: a live sample this far (m/s) off the reference's speed scores 1")
+    p.add_argument("--hoof-scale", type=float, default=0.0,
+                   help="> 0: also track each hoof's height and fore-aft place on the trunk, at this scale (m)")
     p.add_argument("--method", choices=("cma", "lm"), default="cma",
                    help="cma: CMA-ES on the capped score; lm: Levenberg-Marquardt on the robust residuals")
     p.add_argument("--fd-step", type=float, default=0.02, help="lm: finite-difference step, in spreads")
@@ -265,6 +280,8 @@ def main(argv=None) -> int:
         return _fail(f"--alive-cap: must be in (0, 1], got {a.alive_cap}")
     if a.speed_band <= 0:
         return _fail(f"--speed-band: must be > 0 m/s, got {a.speed_band}")
+    if a.hoof_scale < 0:
+        return _fail(f"--hoof-scale: must be >= 0 m (0: hooves not tracked), got {a.hoof_scale}")
     if a.fd_step <= 0 or a.lm_lambda <= 0 or a.max_step <= 0:
         return _fail("--fd-step, --lm-lambda and --max-step must be > 0")
     try:
@@ -290,6 +307,8 @@ def main(argv=None) -> int:
            # a resume must see the same inputs: a changed file (an --init still being written by a
            # running optimisation, say) is refused rather than silently giving another x0
            "contents": {name: hashlib.sha256(Path(f).read_bytes()).hexdigest() for name, f in inputs if f}}
+    if a.hoof_scale > 0:  # absent otherwise, so older checkpoints still resume
+        key["hoof_scale"] = a.hoof_scale
     if a.method == "lm":
         key.update(fd_step=a.fd_step, lm_lambda=a.lm_lambda, max_step=a.max_step)
     ckpt = out / "checkpoint.pkl"
@@ -320,7 +339,7 @@ def main(argv=None) -> int:
     if rec.time[-1] < horizon - 0.05:
         return _fail(f"{a.source}: the source falls at {rec.time[-1]:.3f} s, before the last window ends")
     model = build_model(settings_from_campaign(camp))
-    ch = Channels(model)
+    ch = Channels(model, a.hoof_scale)
     base = settings_from_campaign(camp)
     dtc = base.dt * base.control_steps
     n_samples = int(round(a.window / dtc))
@@ -328,7 +347,8 @@ def main(argv=None) -> int:
     for t in a.starts:
         st = state_at(rec, model, t)
         i0 = int(np.searchsorted(rec.time, st["time"] - 1e-9))
-        refs.append(ch.of(rec.qpos[i0 + 1 + np.arange(n_samples)], rec.qvel[i0 + 1 + np.arange(n_samples)]))
+        idx = i0 + 1 + np.arange(n_samples)
+        refs.append(ch.of(rec.qpos[idx], rec.qvel[idx], rec.hoof_pos[idx]))
         states.append(st)
 
     out.mkdir(parents=True, exist_ok=True)
@@ -355,7 +375,7 @@ def main(argv=None) -> int:
     zlo, zhi = (lo[free] - x0[free]) / s0[free], (hi[free] - x0[free]) / s0[free]
     if a.method == "lm":
         return _run_lm(a, state, key, out, layout, x0, s0, free, zlo, zhi,
-                       Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band))
+                       Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band, a.hoof_scale))
     if state is None:
         np.random.seed(a.seed)
         es = cma.CMAEvolutionStrategy(np.zeros(int(free.sum())), a.sigma, {
@@ -370,7 +390,7 @@ def main(argv=None) -> int:
         x[:, free] = x0[free] + s0[free] * np.asarray(z)
         return layout.clip(x)
 
-    scorer = Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band)
+    scorer = Scorer(settings_list, layout, refs, a.workers, a.alive_cap, a.speed_band, a.hoof_scale)
     try:
         while state["generation"] < a.generations:
             es = state["es"]
