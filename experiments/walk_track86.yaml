@@ -26,7 +26,7 @@ controller:
   symmetric: true
   feedforward_harmonics: 0
   init_file: results/walk_track86_start/init.yaml
-  init_std_scale: 1.0        # the tracker's own CMA-ES spreads at generation 242
+  init_std_scale: 1.0        # the tracker's own CMA-ES spreads (as written at its generation 246)
   optimize_initial_state: true
   optimize_initial_velocities: true
 measures:

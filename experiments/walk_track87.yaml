@@ -24,7 +24,7 @@ controller:
   symmetric: true
   feedforward_harmonics: 0
   init_file: results/walk_track86/best.yaml
-  init_std_scale: 0.5        # half the tracker's CMA-ES spreads at generation 242 (walk_track86's)
+  init_std_scale: 0.5        # half the CMA-ES spreads in walk_track86's best.yaml
   optimize_initial_state: true
   optimize_initial_velocities: true
 measures:
