@@ -1,0 +1,128 @@
+name: walk_track87
+model:
+  variant: 17D50M
+  reciprocal_apparatus: false
+  muscle_strength: 1.0
+simulation:
+  duration: 20.0
+  dt: 0.001
+  control_dt: 0.005
+  initial_state:
+    forward_speed: 0.0
+    pitch: 0.0
+    joint_offsets: {}
+    ground_contact: false
+    stance_at_rest: false
+    state_file: ../walk_track86_start/state.yaml
+    joint_velocities: {}
+  termination:
+    min_com_height: 0.85
+    max_pitch: 0.7
+    height_reference: stand
+  assist:
+    height_stiffness: 0.0
+    height_damping: 0.0
+    pitch_stiffness: 0.0
+    pitch_damping: 0.0
+    max_force: 1.0
+    max_torque: 1.0
+controller:
+  symmetric: true
+  antagonistic: true
+  length_offset: none
+  delay_overrides: {}
+  delay_scale: 1.0
+  init_file: ../walk_track86/best.yaml
+  init_use: mean
+  init_std_scale: 0.5
+  free:
+  - '*'
+  optimize_initial_state: true
+  optimize_initial_velocities: true
+  gait_state: false
+  feedforward_harmonics: 0
+  feedforward_scale: 1.0
+  feedforward_fore_scale: 1.0
+  feedforward_hind_scale: 1.0
+  feedforward_gain: false
+  feedforward_reset: 0.0
+  feedforward_reset_after: 0.0
+  feedforward_pll: 0.0
+  feedforward_pll_after: 0.0
+  feedforward_gain_std: 0.02
+measures:
+  target_speed: 1.25
+  speed_tolerance: 0.125
+  weights:
+    gait: 100.0
+    mcot: 0.1
+    joint_limit: 0.1
+    effort: 0.0
+    stepping: 30.0
+    alternation: 30.0
+    periodicity: 0.0
+    assist: 0.0
+    antiphase: 30.0
+    feedforward: 0.0
+    pitch: 0.0
+    split: 0.0
+    clearance: 0.0
+  effort_exponent: 2
+  slow_twitch: 0.5
+  basal_rate: 1.51
+  step_rate: 0.8
+  min_swing: 0.15
+  min_advance: 0.1
+  step_needs_support: true
+  alternation_fraction: 0.3
+  periodicity_min_lag: 0.25
+  periodicity_max_lag: 1.0
+  periodicity_start: 1.0
+  periodicity_scale: 0.2
+  periodicity_mirror: true
+  antiphase_start: 0.5
+  antiphase_signal: velocity
+  antiphase_floor: 0.05
+  split_start: 1.0
+  split_floor: 1.0e-06
+  split_target: 0.3
+  clearance_target: 0.08
+  speed_from: support
+  speed_start: 0.0
+optimizer:
+  population: null
+  diagonal: true
+  sigma0: 1.0
+  max_generations: 400
+  min_progress: 1.0e-05
+  progress_window: 400
+  target_fitness: null
+  flat_fitness_tol: 1.0e-09
+  seed: 8701
+  robust_starts: 4
+  robust_speed_sd: 0.0125
+  robust_angle_sd: 0.005
+  robust_velocity_sd: 0.025
+  robust_seed: 8701
+  robust_redraw: true
+  robust_grade_sd: 0.0
+  robust_parameter_sd: 0.0
+  robust_frequency_sd: 0.0
+  fade_to: null
+  fade_step: 0.005
+  fade_below: null
+  fade_margin: 0.0
+  fade_count: 1
+  fade_needs_gait: false
+  evaluate_mean: true
+  fade_validate: 0
+  fade_validate_min: null
+  fade_validate_duration: null
+  fade_validate_ahead: false
+  gain_search_steps: 0
+  gain_search_floor: 0.0
+  gain_search_gait: 0.005
+workers: null
+output: ../../../runs
+sweep: null
+seeds: null
