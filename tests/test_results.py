@@ -74,14 +74,14 @@ def test_committed_hybrid_walk_walks_20_s_at_target_speed():
     assert metrics["cost"] == pytest.approx(committed["cost"], rel=SAME_WALK_REL)
 
 
-PURE_GAIT = "walk_track86"  # issue 6's gait: the study's controller, no pattern, no gait state
+PURE_GAIT = "walk_track87"  # issue 6's gait: the study's controller, no pattern, no gait state
 
 
 def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
     """Issue 6's proof (session 32): the study's controller (constant gains and offsets, no
     feedforward pattern, no gait state) replayed from its committed start for 20 s: no fall, mean
     speed within 10 % of its 1.25 m/s target, >= 12 strides per limb, and footfalls the classifier
-    names (a lateral-couplet "pace" at ~1.16 m/s, not "irregular")."""
+    names (a lateral-couplet "pace" at ~1.14 m/s, not "irregular")."""
     run = RESULTS / PURE_GAIT
     campaign = yaml.safe_load((run / "campaign.yaml").read_text())
     assert campaign["controller"].get("feedforward_harmonics", 0) == 0
