@@ -661,8 +661,8 @@ def _init_worker(settings: SimulationSettings, layout: ReflexLayout) -> None:
 
 
 def _run_shard(args) -> dict:
-    params, record, grades = args
-    return _WORKER.run(params, record, grades=grades)
+    params, record, grades, step_dead = args
+    return _WORKER.run(params, record, grades=grades, step_dead=step_dead)
 
 
 class Evaluator:
@@ -688,8 +688,12 @@ class Evaluator:
             self._local = _Worker(self.settings, self.layout)
         return self._local.model
 
-    def evaluate(self, params: np.ndarray, record: bool = False, grades: np.ndarray | None = None) -> EvaluationResult:
-        """(N, P) parameter rows -> per-row results; grades (N,): ground slope per row (None: level)."""
+    def evaluate(self, params: np.ndarray, record: bool = False, grades: np.ndarray | None = None,
+                 step_dead: bool | None = None) -> EvaluationResult:
+        """(N, P) parameter rows -> per-row results; grades (N,): ground slope per row (None: level).
+        step_dead as in ``_Worker.run``: None steps fallen rows on only when recording; False with
+        record=True leaves each fallen row's recording frozen from its fall on (the same measures,
+        less physics, for a caller that ignores what a row does after it fell)."""
         params = np.atleast_2d(np.asarray(params, dtype=float))
         if params.shape[1] != self.layout.size:
             raise ValueError(f"expected (N, {self.layout.size}) parameters, got {params.shape}")
@@ -701,7 +705,7 @@ class Evaluator:
         if self.workers == 1 or params.shape[0] == 1:
             worker = self._local or _Worker(self.settings, self.layout)
             self._local = worker
-            parts = [worker.run(params, record, grades=grades)]
+            parts = [worker.run(params, record, grades=grades, step_dead=step_dead)]
         else:
             # rows dealt out in a fixed shuffled order, not in blocks or in turn: a shard's time is
             # that of its rows still alive, a candidate's robust starts sit side by side and live or
@@ -710,7 +714,8 @@ class Evaluator:
             w = min(self.workers, n_rows)
             dealt = np.random.default_rng(n_rows).permutation(n_rows)
             idx = [dealt[k::w] for k in range(w)]
-            parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c]) for c in idx])
+            parts = self._pool.map(_run_shard, [(params[c], record, None if grades is None else grades[c], step_dead)
+                                                for c in idx])
         order = np.argsort(np.concatenate(idx)) if len(parts) > 1 else np.arange(params.shape[0])  # back to row order
         cat = lambda arrays: np.concatenate(arrays)[order]  # noqa: E731
         terms = {k: cat([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}

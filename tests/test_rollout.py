@@ -548,3 +548,15 @@ def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     assert skipped["terms"].keys() == stepped["terms"].keys()
     for k in skipped["terms"]:
         assert np.array_equal(skipped["terms"][k], stepped["terms"][k]), k
+    # the same through Evaluator with recordings: step_dead=False keeps each row's recording up to its
+    # fall bit for bit and freezes it from then on (what tools/track_shoot.py scores)
+    from reflexctl.rollout import Evaluator
+
+    with Evaluator(settings_from_campaign(c), lay, workers=1) as ev:
+        frozen, full = ev.evaluate(rows, record=True, step_dead=False), ev.evaluate(rows, record=True)
+    assert np.array_equal(frozen.cost, full.cost) and np.array_equal(frozen.time_simulated, full.time_simulated)
+    for i, (a, b) in enumerate(zip(frozen.recordings, full.recordings)):
+        up = a.time <= t[i] + 1e-9
+        assert np.array_equal(a.qpos[up], b.qpos[up]) and np.array_equal(a.hoof_pos[up], b.hoof_pos[up]), i
+        if t[i] < 3.0:  # after the fall: frozen in one, stepped on with no excitation in the other
+            assert np.all(a.qpos[~up] == a.qpos[~up][0]) and not np.array_equal(a.qpos[~up], b.qpos[~up]), i

@@ -60,7 +60,7 @@ from reflexctl.config import ConfigError
 from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_point
 from reflexctl.reflex import read_state_file
 from reflexctl.results import atomic_write
-from reflexctl.rollout import _Worker, build_model
+from reflexctl.rollout import Evaluator, build_model
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from save_state import state_at  # noqa: E402
@@ -142,7 +142,7 @@ def _init_worker(settings_list, layout, refs, alive_cap: float = 1.0, speed_band
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _EV = [_Worker(s, layout) for s in settings_list]
+    _EV = [Evaluator(s, layout, workers=1) for s in settings_list]
     _REF = refs
     _CH = Channels(_EV[0].model, hoof_scale)
     s = settings_list[0]
@@ -168,9 +168,9 @@ def _score_task(args):
     # a fallen row is not stepped on (its recording stays frozen at the fall; its samples from
     # then on score 1 whatever they hold): the live rows' rollouts are bit for bit the same, and
     # the physics of every fallen row to the window's end is saved
-    res = _EV[k].run(np.atleast_2d(x), True, step_dead=False)
-    alive = res["time_simulated"]
-    values = np.stack([_CH.of(r.qpos, r.qvel, r.hoof_pos) for r in res["recordings"]])
+    res = _EV[k].evaluate(x, record=True, step_dead=False)
+    alive = res.time_simulated
+    values = np.stack([_CH.of(r.qpos, r.qvel, r.hoof_pos) for r in res.recordings])
     out = (tracking_scores(_TIME, values, alive, _REF[k], _CH.scale, _ALIVE_CAP, _SPEED_BAND), alive)
     return out + (robust_residuals(values, _REF[k], _CH.scale),) if with_residuals else out
 
