@@ -8,13 +8,7 @@ from reflexctl.measures import (
     GirdlePhaseMeter,
     antiphase_term,
     clearance_term,
-    split_term,
-    GirdleSplitMeter,
-    PeriodicityMeter,
     StepCounter,
-    mirror_permutation,
-    periodicity_term,
-    pitch_term,
     alternation_term,
     row_sum,
     stepping_term,
@@ -286,54 +280,6 @@ def test_row_sum_does_not_depend_on_the_batch():
     assert row_sum(np.zeros((3, 0))).tolist() == [0.0, 0.0, 0.0]
 
 
-# ------------------------------------------------------------------------------ periodicity
-def _gait_states(times, period, phase_r):
-    """(1, S, 3) synthetic states [trunk, left joint, right joint]: the trunk oscillates at twice
-    the stride frequency, the right joint lags the left by phase_r strides."""
-    w = 2 * np.pi / period
-    return np.stack([0.1 * np.sin(2 * w * times), 0.5 * np.sin(w * times),
-                     0.5 * np.sin(w * (times - phase_r * period))], axis=1)[None]
-
-
-def test_mirror_permutation_swaps_sides_and_needs_twins():
-    assert mirror_permutation(["root_z", "l_hip", "r_hip", "l_knee", "r_knee"]).tolist() == [0, 2, 1, 4, 3]
-    with pytest.raises(ValueError, match="l_hip"):
-        mirror_permutation(["l_hip", "r_knee"])
-
-
-def test_periodicity_term_finds_half_stride_of_a_symmetric_gait():
-    """A walk-like trace (right half a stride behind the left, stride 1.0 s) returns to its mirror
-    image after 0.5 s (term 0, lag 0.5) and to itself after 1.0 s; a bound (left = right) is
-    mirror-periodic at its full stride; a drifting trace is not periodic at all; samples after
-    a fall count as not repeating."""
-    dt = 0.02
-    times = np.arange(0.0, 5.0 + 1e-9, dt)
-    perm = np.array([0, 2, 1])
-    walk = _gait_states(times, 1.0, 0.5)
-    term, lag = periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
-    assert term[0] < 1e-12 and lag[0] == pytest.approx(0.5)
-    term, lag = periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.6, 1.2, 2.0, 0.2, None)
-    assert term[0] < 1e-12 and lag[0] == pytest.approx(1.0)
-    bound = _gait_states(times, 0.8, 0.0)
-    term, lag = periodicity_term(bound, dt, np.array([5.0]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
-    assert term[0] < 1e-12 and lag[0] == pytest.approx(0.8)
-    drift = np.stack([times, 0.3 * times, -0.2 * times], axis=1)[None]  # a steady fall, never the same state
-    term, _ = periodicity_term(drift, dt, np.array([5.0]), 5.0, 0.25, 1.0, 2.0, 0.2, perm)
-    assert term[0] > 0.9
-    # the walk falls at 3.5 s: 1.5 s of the 3 s window are unsimulated and score 1
-    term, _ = periodicity_term(walk, dt, np.array([3.5]), 5.0, 0.25, 1.2, 2.0, 0.2, perm)
-    assert term[0] == pytest.approx(1.5 / 3.0, abs=0.01)
-    with pytest.raises(ValueError):
-        periodicity_term(walk, dt, np.array([5.0]), 5.0, 0.25, 2.5, 2.0, 0.2, perm)  # lag beyond the window start
-
-
-def test_periodicity_meter_samples_every_nth_call_from_t0():
-    meter = PeriodicityMeter(2, 4, 1, every=3)
-    for k in range(12):
-        meter.offer(lambda k=k: np.full((2, 1), float(k)))
-    assert meter.samples[0, :, 0].tolist() == [0.0, 3.0, 6.0, 9.0]
-
-
 def test_support_distance_caps_the_speed_credit():
     """With support_distance the gait measure scores the mean speed of min(COM, hoof) travel:
     a trunk that moved 2 m over hooves that moved 0.5 m is scored at 0.5 m of travel."""
@@ -448,62 +394,3 @@ def test_antiphase_velocity_signal_ignores_slow_drift_that_the_position_signal_r
         GirdlePhaseMeter(1, 1.0, "acceleration")
 
 
-def test_split_term_grades_a_lock_on_a_log_scale_where_antiphase_is_flat():
-    """Synthetic traces (6 s at 5 ms, window from 1 s): a walk (each girdle in antiphase, hoof
-    velocity differences ~2.5 m/s) scores 0; an exact bound scores 1; bounds whose left-right
-    difference is a small fore-aft jitter of 1e-2, 1e-4 and 1e-6 of the stride score in that
-    order, (log 0.3 - mean log |v_L - v_R|) / (log 0.3 - log 1e-7) each, while the antiphase term sees
-    all three as the same bound (within 1e-3 of 1); a walk that falls halfway through the
-    window scores 0.5; samples before the window and a dead row's NaN never enter."""
-    dt, duration, start, floor, target = 0.005, 6.0, 1.0, 1e-7, 0.3
-    times = np.arange(dt, duration + dt / 2, dt)
-    walk = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5))
-    bound = _hoof_swings(times, (0.0, 0.25, 0.25, 0.0))
-    eps = (1e-2, 1e-4, 1e-6)
-    jitters = [bound + e * 0.4 * np.sin(2 * np.pi * 1.3 * times)[:, None] * np.array([1.0, 1.0, 0.0, 0.0])
-               for e in eps]
-    traces = [walk, bound, *jitters, walk]
-    meter, phase = GirdleSplitMeter(len(traces), start, floor), GirdlePhaseMeter(len(traces), start)
-    died = 3.5
-    for i, t in enumerate(times):
-        x = np.stack([tr[i] for tr in traces])
-        if t < start - 0.5:
-            x[:, 0] += 5.0 * np.sin(t)  # garbage well before the window
-        alive = np.ones(len(traces), dtype=bool)
-        alive[-1] = t < died
-        if not alive[-1]:
-            x[-1] = np.nan
-        meter.update(alive, t, x)
-        phase.update(alive, t, x)
-    time_alive = np.array([duration] * 5 + [died])
-    term = split_term(meter, time_alive, duration, target)
-    assert term[0] == pytest.approx(0.0, abs=1e-2)
-    assert term[1] == pytest.approx(1.0)
-    assert term[2] < term[3] < term[4] < 1.0
-    span = np.log(target) - np.log(floor)
-    for k, e in enumerate(eps):
-        mean_log = np.log(e * 0.4 * 2 * np.pi * 1.3) - np.log(2.0)  # the mean of log |A cos| is log A - log 2
-        assert term[2 + k] == pytest.approx((np.log(target) - mean_log) / span, abs=0.01)
-    assert term[5] == pytest.approx(0.5 * term[0] + 0.5, abs=1e-2)
-    anti = antiphase_term(phase, time_alive, duration, 0.05)
-    assert np.all(np.abs(anti[1:5] - 1.0) < 1e-3)
-    with pytest.raises(ValueError):
-        split_term(meter, time_alive, start, target)
-    with pytest.raises(ValueError):
-        split_term(meter, time_alive, duration, floor / 2)
-    with pytest.raises(ValueError):
-        GirdleSplitMeter(1, 1.0, 0.0)
-
-
-def test_pitch_term_is_the_rms_deviation_and_falls_count_at_the_limit():
-    """A trunk held 0.1 rad off the stand's pitch for the whole run scores 0.1 rad; one that
-    falls half way scores the limit for the missing half, so falling never lowers the term."""
-    T, lim = 4.0, 0.7
-    held = pitch_term(np.array([0.1**2 * T]), np.array([T]), T, lim)
-    fell = pitch_term(np.array([0.1**2 * T / 2]), np.array([T / 2]), T, lim)
-    assert held[0] == pytest.approx(0.1)
-    assert fell[0] == pytest.approx(np.sqrt((0.01 + lim**2) / 2))
-    assert fell[0] > held[0]
-    assert pitch_term(np.zeros(1), np.zeros(1), T, lim)[0] == pytest.approx(lim)
-    with pytest.raises(ValueError):
-        pitch_term(np.zeros(1), np.zeros(1), 0.0, lim)

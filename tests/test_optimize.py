@@ -390,24 +390,6 @@ def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
     ({"feedforward_harmonics": 1, "feedforward_scale": 0.5}, {"fade_to": 0.6, "fade_below": 30}, "optimizer.fade_to",
      "at most"),
     ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "fade_step": 0}, "optimizer.fade_step", ""),
-    ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "fade_count": 0}, "optimizer.fade_count", ""),
-    ({"feedforward_harmonics": 1}, {"fade_to": 0.0, "fade_below": 30, "population": 6, "fade_count": 7},
-     "optimizer.fade_count", "at most optimizer.population (6)"),
-    ({}, {"fade_count": 2}, "optimizer.fade_count", "fade_to"),
-    ({}, {"fade_needs_gait": True}, "optimizer.fade_needs_gait", "fade_to"),
-    ({}, {"fade_validate": 2}, "optimizer.fade_validate", "fade_to"),
-    ({}, {"fade_validate_min": 1}, "optimizer.fade_validate_min", "fade_validate > 0"),
-    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
-     {"fade_to": 0.0, "fade_below": 30, "fade_validate": 2}, "optimizer.fade_validate", "fade_needs_gait"),
-    ({"feedforward_harmonics": 1, "optimize_initial_state": False},
-     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2},
-     "optimizer.fade_validate", "optimize_initial_state"),
-    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
-     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2, "fade_validate_min": 3},
-     "optimizer.fade_validate_min", "at most optimizer.fade_validate (2)"),
-    ({"feedforward_harmonics": 1, "optimize_initial_state": True},
-     {"fade_to": 0.0, "fade_below": 30, "fade_needs_gait": True, "fade_validate": 2, "robust_starts": 2,
-      "robust_frequency_sd": 0.01}, "optimizer.fade_validate", "robust_frequency_sd"),
 ])
 def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller, opt, key, reason):
     path = tmp_path / "bad.yaml"
@@ -417,58 +399,6 @@ def test_bad_fade_settings_exit_2_and_write_nothing(tmp_path, capsys, controller
     err = capsys.readouterr().err
     assert "bad.yaml" in err and key in err and reason in err
     assert not (tmp_path / "out").exists()
-
-
-def test_fade_count_needs_that_many_candidates_at_fade_below(tmp_path):
-    """optimizer.fade_count n: a generation steps only when n of its costs are at most fade_below.
-    With fade_below at generation 1's median (its 3rd cost of 5), 3 candidates meet it and 4 do not."""
-    Optimization(_fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=1), tmp_path / "probe",
-                 progress=False).run()
-    median = read_history(tmp_path / "probe" / "history.csv")[0]["median"]
-    scales = {}
-    for n in (1, 3, 4):
-        c = _fade_campaign(tmp_path, fade_below=median, fade_count=n, max_generations=2)
-        Optimization(c, tmp_path / f"n{n}", progress=False).run()
-        scales[n] = [h["feedforward_scale"] for h in read_history(tmp_path / f"n{n}" / "history.csv")]
-    assert scales[1][:2] == pytest.approx([0.02, 0.015]) and scales[3][:2] == pytest.approx([0.02, 0.015])
-    assert scales[4] == pytest.approx([0.02, 0.02])
-    assert (tmp_path / "n3" / "fade_reached").exists() and not (tmp_path / "n4" / "fade_reached").exists()
-
-
-def test_fade_count_above_the_default_population_is_refused_before_any_work(tmp_path):
-    c = _fade_campaign(tmp_path, fade_below=30.0).with_value("optimizer.population", None)
-    c = c.with_value("optimizer.fade_count", 1000)
-    with pytest.raises(ConfigError) as info:
-        Optimization(c, tmp_path / "run", progress=False)
-    assert info.value.key == "optimizer.fade_count" and "population" in info.value.reason
-    assert not (tmp_path / "run").exists()
-
-
-def test_fade_margin_scores_start_k_at_a_lower_scale(tmp_path):
-    """optimizer.fade_margin m with K starts: start k runs the pattern at scale - m k / (K-1), the
-    same as a rollout under the campaign at that scale; the cost is the mean over the K."""
-    from reflexctl.optimize import layout_from_campaign, settings_from_campaign, start_perturbations
-    from reflexctl.rollout import Evaluator
-
-    c = _fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=1, robust_starts=3, fade_margin=0.3)
-    c = c.with_value("controller.feedforward_scale", 0.5)
-    run = Optimization(c, tmp_path / "run", progress=False).run()
-    lay = layout_from_campaign(c)
-    d = start_perturbations(c, lay)
-    each = []
-    for k, scale in enumerate((0.5, 0.35, 0.2)):
-        with Evaluator(settings_from_campaign(c), layout_from_campaign(c, scale), workers=1) as ev:
-            each.append(ev.evaluate(lay.clip(run["best_x"][None] + d[k])).cost[0])
-    assert run["best_cost"] == pytest.approx(np.mean(each), rel=1e-12)
-    with Evaluator(settings_from_campaign(c), lay, workers=1) as ev:
-        at_half = ev.evaluate(lay.clip(run["best_x"][None] + d[2])).cost[0]
-    assert at_half != pytest.approx(each[2])  # the margin changes what start 2 is scored with
-    with pytest.raises(Exception) as info:
-        _fade_campaign(tmp_path, fade_below=0, fade_margin=0.1)  # one start
-    assert "optimizer.fade_margin" in str(info.value) and "robust_starts" in str(info.value)
-    with pytest.raises(Exception) as info:
-        campaign_from_dict({"name": "x", "optimizer": {"robust_starts": 2, "fade_margin": 0.1}})
-    assert "optimizer.fade_margin" in str(info.value) and "fade_to" in str(info.value)
 
 
 def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
@@ -500,39 +430,12 @@ def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
     assert "optimizer.robust_redraw" in dict(info.value.errors)
 
 
-def test_robust_grades_put_the_perturbed_starts_on_slopes(tmp_path):
-    """optimizer.robust_grade_sd: start 0 stays level, the others get N(0, sd) grades from their
-    own stream (the other start perturbations are unchanged), redrawn per generation with
-    robust_redraw; the scores differ from level starts; it needs robust_starts >= 2."""
-    from reflexctl.config import ConfigError
-    from reflexctl.optimize import layout_from_campaign, start_grades, start_perturbations
-
-    level = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2)
-    sloped = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2, robust_grade_sd=0.05)
-    assert start_grades(level) is None and start_grades(level, 1) is None
-    g1, g2 = start_grades(sloped, 1), start_grades(sloped, 2)
-    assert g1.shape == (3,) and g1[0] == 0.0 and np.all(g1[1:] != 0) and not np.array_equal(g1, g2)
-    np.testing.assert_array_equal(g1, start_grades(sloped, 1))
-    assert np.all(np.abs(g1) < 0.05 * 5)
-    lay = layout_from_campaign(sloped)
-    np.testing.assert_array_equal(start_perturbations(sloped, lay, 1), start_perturbations(level, lay, 1))
-    a = read_history(Optimization(level, tmp_path / "level", progress=False).run() and tmp_path / "level" / "history.csv")
-    b = read_history(Optimization(sloped, tmp_path / "sloped", progress=False).run() and tmp_path / "sloped" / "history.csv")
-    assert [r["median"] for r in a] != [r["median"] for r in b]
-    with pytest.raises(ConfigError) as info:
-        _campaign(tmp_path, robust_grade_sd=0.01)
-    assert "optimizer.robust_grade_sd" in dict(info.value.errors)
-    with pytest.raises(ConfigError) as info:
-        _campaign(tmp_path, robust_starts=2, robust_grade_sd=-0.01)
-    assert "optimizer.robust_grade_sd" in dict(info.value.errors)
-
-
 def test_robust_parameter_sd_gives_the_perturbed_starts_other_controllers(tmp_path):
     """optimizer.robust_parameter_sd: every parameter that is not init.* of each perturbed start
-    (and of each validation start) moves by N(0, sd) in its own units; start 0 is the candidate
+    moves by N(0, sd) in its own units; start 0 is the candidate
     itself; the init.* draws are the same as without it; the scores change; needs >= 2 starts."""
     from reflexctl.config import ConfigError
-    from reflexctl.optimize import layout_from_campaign, start_perturbations, validation_perturbations
+    from reflexctl.optimize import layout_from_campaign, start_perturbations
 
     plain = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2)
     moved = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2, robust_parameter_sd=0.02)
@@ -546,68 +449,10 @@ def test_robust_parameter_sd_gives_the_perturbed_starts_other_controllers(tmp_pa
     a = read_history(Optimization(plain, tmp_path / "plain", progress=False).run() and tmp_path / "plain" / "history.csv")
     b = read_history(Optimization(moved, tmp_path / "moved", progress=False).run() and tmp_path / "moved" / "history.csv")
     assert [r["median"] for r in a] != [r["median"] for r in b]
-    fade = campaign_from_dict({"name": "v", "controller": {"feedforward_harmonics": 1, "optimize_initial_state": True},
-                               "optimizer": {"robust_starts": 4, "robust_redraw": True, "fade_to": 0.0, "fade_below": 1,
-                                             "fade_needs_gait": True, "fade_validate": 3,
-                                             "robust_parameter_sd": 0.01}})
-    v = validation_perturbations(fade, layout_from_campaign(fade), 1)
-    assert np.all(v[:, ~np.array([n.startswith("init.") for n in layout_from_campaign(fade).names])] != 0)
     for bad in ({"robust_parameter_sd": 0.01}, {"robust_starts": 2, "robust_parameter_sd": -0.01}):
         with pytest.raises(ConfigError) as info:
             _campaign(tmp_path, **bad)
         assert "optimizer.robust_parameter_sd" in dict(info.value.errors)
-
-
-def _ff_campaign(tmp_path, controller=None, **opt):
-    return campaign_from_dict({"name": "t", "simulation": {"duration": 0.25},
-                               "controller": {"feedforward_harmonics": 1, **(controller or {})},
-                               "optimizer": {"population": 5, "max_generations": 2, "seed": 7, **opt},
-                               "workers": 1}, base_dir=tmp_path)
-
-
-def test_robust_frequency_runs_the_perturbed_starts_on_other_clocks(tmp_path):
-    """optimizer.robust_frequency_sd: start 0 keeps its clock, start k runs at ff.frequency x
-    (1 + N(0, sd)) from a stream of its own (the other perturbations unchanged), redrawn per
-    generation; the rolled-out rows carry exactly that frequency and nothing else changes; a run's
-    scores differ from one without it; it needs robust_starts >= 2 and a feedforward pattern."""
-    from reflexctl.config import ConfigError
-    from reflexctl.optimize import evaluate_robust, layout_from_campaign, start_frequency_factors, start_perturbations
-    from reflexctl.rollout import EvaluationResult
-
-    plain = _ff_campaign(tmp_path, robust_starts=3, robust_redraw=True)
-    clocked = _ff_campaign(tmp_path, robust_starts=3, robust_redraw=True, robust_frequency_sd=0.03)
-    assert start_frequency_factors(plain) is None
-    f1, f2 = start_frequency_factors(clocked, 1), start_frequency_factors(clocked, 2)
-    assert f1.shape == (3,) and f1[0] == 1.0 and np.all(f1[1:] != 1.0) and not np.array_equal(f1, f2)
-    np.testing.assert_array_equal(f1, start_frequency_factors(clocked, 1))
-    lay = layout_from_campaign(clocked)
-    np.testing.assert_array_equal(start_perturbations(clocked, lay, 1), start_perturbations(plain, lay, 1))
-
-    class Capture:
-        def evaluate(self, rows, grades=None):
-            self.rows = rows
-            z = np.zeros(len(rows))
-            return EvaluationResult(z, {}, np.zeros(len(rows), bool), z)
-
-    opt = Optimization(clocked, tmp_path / "c", progress=False)
-    x = lay.mean()[None]
-    ev = Capture()
-    evaluate_robust(ev, lay, x, opt.offsets, opt._start_factors(None))
-    k = lay.index("ff.frequency")
-    np.testing.assert_allclose(ev.rows[:, k], x[0, k] * opt.clock_factors, rtol=0, atol=1e-15)
-    others = np.ones(lay.size, bool)
-    others[k] = False
-    np.testing.assert_array_equal(ev.rows[:, others], lay.clip(x + opt.offsets)[:, others])
-    a = read_history(Optimization(plain, tmp_path / "p", progress=False).run() and tmp_path / "p" / "history.csv")
-    b = read_history(opt.run() and tmp_path / "c" / "history.csv")
-    assert [r["median"] for r in a] != [r["median"] for r in b]
-    for bad in ({"robust_frequency_sd": 0.01}, {"robust_starts": 2, "robust_frequency_sd": 0.5}):
-        with pytest.raises(ConfigError) as info:
-            _ff_campaign(tmp_path, **bad)
-        assert "optimizer.robust_frequency_sd" in dict(info.value.errors)
-    with pytest.raises(ConfigError) as info:
-        _campaign(tmp_path, robust_starts=2, robust_frequency_sd=0.01)
-    assert "optimizer.robust_frequency_sd" in dict(info.value.errors)
 
 
 def test_evaluate_mean_scores_the_cma_mean_as_one_candidate(tmp_path):
@@ -635,91 +480,6 @@ def test_evaluate_mean_scores_the_cma_mean_as_one_candidate(tmp_path):
     plain = Optimization(c.with_value("optimizer.evaluate_mean", False), tmp_path / "plain", progress=False).run()
     assert plain["generation"] == 3
     assert all(r["mean"] is None for r in read_history(tmp_path / "plain" / "history.csv"))
-
-
-def test_fade_needs_gait_steps_only_on_candidates_alive_in_the_speed_band(tmp_path):
-    """optimizer.fade_needs_gait: with fade_below met by everything, a generation steps only when
-    fade_count candidates have a gait term of 0 (every start alive the whole duration at a speed in
-    the band). These 0.25 s candidates live but move at ~0.2 m/s: outside the default 1.4-1.6 m/s
-    band they hold the scale (without the option they step), inside a 0-100 m/s band they step,
-    and fade_reached holds a candidate whose gait term is 0."""
-    def run(name, **kw):
-        c = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, **kw)
-        Optimization(c, tmp_path / name, progress=False).run()
-        return [h["feedforward_scale"] for h in read_history(tmp_path / name / "history.csv")]
-
-    assert run("slow", fade_needs_gait=True) == [0.02] * 3
-    assert not (tmp_path / "slow" / "fade_reached").exists()
-    assert run("plain") == pytest.approx([0.02, 0.015, 0.01])
-    wide = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, fade_needs_gait=True)
-    wide = wide.with_value("measures.target_speed", 0.0).with_value("measures.speed_tolerance", 100.0)
-    Optimization(wide, tmp_path / "wide", progress=False).run()
-    assert [h["feedforward_scale"] for h in read_history(tmp_path / "wide" / "history.csv")] == \
-        pytest.approx([0.02, 0.015, 0.01])
-    reached = yaml.safe_load((tmp_path / "wide" / "fade_reached" / "best.yaml").read_text())
-    assert abs(reached["measures"]["gait"]) <= 1e-9 and reached["measures"]["time_simulated"] == 0.25
-
-
-def _validate_campaign(tmp_path, band, **opt):
-    """A 0.25 s fade whose candidates all live, gated on the gait (fade_below met by everything)."""
-    c = _fade_campaign(tmp_path, fade_below=1.0e9, max_generations=3, fade_needs_gait=True, **opt)
-    return c.with_value("measures.target_speed", band[0]).with_value("measures.speed_tolerance", band[1])
-
-
-def test_fade_validate_retests_the_gate_candidates_on_fresh_starts(tmp_path):
-    """optimizer.fade_validate n: a candidate that met the gait gate counts only if it also walks
-    from enough of n fresh perturbed starts. The 0.25 s candidates move at 0.1-0.3 m/s inside a
-    0-0.4 m/s band: every one passes the gate. Fresh starts with the speed drawn at sd 3 m/s leave
-    the band: the scale holds with n = 3 (all needed) and steps with fade_validate_min 1; fresh
-    starts with zero spreads are the campaign's own, so it steps as without validation. The
-    validation rollouts are counted, and history's ``validated`` is how many passed."""
-    def run(name, **kw):
-        Optimization(_validate_campaign(tmp_path, (0.2, 0.2), **kw), tmp_path / name, progress=False).run()
-        return read_history(tmp_path / name / "history.csv")
-
-    plain = run("plain")
-    assert [h["feedforward_scale"] for h in plain] == pytest.approx([0.02, 0.015, 0.01])
-    assert [h["evaluations"] for h in plain] == [5, 10, 15] and all(h["validated"] is None for h in plain)
-    held = run("held", fade_validate=3, robust_speed_sd=3.0)
-    assert [h["feedforward_scale"] for h in held] == [0.02] * 3 and [h["validated"] for h in held] == [0, 0, 0]
-    assert not (tmp_path / "held" / "fade_reached").exists()
-    extra = np.diff([0] + [h["evaluations"] for h in held]) - 5  # each gate candidate from 3 fresh starts
-    assert all(e > 0 and e % 3 == 0 for e in extra)
-    one = run("one", fade_validate=3, fade_validate_min=1, robust_speed_sd=3.0)
-    assert [h["feedforward_scale"] for h in one] == pytest.approx([0.02, 0.015, 0.01])
-    assert all(h["validated"] >= 1 for h in one)
-    same = run("same", fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
-    assert [h["feedforward_scale"] for h in same] == pytest.approx([0.02, 0.015, 0.01])
-    extra = np.diff([0] + [h["evaluations"] for h in same]) - 5  # every gate candidate passes both
-    assert [2 * h["validated"] for h in same] == list(extra) and all(e > 0 for e in extra)
-    assert [h["best"] for h in same] == [h["best"] for h in plain]
-
-
-def test_fade_validate_starts_are_fresh_draws_of_their_own():
-    """Every validation start is perturbed (no row is the campaign's own start), on the init.*
-    parameters only, with a new draw each generation and none equal to a training start."""
-    from reflexctl.optimize import layout_from_campaign, start_perturbations, validation_perturbations
-
-    c = campaign_from_dict({"name": "v", "controller": {"feedforward_harmonics": 1, "optimize_initial_state": True},
-                            "optimizer": {"robust_starts": 4, "robust_redraw": True, "fade_to": 0.0, "fade_below": 1,
-                                          "fade_needs_gait": True, "fade_validate": 3}})
-    lay = layout_from_campaign(c)
-    d1, d2 = validation_perturbations(c, lay, 1), validation_perturbations(c, lay, 2)
-    init = np.array([n.startswith("init.") for n in lay.names])
-    assert d1.shape == (3, lay.size) and np.all(d1[:, init].any(axis=1)) and not d1[:, ~init].any()
-    assert not np.allclose(d1, d2) and np.array_equal(d1, validation_perturbations(c, lay, 1))
-    train = start_perturbations(c, lay, 1)
-    assert not any(np.allclose(v, t) for v in d1 for t in train)
-
-
-def test_fade_validate_resume_equals_uninterrupted(tmp_path):
-    c = _validate_campaign(tmp_path, (0.2, 0.2), fade_validate=2, fade_validate_min=1, robust_speed_sd=3.0)
-    Optimization(c, tmp_path / "whole", progress=False).run()
-    Optimization(c, tmp_path / "split", progress=False).run(2)
-    Optimization(c, tmp_path / "split", progress=False).run()
-    whole, split = (read_history(tmp_path / n / "history.csv") for n in ("whole", "split"))
-    strip = lambda h: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in h]  # noqa: E731
-    assert strip(whole) == strip(split)
 
 
 def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
@@ -760,49 +520,3 @@ def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
     assert len(read_history(history)) == done + 1
 
 
-def test_fade_validate_duration_retests_on_a_longer_horizon(tmp_path):
-    """optimizer.fade_validate_duration: the validation starts are rolled out for that long. With
-    zero spreads they are the campaign's own start, so at the training horizon (0.25 s) the fade
-    steps as without validation; at 3 s the same candidates do not walk (they fall or leave the
-    band), so the scale holds; the longer rollouts are counted like the others. Without
-    fade_validate the field is refused."""
-    zero = dict(fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
-
-    def run(name, **kw):
-        Optimization(_validate_campaign(tmp_path, (0.2, 0.2), **zero, **kw), tmp_path / name, progress=False).run()
-        return read_history(tmp_path / name / "history.csv")
-
-    short = run("short", fade_validate_duration=0.25)
-    assert [h["feedforward_scale"] for h in short] == pytest.approx([0.02, 0.015, 0.01])
-    long = run("long", fade_validate_duration=3.0)
-    assert [h["feedforward_scale"] for h in long] == [0.02] * 3 and [h["validated"] for h in long] == [0, 0, 0]
-    assert long[0]["best"] == short[0]["best"]  # training is untouched (later, the scales differ)
-    assert all(e > 0 and e % 2 == 0 for e in np.diff([0] + [h["evaluations"] for h in long]) - 5)
-    with pytest.raises(ConfigError, match="fade_validate_duration"):
-        _fade_campaign(tmp_path, fade_below=1.0, fade_validate_duration=5.0)
-
-
-def test_fade_validate_ahead_validates_at_the_scale_the_step_leads_to(tmp_path, monkeypatch):
-    """optimizer.fade_validate_ahead: the validation rollouts run at one fade_step below the
-    current scale (never below fade_to), training at the current one; with zero spreads every
-    candidate still walks there, so the fade steps as before. Without fade_validate it is refused."""
-    import reflexctl.optimize as optimize_module
-
-    built = []
-    real = optimize_module.layout_from_campaign
-
-    def spy(c, feedforward_scale=None):
-        built.append(feedforward_scale)
-        return real(c, feedforward_scale)
-
-    monkeypatch.setattr(optimize_module, "layout_from_campaign", spy)
-    zero = dict(fade_validate=2, robust_speed_sd=0.0, robust_angle_sd=0.0, robust_velocity_sd=0.0)
-    c = _validate_campaign(tmp_path, (0.2, 0.2), fade_validate_ahead=True, fade_to=0.012, **zero)
-    Optimization(c, tmp_path / "ahead", progress=False).run()
-    history = read_history(tmp_path / "ahead" / "history.csv")
-    assert [h["feedforward_scale"] for h in history] == pytest.approx([0.02, 0.015, 0.012])
-    # training at 0.02; generation 1 validates at 0.015 and steps; training at 0.015; generation 2
-    # validates at 0.012 (fade_to, not 0.01) and steps; training at 0.012, where the fade is done
-    assert [b for b in built if b is not None] == pytest.approx([0.02, 0.015, 0.015, 0.012, 0.012])
-    with pytest.raises(ConfigError, match="fade_validate_ahead"):
-        _fade_campaign(tmp_path, fade_below=1.0, fade_validate_ahead=True)

@@ -315,51 +315,6 @@ def test_height_reference_stand_measures_falls_from_the_stand_not_a_crouched_sta
     assert stand.run(layout.mean()[None])["time_simulated"][0] <= 0.005 + 1e-9
 
 
-def test_periodicity_term_in_a_rollout_is_one_when_the_run_is_too_short():
-    """Rollouts report the periodicity term; a run shorter than the window start scores 1."""
-    m = build_model(SETTINGS)
-    layout = ReflexLayout.from_model(m)
-    out = _Worker(SimulationSettings(duration=0.3, min_com_height=0.5), layout).run(layout.mean()[None])
-    assert out["terms"]["periodicity"].tolist() == [1.0]
-    out = _Worker(SimulationSettings(duration=0.3, min_com_height=0.5, periodicity_start=0.2,
-                                     periodicity_min_lag=0.05, periodicity_max_lag=0.2), layout).run(layout.mean()[None])
-    assert 0.0 <= out["terms"]["periodicity"][0] <= 1.0
-
-
-def test_assist_holds_a_limp_horse_up_and_reports_its_load():
-    """With every muscle off the horse collapses; the training aid (torso springs toward the
-    stand) holds it near the stand's COM height and then carries about its whole weight; capped
-    at half the weight it cannot."""
-    m = build_model(SETTINGS)
-    layout = ReflexLayout.from_model(m)
-    off = np.zeros((1, layout.size))
-    base = dict(duration=1.0, min_com_height=0.3)
-    free = _Worker(SimulationSettings(**base), layout).run(off, record=True)
-    aided = _Worker(SimulationSettings(**base, assist_height_stiffness=2e5, assist_height_damping=2e4,
-                                       assist_pitch_stiffness=2e5, assist_pitch_damping=2e4), layout)
-    held = aided.run(off, record=True)
-    assert free["terms"]["assist"].tolist() == [0.0]
-    assert free["recordings"][0].com[-1, 2] < 0.85 * aided.stand_com_z
-    assert held["recordings"][0].com[-1, 2] > 0.95 * aided.stand_com_z
-    assert 0.8 < held["terms"]["assist"][0] < 1.1  # body weights, mean over the second
-    capped = _Worker(SimulationSettings(**base, assist_height_stiffness=2e5, assist_height_damping=2e4,
-                                        assist_max_force=0.5), layout).run(off, record=True)
-    assert capped["terms"]["assist"][0] <= 0.5 + 1e-9
-    assert capped["recordings"][0].com[-1, 2] < 0.9 * aided.stand_com_z
-
-
-def test_assist_is_read_from_the_campaign(tmp_path):
-    from reflexctl.config import campaign_from_dict
-    from reflexctl.optimize import settings_from_campaign
-
-    c = campaign_from_dict({"name": "x", "simulation": {"assist": {"height_stiffness": 5e4, "pitch_damping": 300.0,
-                                                                   "max_force": 0.4}}})
-    s = settings_from_campaign(c)
-    assert (s.assist_height_stiffness, s.assist_height_damping, s.assist_pitch_damping) == (5e4, 0.0, 300.0)
-    assert (s.assist_max_force, s.assist_max_torque) == (0.4, 1.0)
-    assert s.assisted and not settings_from_campaign(campaign_from_dict({"name": "x"})).assisted
-
-
 def test_reciprocal_apparatus_is_read_from_the_campaign():
     from reflexctl.config import campaign_from_dict
     from reflexctl.optimize import settings_from_campaign
