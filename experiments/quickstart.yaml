@@ -1,9 +1,8 @@
-# The README's main job: a few minutes on 2 cores. Stage 1 of the staged practice:
-# stand for 3 s with little effort, starting from the static-optimisation activations
-# (experiments/results/stand_static/params.yaml, made by `reflexctl static`); the cost
-# falls as CMA-ES tunes the reflex gains so that the horse stays up longer (the trunk is
-# set down so the hooves touch the floor). Session 5 model: 60 generations of 20 stand the
-# whole 3 s from generation 30 (40 of 16 reached only 1.7 s), ~90 s on 2 cores.
+# The README's main job, a few minutes on 2 cores: stand for 3 s with little effort, starting
+# from the static-optimisation activations (results/stand_static/params.yaml, made by
+# `reflexctl static`); the cost falls as CMA-ES tunes the reflex gains so that the horse stays up
+# longer (the trunk is set down so the hooves touch the floor). 60 generations of 20: it stands
+# the whole 3 s from about generation 30.
 name: quickstart
 simulation:
   duration: 3.0

@@ -1,8 +1,9 @@
-# Stage 1 of issue 6: stand upright for 5 s, reflexes tuned from the static-optimisation
-# activations (reflexctl static), target speed 0 +- 0.1 m/s. A fall is declared when the
-# COM sinks below 90 % of its start height (an earlier stand campaign used 75 % and its
-# best controller sank ~20 % onto the joint limits, a crouch that made stepping hard);
-# joint-limit torque costs 0.1 per N m s/s; the trunk starts with the hooves on the floor.
+# Stand upright for 5 s: reflexes tuned from the static-optimisation activations
+# (`reflexctl static`, results/stand_static/params.yaml), target speed 0 +- 0.1 m/s. A fall is
+# declared when the COM sinks below 90 % of its start height (at 75 % the best controller sank
+# ~20 % onto the joint limits, a crouch that made stepping hard); joint-limit torque costs 0.1 per
+# N m s/s; the trunk starts with the hooves on the floor. Produced results/stand_upright/, the
+# start of every walking campaign here.
 name: stand_upright
 simulation:
   duration: 5.0

@@ -1,8 +1,9 @@
-# Issue 6, session 11: NOT the study's controller (reflexes + pattern); the study's model (muscle F0 x 1.0).
-# A paired test of whether muscle strength limits even the easy problem: walk_ff5_stand's set-up
-# (the hybrid from the upright stand's reflexes, 5 s, 1.25-1.55 m/s), run with the same seed at
-# strength 1 (walk_ff5_stand_k10, from results/stand_upright/) and 1.5 (walk_ff5_stand_k15, from
-# results/stand_strong15/), one core each, compared at equal generations. Seed 1111.
+# NOT the study's controller: the feedforward-pattern add-on in a short form (~10 min on 2 cores).
+# The upright stand's reflexes (results/stand_upright/best.yaml) plus a 2-harmonic periodic pattern
+# (controller.feedforward_harmonics: 2; the right side half a stride behind the left), pushed off
+# at 1.3 m/s, 5 s, band 1.25-1.55 m/s, gait-shaping terms stepping, alternation and antiphase.
+# It walks the 5 s at target speed with alternating footfalls within 100-150 generations: the
+# first step of the hybrid lineage that became the teacher (walk_stand20_cfade17.yaml).
 model:
   muscle_strength: 1.0
 name: walk_ff5_stand_k10

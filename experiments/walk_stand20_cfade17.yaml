@@ -1,10 +1,11 @@
-# Issue 6, session 14: NOT the study's controller until the scale reaches 0. The continuous fade
-# from one start on the issue's own 20 s horizon, from walk_stand10_cfade13's steady 0.43 best
-# (results/walk_stand10_cfade13_s043/: 1.25-1.28 m/s from 5 s to 20 s). Why one start: the 4-start
-# gaits are no more robust for it (the 0.43 best falls at 2-6 s from all 4 starts at 0.425 and at
-# 2.9 s when restarted from its own state at 5.5 s, pattern phase matched), while 4 starts cost 4x
-# a generation; what the issue checks is the 20 s replay from the campaign's own start. Speed band
-# 1.10-1.40 m/s (target 1.25 +- 0.15). Rerun the same command to continue. Seed 1701.
+# NOT the study's controller until the scale reaches 0: the hybrid teacher's campaign (reflexes
+# plus a 2-harmonic feedforward pattern). A continuous fade of the pattern (optimizer.fade_to /
+# fade_step / fade_below: the scale drops 0.005 after every generation whose best costs at most 27)
+# from one start on a 20 s horizon, from a 0.43-scale hybrid walk
+# (results/walk_stand10_cfade13_s043/best.yaml: 1.25-1.28 m/s from 5 s to 20 s). One start because
+# 4-start gaits were no more robust for it and cost 4x a generation. Speed band 1.10-1.40 m/s.
+# Its 0.42 step candidate is results/walk_stand20_cfade17_s042/ (20 s "walk" at 1.16 m/s), the
+# teacher the pure controller was taught to track. Rerun the same command to continue.
 name: walk_stand20_cfade17
 simulation:
   duration: 20.0

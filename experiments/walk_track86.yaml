@@ -1,10 +1,10 @@
-# Issue 6, session 32: THE STUDY'S CONTROLLER (pure reflex, constant gains, no pattern), the last
-# step from tracking to a gait. tools/track_shoot.py taught the pure controller to track the
-# 1.16 m/s hybrid walk (results/walk_stand20_cfade17_s042) from 6 of its states in 8 s windows,
-# hooves tracked too (run track85); its generation-242 best (results/walk_track86_start/init.yaml),
-# started from the source's state at 10.9 s (state.yaml, the tracker's start 5), walks 15.3 s at
-# 1.12 m/s before it falls. Here the usual objective takes over from that start: 20 s, speed band
-# 1.125-1.375 m/s (the issue's 10 % about 1.25 m/s), one nominal start.
+# THE STUDY'S CONTROLLER (pure reflex, constant gains, no pattern): the usual 20 s walking
+# objective, from one start, for the pure controller that learnt to track the hybrid teacher
+# (results/walk_stand20_cfade17_s042, 1.16 m/s) from 6 of its states over windows up to 8 s, hooves
+# included. That tracker (results/walk_track86_start/init.yaml), started from the teacher's state at
+# 10.9 s (results/walk_track86_start/state.yaml), walks 15.3 s at 1.12 m/s before it falls. Speed
+# band 1.125-1.375 m/s (10 % about 1.25 m/s). Produced results/walk_track86/: 20 s, but on a knife
+# edge (walk_track87.yaml makes it robust).
 #   reflexctl optimize walk_track86.yaml            (rerun with --resume ../runs/<run> to continue)
 name: walk_track86
 simulation:

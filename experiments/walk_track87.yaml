@@ -1,8 +1,7 @@
-# Issue 6, session 32: THE STUDY'S CONTROLLER, walk_track86's gait made robust. walk_track86's
-# generation-31 best (results/walk_track86/best.yaml: 20 s at 1.16 m/s, "pace") lives the 20 s in
-# only 4 of 10 replays with its parameters moved by N(0, 1e-8): a knife edge. Here every candidate
-# is rolled out from 4 starts (the nominal one and 3 perturbed, redrawn every generation), from
-# that best.
+# THE STUDY'S CONTROLLER, the published gait (results/walk_track87/): walk_track86's best
+# (results/walk_track86/best.yaml: 20 s at 1.16 m/s, "pace") lives the 20 s in only 4 of 10 replays
+# with its parameters moved by N(0, 1e-8): a knife edge. Here every candidate is rolled out from 4
+# starts (the nominal one and 3 perturbed, redrawn every generation), from that best.
 #   reflexctl optimize walk_track87.yaml            (rerun with --resume ../runs/<run> to continue)
 name: walk_track87
 simulation:
