@@ -49,7 +49,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import yaml
 
-from .measures import ANTIPHASE_SIGNALS
+from .costs.antiphase import ANTIPHASE_SIGNALS
 
 __all__ = [
     "DEFAULT_VARIANTS",

@@ -23,7 +23,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .measures import row_sum
+from .costs.base import row_sum
 
 MaintenanceSource = Literal["activation", "excitation"]
 

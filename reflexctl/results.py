@@ -19,12 +19,12 @@ from pathlib import Path
 
 import yaml
 
-from .measures import WEIGHT_KEYS
+from .costs import CORE_TERMS, SHAPING_TERMS
 
-BEST_MEASURES = WEIGHT_KEYS + ("mean_speed", "time_simulated")  # of each generation's best, in history.csv
+TERM_NAMES = CORE_TERMS + SHAPING_TERMS
+BEST_MEASURES = TERM_NAMES + ("mean_speed", "time_simulated")  # of each generation's best, in history.csv
 HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "mean", "sigma",
-                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "best_ff_gain", "validated",
-                   "wall_s", "evals_per_s")
+                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "wall_s", "evals_per_s")
 
 
 def atomic_write(path: str | Path, data: str | bytes) -> Path:
@@ -48,11 +48,14 @@ def read_yaml(path: str | Path) -> dict:
 
 
 def history_text(rows: list[dict]) -> str:
+    """history.csv text: a row per generation, only the columns some row has (HISTORY_COLUMNS order)."""
+    present = {k for r in rows for k in r}
+    columns = [k for k in HISTORY_COLUMNS if k in present] or list(HISTORY_COLUMNS[:6])
     buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=HISTORY_COLUMNS, lineterminator="\n")
+    w = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n")
     w.writeheader()
     for r in rows:
-        w.writerow({k: r.get(k, "") for k in HISTORY_COLUMNS})
+        w.writerow({k: r.get(k, "") for k in columns})
     return buf.getvalue()
 
 

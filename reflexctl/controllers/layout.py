@@ -1,12 +1,11 @@
-"""Delayed length/force reflex controller: pathways, named parameter layout, excitation.
+"""The controller's parameter vector: names, defaults, bounds, parameter and state files.
 
-Excitation of muscle i (the study's form, van Bijlert et al. 2024):
+A ``ReflexLayout`` maps an (N, P) parameter array to what the controllers read: the reflex
+gains of the study's law (``controllers.reflex``), the add-ons' parameters (feedforward
+pattern, gait-state swing gains) and the initial-state offsets. Parameters have names, so a
+parameter file is readable, diffable and can seed another campaign whose layout grew.
 
-    u_i = clip(C0_i + sum_j KF_ij F_j(t - d_j) + sum_j KL_ij L_j(t - d_j), 0, 1)
-
-F = normalised muscle force (-actuator_force / F0, passive force included), L = normalised
-fibre length (range0 + (actuator_length - lengthrange0) / L0), both read from MuJoCo's
-native delayed sensors (d_j = the sensed muscle's delay). Pathways:
+Pathways of the study's law (van Bijlert et al. 2024):
 
 - monosynaptic (j = i) for every muscle: KL >= 0 (always excitatory), KF either sign;
 - antagonistic (i != j, same side) for every ordered pair with opposite moment-arm signs
@@ -14,34 +13,15 @@ native delayed sensors (d_j = the sensed muscle's delay). Pathways:
 
 Optional length offset (``length_offset``): "free" uses KL (L - L0ref), "rectified" uses
 KL max(0, L - L0ref) with one L0ref per length pathway, as SCONE's MuscleReflex allows
-(L0ref in [0, 2]; C0, the excitation at L = L0ref, then in [-2, 2]). Only "rectified" adds to
-what the plain form can express: a stretch reflex that is silent below its threshold, which the
-plain form's C0 >= 0 cannot give (tools/rectify.py converts a plain controller exactly).
-
-Gait-state option (``gait_state=True``, NOT the study's controller): every muscle has a second
-set of monosynaptic parameters, ``<muscle>.swing.C0`` / ``.swing.KL`` / ``.swing.KF``, used
-while its limb is unloaded (vertical GRF at or below a contact threshold); the plain names
-act in stance; antagonistic pathways are the same in both phases. This is the stance/swing
-switching of SCONE's GaitStateController, simplified to two states, offered to reach a gait
-and bootstrap the pure form from it.
-
-Feedforward option (``feedforward_harmonics=K > 0``, NOT the study's controller): a periodic
-pattern is added to every muscle's reflex sum before the clip,
-``sum_k a_k cos(2 pi k f t + phi) + b_k sin(2 pi k f t + phi)`` with parameters
-``<muscle>.ff.a<k>`` / ``.ff.b<k>`` (excitation units) and one stride frequency ``ff.frequency``
-(Hz); phi = pi for right-side muscles, so that a symmetric layout's right limbs run half a
-stride behind the left ones (the left-right relation of the walk, trot, pace and tölt). Like
-SCONE's feedforward-plus-reflex controllers; offered to reach a walk at speed and bootstrap the
-pure form from it (tools/clone_reflexes.py).
+(L0ref in [0, 2]; C0, the excitation at L = L0ref, then in [-2, 2]).
 
 Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
-``<target>-<source>.KL`` / ``.KF`` (and ``.L0`` with a length offset). With
-``symmetric=True`` (default) left and right share one parameter and names drop the
-``l_``/``r_`` prefix; otherwise names keep it. Initial-state parameters (``init.*``):
-forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per
-joint and side, so that left and right can start in different phases), optionally initial
-joint angular velocities (``init.<joint>.vel``, rad/s, added to whatever the rollout's
-initial-state rules give that joint).
+``<target>-<source>.KL`` / ``.KF`` (and ``.L0`` with a length offset); the gait-state add-on's
+``<muscle>.swing.C0`` / ``.KL`` / ``.KF``; the feedforward add-on's ``ff.frequency`` (Hz) and
+``<muscle>.ff.a<k>`` / ``.ff.b<k>``. With ``symmetric=True`` (default) left and right share one
+parameter and names drop the ``l_``/``r_`` prefix. Initial-state parameters (``init.*``):
+forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per joint
+and side), optionally joint angular velocities (``init.<joint>.vel``, rad/s).
 
 Shapes: N = population, P = parameters, M = muscles.
 """
@@ -58,7 +38,7 @@ import yaml
 
 from horse_mjcf import LIMB_ORDER
 from horse_mjcf.info import moment_arms, stand_data
-from horse_mjcf.muscle_params import model_l0_f0
+from .reflex import ReflexGains
 
 LENGTH_OFFSETS = ("none", "free", "rectified")
 
@@ -80,39 +60,6 @@ class ParamSpec:
     std: float
     lower: float
     upper: float
-
-
-@dataclass(frozen=True)
-class ReflexGains:
-    """Per-simulation controller arrays: c0 (N, M); kf, kl, l0ref (N, M, M) [target, source]."""
-
-    c0: np.ndarray
-    kf: np.ndarray
-    kl: np.ndarray
-    l0ref: np.ndarray | None = None
-    rectified: bool = False
-
-
-@dataclass(frozen=True)
-class FeedforwardPattern:
-    """Periodic excitation of the feedforward option: frequency (N,) Hz, a and b (N, M, K)
-    cosine and sine coefficients of harmonics 1..K, phase (M,) rad (pi on the right side)."""
-
-    frequency: np.ndarray
-    a: np.ndarray
-    b: np.ndarray
-    phase: np.ndarray
-
-    def at(self, t: float) -> np.ndarray:
-        """(N, M) excitation added at time t (s), before the clip to [0, 1]."""
-        return self.at_angle(2 * np.pi * self.frequency[:, None] * t + self.phase[None, :])
-
-    def at_angle(self, angle: np.ndarray) -> np.ndarray:
-        """(N, M) excitation at each muscle's clock angle (N, M), rad (its side's phase included):
-        the clock's own angle is 2 pi f t + phase; a touchdown-reset pattern keeps one per limb."""
-        k = np.arange(1, self.a.shape[2] + 1)
-        ang = k[None, None, :] * np.asarray(angle, dtype=float)[:, :, None]
-        return (self.a * np.cos(ang) + self.b * np.sin(ang)).sum(axis=2)
 
 
 @dataclass
@@ -157,14 +104,7 @@ class ReflexLayout:
     feedforward_harmonics: int = 0
     feedforward_scale: float = 1.0  # multiplies the pattern; 0 gives exactly the pure controller
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
-    feedforward_fore_scale: float = 1.0  # further factor on the forelimb muscles' pattern
-    feedforward_hind_scale: float = 1.0  # ... and on the hindlimb muscles'
-    feedforward_gain_std: float | None = None  # not None: an ff.gain parameter (per row) multiplies the pattern
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
-    feedforward_reset: float = 0.0  # 0..1: how far each limb's clock is pulled to ff.td_fore / ff.td_hind at a touchdown
-    feedforward_reset_after: float = 0.0  # s: touchdowns before this time leave the clocks alone
-    feedforward_pll: float = 0.0  # 1/s: how fast each limb's clock is pulled to its hoof's own phase (0: off)
-    feedforward_pll_after: float = 0.0  # s: the pull starts at this time
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -175,11 +115,8 @@ class ReflexLayout:
                    forward_speed: float = 0.0, pitch: float = 0.0,
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
                    joint_velocities: dict | None = None, gait_state: bool = False,
-                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
-                   feedforward_fore_scale: float = 1.0, feedforward_hind_scale: float = 1.0,
-                   feedforward_gain_std: float | None = None, feedforward_reset: float = 0.0,
-                   feedforward_reset_after: float = 0.0, feedforward_pll: float = 0.0,
-                   feedforward_pll_after: float = 0.0) -> "ReflexLayout":
+                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0) -> "ReflexLayout":
+        """The layout of a model's muscles; options as the campaign's controller section."""
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
         muscles = tuple(model.actuator(i).name for i in range(model.nu))
@@ -187,20 +124,8 @@ class ReflexLayout:
         limb_joints = tuple(model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_"))
         if int(feedforward_harmonics) != feedforward_harmonics or feedforward_harmonics < 0:
             raise ValueError(f"feedforward_harmonics must be a whole number >= 0, got {feedforward_harmonics!r}")
-        for key, value in (("feedforward_scale", feedforward_scale), ("feedforward_fore_scale", feedforward_fore_scale),
-                           ("feedforward_hind_scale", feedforward_hind_scale)):
-            if not value >= 0:
-                raise ValueError(f"{key} must be >= 0, got {value!r}")
-        if not 0.0 <= feedforward_reset <= 1.0:
-            raise ValueError(f"feedforward_reset must be in [0, 1], got {feedforward_reset!r}")
-        if feedforward_reset and not feedforward_harmonics:
-            raise ValueError("feedforward_reset needs feedforward_harmonics > 0 (there is no pattern to reset)")
-        if not feedforward_pll >= 0:
-            raise ValueError(f"feedforward_pll must be >= 0, got {feedforward_pll!r}")
-        if feedforward_pll and not feedforward_harmonics:
-            raise ValueError("feedforward_pll needs feedforward_harmonics > 0 (there is no pattern to time)")
-        if feedforward_pll and feedforward_reset:
-            raise ValueError("feedforward_pll and feedforward_reset are two ways of timing the pattern: use one")
+        if not feedforward_scale >= 0:
+            raise ValueError(f"feedforward_scale must be >= 0, got {feedforward_scale!r}")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -211,10 +136,7 @@ class ReflexLayout:
         layout = cls(muscles, pathways, (), symmetric, length_offset,
                      limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
-                     muscle_limbs(model), float(feedforward_fore_scale), float(feedforward_hind_scale),
-                     None if feedforward_gain_std is None or not feedforward_harmonics else float(feedforward_gain_std),
-                     fixed, float(feedforward_reset), float(feedforward_reset_after), float(feedforward_pll),
-                     float(feedforward_pll_after))
+                     muscle_limbs(model), fixed)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {}))
         layout._finish()
@@ -250,15 +172,6 @@ class ReflexLayout:
                 add(f"{p}.swing.KF", 0.0, 0.1, -5.0, 5.0)
         if self.feedforward_harmonics:
             add("ff.frequency", 0.9, 0.1, 0.3, 3.0)  # Hz: a horse's walk strides at ~0.8-1 Hz
-            if self.feedforward_gain_std is not None:
-                add("ff.gain", 1.0, self.feedforward_gain_std, 0.0, 2.0)  # x the whole pattern
-            if self.feedforward_reset:  # rad: a limb's own clock angle just after its touchdown
-                add("ff.td_fore", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
-                add("ff.td_hind", 0.0, 0.2, -2 * np.pi, 4 * np.pi)
-            if self.feedforward_pll:  # the hoof-phase estimate's centre (m) and offset (rad) per girdle
-                for girdle in ("fore", "hind"):
-                    add(f"ff.pll_x_{girdle}", 0.0, 0.02, -1.0, 1.0)
-                    add(f"ff.pll_phase_{girdle}", 0.0, 0.1, -4 * np.pi, 4 * np.pi)
             for m in self.muscle_names:
                 for k in range(1, self.feedforward_harmonics + 1):
                     add(f"{self._pname(m)}.ff.a{k}", 0.0, 0.1, -1.0, 1.0)
@@ -377,52 +290,17 @@ class ReflexLayout:
             mats[kind] = a
         return ReflexGains(c0, mats["KF"], mats["KL"], mats.get("L0"), self.length_offset == "rectified")
 
-    def feedforward_factors(self) -> np.ndarray:
-        """(M,) factor on each muscle's pattern: feedforward_scale x the fore or hind scale of its limb."""
-        fore = np.array([LIMB_ORDER[k].endswith("F") for k in self.muscle_limb], dtype=bool)
-        girdle = np.where(fore, self.feedforward_fore_scale, self.feedforward_hind_scale)
-        return self.feedforward_scale * girdle
-
-    def feedforward(self, params: np.ndarray) -> "FeedforwardPattern | None":
-        """The (N, P) rows' periodic patterns (x feedforward_factors, x each row's ``ff.gain`` when the
-        layout has one), or None for a layout without the option or with every factor 0 (the pure
-        controller then, bit for bit)."""
-        K = self.feedforward_harmonics
-        factors = self.feedforward_factors() if K else None
-        if not K or not factors.any():
-            return None
+    def pattern_coefficients(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The feedforward add-on's (N, M, K) cosine and sine coefficients a, b of harmonics 1..K."""
         x = np.atleast_2d(np.asarray(params, dtype=float))
-        idx = lambda c, k: [self._index[f"{self._pname(m)}.ff.{c}{k}"] for m in self.muscle_names]
+        K = self.feedforward_harmonics
+        idx = lambda c, k: [self._index[f"{self._pname(m)}.ff.{c}{k}"] for m in self.muscle_names]  # noqa: E731
         a = np.stack([x[:, idx("a", k)] for k in range(1, K + 1)], axis=2)
         b = np.stack([x[:, idx("b", k)] for k in range(1, K + 1)], axis=2)
-        phase = np.array([np.pi if m.startswith("r_") else 0.0 for m in self.muscle_names])
-        if (factors != 1.0).any():
-            a, b = a * factors[None, :, None], b * factors[None, :, None]
-        if self.feedforward_gain_std is not None:
-            gain = x[:, self._index["ff.gain"]][:, None, None]
-            a, b = a * gain, b * gain
-        return FeedforwardPattern(x[:, self._index["ff.frequency"]].copy(), a, b, phase)
-
-    def touchdown_angles(self, params: np.ndarray) -> np.ndarray:
-        """(N, 4) clock angle, rad, each limb (LIMB_ORDER) restarts from at a touchdown under
-        feedforward_reset: ff.td_fore / ff.td_hind, the same on both sides (a clocked walk's
-        right limbs land half a stride after the left at the same angle of their own clock,
-        which runs pi behind)."""
-        x = np.atleast_2d(np.asarray(params, dtype=float))
-        fore, hind = x[:, self._index["ff.td_fore"]], x[:, self._index["ff.td_hind"]]
-        return np.stack([fore if limb.endswith("F") else hind for limb in LIMB_ORDER], axis=1)
-
-    def pll_parameters(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """((N, 4) hoof-phase centre, m, (N, 4) phase offset, rad) of each limb (LIMB_ORDER) under
-        feedforward_pll: ff.pll_x_fore / _hind and ff.pll_phase_fore / _hind, shared by both sides."""
-        x = np.atleast_2d(np.asarray(params, dtype=float))
-        col = lambda name: x[:, self._index[name]]  # noqa: E731
-        fore = [limb.endswith("F") for limb in LIMB_ORDER]
-        centre = np.stack([col("ff.pll_x_fore") if f else col("ff.pll_x_hind") for f in fore], axis=1)
-        shift = np.stack([col("ff.pll_phase_fore") if f else col("ff.pll_phase_hind") for f in fore], axis=1)
-        return centre, shift
+        return a, b
 
     def initial_state(self, params: np.ndarray) -> InitialState:
+        """The (N, P) rows' initial-state offsets (fixed values where init.* are not parameters)."""
         x = np.atleast_2d(np.asarray(params, dtype=float))
         n = x.shape[0]
 
@@ -498,7 +376,7 @@ def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray
     """(qpos (nq,), qvel (nv,), act (M,) or None) from a state YAML: ``qpos`` and ``qvel`` mappings
     joint name -> rad or m (rad/s, m/s), every 1-DoF joint of the model named in both, and
     optionally ``act``: muscle (actuator) name -> activation in [0, 1], every muscle named
-    (tools/save_state.py writes all three). Without ``act`` a rollout's activations start from the
+    (``reflexctl save-state`` writes all three). Without ``act`` a rollout's activations start from the
     controller's own excitation, which a state taken in mid-gait does not match. Raises
     ParameterFileError naming the file, the field and the reason."""
     path = Path(path)
@@ -594,122 +472,21 @@ def antagonistic_pairs(model: mujoco.MjModel, min_arm: float = 1e-3) -> tuple:
     return tuple(pairs)
 
 
-@dataclass(frozen=True)
-class SensorMap:
-    """Where the delayed length/force sensors of each muscle sit in sensordata, and scalings."""
-
-    len_adr: np.ndarray  # (M,)
-    frc_adr: np.ndarray  # (M,)
-    lr0: np.ndarray  # (M,) m
-    l0: np.ndarray  # (M,) m
-    range0: np.ndarray  # (M,)
-    f0: np.ndarray  # (M,) N
-
-    @classmethod
-    def from_model(cls, model: mujoco.MjModel) -> "SensorMap":
-        names = [model.actuator(i).name for i in range(model.nu)]
-        len_adr = np.array([model.sensor_adr[model.sensor(f"{n}_len_delayed").id] for n in names])
-        frc_adr = np.array([model.sensor_adr[model.sensor(f"{n}_frc_delayed").id] for n in names])
-        l0, f0 = model_l0_f0(model)
-        return cls(len_adr, frc_adr, model.actuator_lengthrange[:, 0].copy(), l0,
-                   model.actuator_gainprm[:, 0].copy(), f0)
-
-    def signals(self, sensordata: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(N, nsensordata) -> delayed normalised force F (N, M) and fibre length L (N, M)."""
-        F = sensordata[:, self._frc] * self._neg_inv_f0
-        L = (sensordata[:, self._len] - self.lr0) * self._inv_l0 + self.range0
-        return F, L
-
-    def __post_init__(self):
-        # contiguous sensor blocks (as the generator writes them) read as slices, not gathers
-        def block(adr):
-            return slice(int(adr[0]), int(adr[0]) + len(adr)) if np.array_equal(adr, adr[0] + np.arange(len(adr))) else adr
-
-        object.__setattr__(self, "_frc", block(self.frc_adr))
-        object.__setattr__(self, "_len", block(self.len_adr))
-        object.__setattr__(self, "_neg_inv_f0", -1.0 / self.f0)
-        object.__setattr__(self, "_inv_l0", 1.0 / self.l0)
-
-    def fibre_length(self, length: np.ndarray) -> np.ndarray:
-        """Undelayed actuator_length (N, M) m -> normalised fibre length (N, M)."""
-        return (length - self.lr0) * self._inv_l0 + self.range0
 
 
-@dataclass(frozen=True)
-class SparseGains:
-    """ReflexGains restricted to a fixed pathway list, for the per-step hot loop.
+def layout_from_campaign(campaign, model: mujoco.MjModel | None = None) -> ReflexLayout:
+    """The layout of a campaign's controller section (and its initial-state section, whose
+    speed, pitch and joint offsets are the init.* parameters' means or fixed values)."""
+    import horse_mjcf  # noqa: PLC0415  (only to load the variant when no model is given)
 
-    source (K,) and starts (M,) index pathways sorted by target; kf, kl, l0ref are (N, K).
-    The pathway list comes from the layout (never from the gain values), so a row's result
-    does not depend on what else is in the batch.
-    """
-
-    c0: np.ndarray
-    kf: np.ndarray
-    kl: np.ndarray
-    l0ref: np.ndarray | None
-    rectified: bool
-    source: np.ndarray
-    starts: np.ndarray
-
-    @classmethod
-    def from_dense(cls, gains: ReflexGains, mask: np.ndarray) -> "SparseGains":
-        """mask (M, M) bool [target, source]: the pathways; every target needs one (its own)."""
-        target, source = np.nonzero(mask)  # row-major: sorted by target
-        starts = np.searchsorted(target, np.arange(mask.shape[0]))
-        if len(np.unique(target)) != mask.shape[0]:
-            raise ValueError("every muscle needs at least one pathway (its monosynaptic one)")
-        pick = lambda a: None if a is None else np.ascontiguousarray(a[:, target, source])
-        return cls(gains.c0, pick(gains.kf), pick(gains.kl), pick(gains.l0ref), gains.rectified, source, starts)
-
-    def __post_init__(self):
-        # fused form: per target, its force terms then its length terms, over [F | L] columns
-        M, K = len(self.starts), len(self.source)
-        ends = np.append(self.starts[1:], K)
-        order, src2, starts2 = [], [], []
-        for t in range(M):
-            ks = np.arange(self.starts[t], ends[t])
-            starts2.append(len(order))
-            order.extend(ks)
-            order.extend(ks + K)
-            src2.extend(self.source[ks])
-            src2.extend(self.source[ks] + M)
-        both = np.concatenate([self.kf, self.kl], axis=1)
-        object.__setattr__(self, "kfl", np.ascontiguousarray(both[:, order]))
-        object.__setattr__(self, "source2", np.array(src2))
-        object.__setattr__(self, "starts2", np.array(starts2))
-
-
-def excitation(gains: ReflexGains | SparseGains, F: np.ndarray, L: np.ndarray,
-               bias: np.ndarray | None = None) -> np.ndarray:
-    """u (N, M) = clip(C0 + KF F + KL L [+ bias], 0, 1), with the optional length offset.
-
-    bias (N, M): added before the clip (the feedforward option's pattern); None adds nothing.
-
-    Row-wise products and sums (not BLAS matmul) so that every simulation's result is
-    bit-identical whatever the batch size or composition. SparseGains give the same law
-    summed over the pathway list only (rounding may differ from the dense form).
-    """
-    if isinstance(gains, SparseGains):
-        if gains.l0ref is None:
-            FL = np.concatenate([F, L], axis=1)[:, gains.source2]
-            contrib = gains.kfl * FL
-            return _clip(gains.c0 + np.add.reduceat(contrib, gains.starts2, axis=1), bias)
-        Ls = L[:, gains.source] - gains.l0ref
-        if gains.rectified:
-            Ls = np.maximum(Ls, 0.0)
-        contrib = gains.kf * F[:, gains.source] + gains.kl * Ls
-        return _clip(gains.c0 + np.add.reduceat(contrib, gains.starts, axis=1), bias)
-    u = gains.c0 + (gains.kf * F[:, None, :]).sum(-1)
-    if gains.l0ref is None:
-        u = u + (gains.kl * L[:, None, :]).sum(-1)
-    else:
-        dl = L[:, None, :] - gains.l0ref
-        if gains.rectified:
-            dl = np.maximum(dl, 0.0)
-        u = u + (gains.kl * dl).sum(-1)
-    return _clip(u, bias)
-
-
-def _clip(u: np.ndarray, bias: np.ndarray | None) -> np.ndarray:
-    return np.clip(u if bias is None else u + bias, 0.0, 1.0)
+    c = campaign.controller
+    init = campaign.simulation.initial_state
+    model = model if model is not None else horse_mjcf.load(campaign.model.variant)
+    return ReflexLayout.from_model(model, symmetric=c.symmetric, antagonistic=c.antagonistic,
+                                   length_offset=c.length_offset, optimize_initial_state=c.optimize_initial_state,
+                                   forward_speed=init.forward_speed, pitch=init.pitch,
+                                   joint_offsets=dict(init.joint_offsets),
+                                   optimize_initial_velocities=c.optimize_initial_velocities,
+                                   joint_velocities=dict(init.joint_velocities), gait_state=c.gait_state,
+                                   feedforward_harmonics=c.feedforward_harmonics,
+                                   feedforward_scale=c.feedforward_scale)

@@ -1,0 +1,46 @@
+"""joint_limit (core, the study's): time mean of the joint-limit torque, N m s per s.
+
+Every limb joint has a one-sided restoring torque beyond its range (the model's ``<joint>_limit``
+tendon springs); the term is the integral over the time alive of sum_j |tau_j| / duration, so a
+gait that leans on its limits pays for it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register, row_sum
+
+
+def joint_limit_torque(q: ArrayLike, lower: ArrayLike, upper: ArrayLike, stiffness: float = 500.0) -> np.ndarray:
+    """(N, J) one-sided restoring torque, N m, of angles q (N, J) rad beyond [lower, upper] (J,):
+    -stiffness (N m/rad) x (q - clip(q, lower, upper))."""
+    q = np.asarray(q, dtype=float)
+    lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
+    if np.any(lower > upper):
+        raise ValueError("lower must be <= upper for every joint")
+    return -stiffness * (q - np.clip(q, lower, upper))
+
+
+class LimitMeter(Meter):
+    def __init__(self, info: RolloutInfo, threshold: float = 0.0) -> None:
+        self.threshold = threshold  # N m below which limit torque is free
+        self.integral = np.zeros(info.n)  # N m s
+
+    def sample(self, s: Sample) -> None:
+        excess = row_sum(np.maximum(0.0, np.abs(s.limit_torque) - self.threshold))
+        self.integral += np.where(s.alive, excess * s.dt, 0.0)
+
+    def finish(self, end: RolloutEnd) -> np.ndarray:
+        return self.integral / end.duration
+
+
+@register
+class JointLimit(CostTerm):
+    __doc__ = __doc__
+    name, core = "joint_limit", True
+
+    def meter(self, info: RolloutInfo) -> Meter:
+        return LimitMeter(info)

@@ -1,0 +1,139 @@
+"""Running campaigns: single runs, sweeps and seeds, and pipelines of stages.
+
+``run_campaign`` runs every (seed x sweep value) run of a campaign in order, each sweep stage
+from the previous stage's best. ``run_pipeline`` runs a pipeline file's stages (each a campaign
+file) in order, each from the previous stage's best: a staged curriculum such as tracking a
+teacher over growing windows and then walking alone. Running the same command again continues
+where it stopped: finished runs return at once, an interrupted one resumes from its checkpoint.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import yaml
+
+from .search import Optimization, SearchState, stop_requested
+
+
+def run_to(opt: Optimization, generations: int | None = None) -> SearchState:
+    """Run (or resume) one optimisation; an explicit ``generations`` larger than a finished run's
+    count continues it to that many (a finished checkpoint otherwise returns at once)."""
+    st = opt.run()
+    if generations is not None and st.stop == "max generations" and st.generation < generations:
+        st = opt.run(max_generations=generations)
+    return st
+
+
+def _announce(opt: Optimization, name: str) -> None:
+    done = opt.checkpoint_generation()
+    if done is not None:
+        print(f"{name}: resuming from generation {done} ({opt.dir})", file=sys.stderr)
+    for note in opt.start.notes:
+        print(note, file=sys.stderr)
+
+
+def run_campaign(campaign, *, workers: int | None = None, out: Path | None = None, generations: int | None = None,
+                 resume: Path | None = None, progress: bool = True, backend: str = "local") -> list[Path]:
+    """Run every (sweep value x seed) run of a campaign; a sweep continues from the previous best.
+    Returns the run folders."""
+    base = Path(out) if out is not None else campaign.output
+    if generations is not None:
+        campaign = campaign.with_value("optimizer.max_generations", generations)
+    runs = campaign.expand_runs()
+    dirs = []
+    previous_best: dict[int, Path] = {}
+    missed: set[int] = set()  # seeds whose sequence stopped at a stage short of the target
+    for name, c in runs:
+        run_dir = Path(resume) if resume is not None and len(runs) == 1 else base / name
+        seed = c.optimizer.seed
+        if seed in missed:
+            continue
+        if campaign.sweep is not None and seed in previous_best:
+            c = c.with_value("controller.init_file", str(previous_best[seed]))
+            c = c.with_value("controller.init_use", "best")
+        opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
+        _announce(opt, name)
+        st = run_to(opt, generations)
+        if (run_dir / "best.yaml").exists():
+            previous_best[seed] = run_dir / "best.yaml"
+        dirs.append(run_dir)
+        if stop_requested():
+            break
+        print(f"{name}: {st.stop or 'stopped'} after {st.generation} generations, best {st.best_cost:.4g}",
+              file=sys.stderr)
+        target = c.optimizer.target_fitness
+        if campaign.sweep is not None and campaign.sweep.stop_unless_target and not st.best_cost <= target:
+            missed.add(seed)
+            print(f"{name}: best {st.best_cost:.4g} did not reach optimizer.target_fitness {target:g}; "
+                  f"the sweep stops here for seed {seed} (sweep.stop_unless_target; rerun with a larger "
+                  f"--generations to continue this stage)", file=sys.stderr)
+    return dirs
+
+
+def is_pipeline(path: str | Path) -> bool:
+    """Whether a YAML file is a pipeline (a mapping with ``stages``) rather than a campaign."""
+    try:
+        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return False
+    return isinstance(doc, dict) and "stages" in doc
+
+
+def load_pipeline(path: str | Path, load) -> tuple[str, list]:
+    """(name, [Campaign, ...]) of a pipeline file: ``name`` and ``stages``, a list of
+    ``{campaign: FILE}`` (relative to the pipeline file). ``load`` loads one campaign file
+    (raising ConfigError); a bad pipeline raises ConfigError naming the file and field."""
+    from ..config import ConfigError  # noqa: PLC0415
+
+    path = Path(path)
+    doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    problems = []
+    name = doc.get("name")
+    if not isinstance(name, str) or not name:
+        problems.append(("name", "required: a run-folder name"))
+    stages = doc.get("stages")
+    if not isinstance(stages, list) or not stages:
+        problems.append(("stages", "required: a non-empty list of {campaign: FILE}"))
+        stages = []
+    unknown = sorted(set(doc) - {"name", "stages", "output"})
+    for k in unknown:
+        problems.append((k, "unknown key (known: name, stages, output)"))
+    campaigns = []
+    for i, st in enumerate(stages):
+        if not isinstance(st, dict) or set(st) != {"campaign"} or not isinstance(st["campaign"], str):
+            problems.append((f"stages[{i}]", "must be a mapping {campaign: FILE}"))
+            continue
+        file = (path.parent / st["campaign"]).resolve()
+        if not file.is_file():
+            problems.append((f"stages[{i}].campaign", f"no such file: {file}"))
+            continue
+        try:
+            campaigns.append(load(file))
+        except ConfigError as err:
+            problems.extend((f"stages[{i}] ({e[0]}: {e[1]})", e[2]) for e in err.errors)
+    if problems:
+        raise ConfigError(str(path), problems[0][0], problems[0][1], *problems[1:])
+    return name, campaigns
+
+
+def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None = None, progress: bool = True,
+                 backend: str = "local") -> list[Path]:
+    """Run the stages in order under out/name/, each from the previous stage's best; returns the
+    stage folders run so far."""
+    dirs, previous = [], None
+    for i, c in enumerate(campaigns):
+        if previous is not None:
+            c = c.with_value("controller.init_file", str(previous)).with_value("controller.init_use", "best")
+        run_dir = Path(out) / name / f"{i + 1:02d}_{c.name}"
+        opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
+        _announce(opt, f"{name} stage {i + 1}/{len(campaigns)} ({c.name})")
+        st = run_to(opt)
+        dirs.append(run_dir)
+        if stop_requested():
+            break
+        print(f"{name} stage {i + 1}/{len(campaigns)} ({c.name}): {st.stop or 'stopped'} after {st.generation} "
+              f"generations, best {st.best_cost:.4g}", file=sys.stderr)
+        previous = run_dir / "best.yaml"
+    return dirs
