@@ -16,7 +16,9 @@ from reflexctl.reflex import ReflexLayout, excitation, read_parameter_file
 from reflexctl.rollout import _Worker
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RESULT = os.path.join(ROOT, "experiments", "results", "walk_sup_st20")
+RESULTS = os.path.join(ROOT, "experiments", "results")
+RESULT = os.path.join(RESULTS, "walk_track87")  # the pure gait: from a mid-walk state, init.* != 0
+HYBRID = os.path.join(RESULTS, "walk_stand20_cfade17_s042")  # the teacher: 2 harmonics, scale 0.42
 TOOL = [sys.executable, os.path.join(ROOT, "tools", "clone_reflexes.py")]
 
 
@@ -201,8 +203,6 @@ def test_clone_of_a_feedforward_controller_fits_the_pattern(tmp_path):
     assert proc.returncode == 2 and "controller.feedforward_harmonics" in proc.stderr and not bad.exists()
 
 
-HYBRID = os.path.join(ROOT, "experiments", "results", "walk_stand10_fade_s065")  # 2 harmonics, scale 0.65
-
 
 def _hybrid_target(tmp_path, name="target.yaml", **controller):
     c = _campaign(os.path.join(HYBRID, "campaign.yaml")).to_dict()
@@ -228,8 +228,8 @@ def test_clone_into_a_smaller_pattern_absorbs_the_part_it_loses(tmp_path):
     assert proc.returncode == 0, proc.stderr
     for limb, fit in yaml.safe_load(same.read_text())["clone"]["fit"].items():
         assert fit["rms"] < 2e-3 and fit["r2"] > 0.999, (limb, fit)
-    target = _hybrid_target(tmp_path, "s04_target.yaml", feedforward_scale=0.4)
-    out = tmp_path / "s04.yaml"
+    target = _hybrid_target(tmp_path, "s025_target.yaml", feedforward_scale=0.25)
+    out = tmp_path / "s025.yaml"
     proc = _clone(tmp_path, HYBRID, target, str(out), "--start", "0.5", "--end", "1.5")
     assert proc.returncode == 0, proc.stderr
     src = read_parameter_file(os.path.join(HYBRID, "best.yaml"))
@@ -264,11 +264,11 @@ def test_clone_into_a_smaller_pattern_absorbs_the_part_it_loses(tmp_path):
     assert not (tmp_path / "bad.yaml").exists() and not (tmp_path / "st.yaml").exists()
 
 
-MID_WALK = os.path.join(ROOT, "experiments", "results", "walk_snap_fade53_start")  # rectified, 0.13, from a state
+MID_WALK = os.path.join(ROOT, "tests", "fixtures", "walk_snap_fade53_start")  # rectified, 0.13, from a state
 
 
 def _mid_walk_target(tmp_path, name, **controller):
-    c = _campaign(os.path.join(ROOT, "experiments", "walk_snap_fade53.yaml")).to_dict()
+    c = _campaign(os.path.join(MID_WALK, "campaign.yaml")).to_dict()
     c["controller"].update(init_file=None, **controller)
     path = tmp_path / name
     path.write_text(yaml.safe_dump(c))
@@ -314,7 +314,7 @@ def test_clone_from_the_source_state_keeps_its_start(tmp_path):
     started it 2-17 mrad / mrad/s off, which the fragile walks of a fade do not survive."""
     from reflexctl.cli import evaluate_file
 
-    res = os.path.join(ROOT, "experiments", "results", "walk_snap_cfade62_s0075v")  # init.* != 0, from a state
+    res = RESULT  # init.* != 0, from a state
     src, src_c = os.path.join(res, "best.yaml"), os.path.join(res, "campaign.yaml")
     c = _campaign(src_c).to_dict()
     c["controller"]["init_file"] = None
@@ -368,7 +368,7 @@ def test_clone_into_a_campaign_that_names_the_files_it_writes(tmp_path):
     assert proc.returncode == 0, proc.stderr
     doc = yaml.safe_load((tmp_path / "clone.yaml").read_text())["parameters"]
     assert doc["init.l_wrist"] == 0.0 and doc["init.forward_speed"] == 0.0
-    metrics, _, _ = evaluate_file(str(tmp_path / "clone.yaml"), str(camp), 0.3, record=False)
+    metrics, _, _ = evaluate_file(str(tmp_path / "clone.yaml"), str(camp), 0.6, record=False)
     assert metrics["missing_parameters"] == 0 and not metrics["fell"]
     # dataset aggregation: the clone of a pure controller lives its window at once, so one round
     proc = _clone(tmp_path, RESULT, str(camp), str(tmp_path / "dag.yaml"), "--start", "1", "--end", "2",

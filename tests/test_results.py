@@ -1,6 +1,5 @@
-"""Committed results still do what they were committed for (issue 6 stages)."""
+"""Committed results still do what they were kept for."""
 
-import json
 from pathlib import Path
 
 import pytest
@@ -9,12 +8,6 @@ import yaml
 from reflexctl.cli import evaluate_file
 
 RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
-
-# A committed 20 s walk replayed on another CPU scores the same walk but not the same bits: its
-# rounding differs (SIMD paths of MuJoCo and numpy) and a chaotic 20 s gait amplifies that. Measured:
-# walk_stand10_robust_best's cost 23.87795 (committed) vs 23.87707 on an AMD EPYC without AVX-512
-# (relative 3.7e-5). Bit-exact determinism on one machine is tested in test_rollout/test_optimize.
-SAME_WALK_REL = 1e-3
 
 
 def test_committed_standing_controller_stands_5_s_upright():
@@ -28,11 +21,11 @@ def test_committed_standing_controller_stands_5_s_upright():
     assert metrics["terms"]["alternation"] == 1.0  # all four hooves down: no limb alone in its girdle
 
 
-PURE_GAIT = "walk_track87"  # issue 6's gait: the study's controller, no pattern, no gait state
+PURE_GAIT = "walk_track87"  # the published gait: the study's controller, no pattern, no gait state
 
 
 def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
-    """Issue 6's proof (session 32): the study's controller (constant gains and offsets, no
+    """The published gait: the study's controller (constant gains and offsets, no
     feedforward pattern, no gait state) replayed from its committed start for 20 s: no fall, mean
     speed within 10 % of its 1.25 m/s target, >= 12 strides per limb, and footfalls the classifier
     names (a lateral-couplet "pace" at ~1.14 m/s, not "irregular")."""
@@ -62,3 +55,11 @@ def _hybrid_walks_20_s(name: str, scale: float, speed: tuple, strides: int) -> d
     return metrics
 
 
+
+
+def test_hybrid_teacher_walks_20_s_with_its_pattern_at_042():
+    """walk_stand20_cfade17_s042 (NOT the study's controller: reflexes plus the feedforward pattern
+    at 0.42 of its size), the walk the pure controller was taught to track, walks 20 s from its own
+    start: no fall, a "walk" at ~1.16 m/s with >= 12 strides per limb, the pattern present."""
+    metrics = _hybrid_walks_20_s("walk_stand20_cfade17_s042", 0.42, (1.10, 1.22), 12)
+    assert metrics["terms"]["feedforward"] > 0.1

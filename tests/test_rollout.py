@@ -279,8 +279,7 @@ def test_initial_joint_velocities_are_parameters():
 
 def test_fixed_initial_state_applies_without_optimize_initial_state():
     """With optimize_initial_state off, the campaign's forward speed, pitch and joint offsets
-    still set the start (held fixed, no init.* parameters); before session 4 they were
-    silently dropped and every such rollout started from 'stand' at rest."""
+    still set the start (held fixed, no init.* parameters), not 'stand' at rest."""
     m = build_model(SETTINGS)
     fixed = ReflexLayout.from_model(m, optimize_initial_state=False, forward_speed=0.8, pitch=0.05,
                                     joint_offsets={"l_elbow": -0.3})
@@ -478,7 +477,7 @@ def test_a_level_grade_is_the_plain_rollout_and_a_slope_pushes_downhill(layout, 
 def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     """Rows that fell are left out of the physics while others live (the default, step_dead None)
     with every cost, term, fall and time alive bit for bit what stepping them on gives: here a
-    committed 20 s walk (hybrid, rect41 at 0.21) for 3 s with every shaping term on, beside
+    committed 20 s walk (the hybrid teacher, pattern at 0.42) for 3 s with its shaping terms on, beside
     copies of it moved far enough to fall at different times."""
     import os
 
@@ -486,12 +485,12 @@ def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     from reflexctl.optimize import layout_from_campaign, settings_from_campaign
     from reflexctl.reflex import read_parameter_file
 
-    walk = os.path.join(os.path.dirname(__file__), "..", "experiments", "results", "walk_stand20_rect41_g17")
+    walk = os.path.join(os.path.dirname(__file__), "..", "experiments", "results", "walk_stand20_cfade17_s042")
     c = load_campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 3.0)
     lay = layout_from_campaign(c)
     x, missing, _ = lay.from_dict(read_parameter_file(os.path.join(walk, "best.yaml")))
     assert not missing
-    rng = np.random.default_rng(3)
+    rng = np.random.default_rng(4)
     spread = np.array([0.2, 0.5, 1.0, 2.0])[:, None] * lay.std()  # x the layout's default spreads
     rows = lay.clip(np.vstack([x, x + spread * rng.standard_normal((4, lay.size))]))
     w = _Worker(settings_from_campaign(c), lay)

@@ -41,7 +41,6 @@ measures:
     effort: 0.0
     stepping: 0.0
     alternation: 0.0
-    periodicity: 0.0
   effort_exponent: 2
   slow_twitch: 0.5
   basal_rate: 1.51
@@ -50,11 +49,6 @@ measures:
   min_advance: 0.2
   step_needs_support: true
   alternation_fraction: 0.3
-  periodicity_min_lag: 0.25
-  periodicity_max_lag: 1.0
-  periodicity_start: 1.0
-  periodicity_scale: 0.2
-  periodicity_mirror: true
 optimizer:
   population: null
   diagonal: false

@@ -26,13 +26,6 @@ simulation:
     min_com_height: 0.85
     max_pitch: 0.7
     height_reference: stand
-  assist:
-    height_stiffness: 0.0
-    height_damping: 0.0
-    pitch_stiffness: 0.0
-    pitch_damping: 0.0
-    max_force: 1.0
-    max_torque: 1.0
 controller:
   symmetric: true
   antagonistic: true
@@ -49,8 +42,6 @@ controller:
   gait_state: false
   feedforward_harmonics: 2
   feedforward_scale: 0.42
-  feedforward_fore_scale: 1.0
-  feedforward_hind_scale: 1.0
 measures:
   target_speed: 1.25
   speed_tolerance: 0.15
@@ -61,12 +52,8 @@ measures:
     effort: 0.0
     stepping: 50.0
     alternation: 30.0
-    periodicity: 0.0
-    assist: 0.0
     antiphase: 50.0
     feedforward: 0.0
-    pitch: 0.0
-    split: 0.0
   effort_exponent: 2
   slow_twitch: 0.5
   basal_rate: 1.51
@@ -75,17 +62,9 @@ measures:
   min_advance: 0.1
   step_needs_support: true
   alternation_fraction: 0.3
-  periodicity_min_lag: 0.25
-  periodicity_max_lag: 1.0
-  periodicity_start: 1.0
-  periodicity_scale: 0.2
-  periodicity_mirror: true
   antiphase_start: 1.0
   antiphase_signal: velocity
   antiphase_floor: 0.05
-  split_start: 1.0
-  split_floor: 1.0e-06
-  split_target: 0.3
   speed_from: support
 optimizer:
   population: null
@@ -105,7 +84,6 @@ optimizer:
   fade_to: 0.0
   fade_step: 0.005
   fade_below: 27.0
-  fade_margin: 0.0
 workers: null
 output: ../../../runs
 sweep: null

@@ -19,13 +19,6 @@ simulation:
     min_com_height: 0.85
     max_pitch: 0.7
     height_reference: stand
-  assist:
-    height_stiffness: 0.0
-    height_damping: 0.0
-    pitch_stiffness: 0.0
-    pitch_damping: 0.0
-    max_force: 1.0
-    max_torque: 1.0
 controller:
   symmetric: true
   antagonistic: true
@@ -42,14 +35,6 @@ controller:
   gait_state: false
   feedforward_harmonics: 0
   feedforward_scale: 1.0
-  feedforward_fore_scale: 1.0
-  feedforward_hind_scale: 1.0
-  feedforward_gain: false
-  feedforward_reset: 0.0
-  feedforward_reset_after: 0.0
-  feedforward_pll: 0.0
-  feedforward_pll_after: 0.0
-  feedforward_gain_std: 0.02
 measures:
   target_speed: 1.25
   speed_tolerance: 0.125
@@ -60,12 +45,8 @@ measures:
     effort: 0.0
     stepping: 30.0
     alternation: 30.0
-    periodicity: 0.0
-    assist: 0.0
     antiphase: 30.0
     feedforward: 0.0
-    pitch: 0.0
-    split: 0.0
     clearance: 0.0
   effort_exponent: 2
   slow_twitch: 0.5
@@ -75,17 +56,9 @@ measures:
   min_advance: 0.1
   step_needs_support: true
   alternation_fraction: 0.3
-  periodicity_min_lag: 0.25
-  periodicity_max_lag: 1.0
-  periodicity_start: 1.0
-  periodicity_scale: 0.2
-  periodicity_mirror: true
   antiphase_start: 0.5
   antiphase_signal: velocity
   antiphase_floor: 0.05
-  split_start: 1.0
-  split_floor: 1.0e-06
-  split_target: 0.3
   clearance_target: 0.08
   speed_from: support
   speed_start: 0.0
@@ -105,23 +78,11 @@ optimizer:
   robust_velocity_sd: 0.025
   robust_seed: 8701
   robust_redraw: true
-  robust_grade_sd: 0.0
   robust_parameter_sd: 0.0
-  robust_frequency_sd: 0.0
   fade_to: null
   fade_step: 0.005
   fade_below: null
-  fade_margin: 0.0
-  fade_count: 1
-  fade_needs_gait: false
   evaluate_mean: true
-  fade_validate: 0
-  fade_validate_min: null
-  fade_validate_duration: null
-  fade_validate_ahead: false
-  gain_search_steps: 0
-  gain_search_floor: 0.0
-  gain_search_gait: 0.005
 workers: null
 output: ../../../runs
 sweep: null
