@@ -5,7 +5,7 @@ from the layout's default distribution (``layout.mean() + layout.std() * N(0, 1)
 clipped to the bounds, fixed seed) runs ``duration`` s of simulated time on the horse,
 for control_dt = dt and for the default control_dt:
 
-- closed loop: ``_Worker.run`` with the Python reflex controller and the measures, run to
+- closed loop: ``engine.BatchRollout.run`` with the reflex controller and the cost meters, run to
   the full duration even after falls (``stop_when_all_dead=False``; dead rows get ctrl 0);
 - limit (bare physics): the ctrl sequence that closed loop applied, replayed open loop in
   C (``mujoco.batch.Batch.rollout`` with ``control_spec=mjSTATE_CTRL``, each excitation
@@ -36,18 +36,23 @@ import json
 import multiprocessing as mp
 import sys
 import time
-from dataclasses import replace
 
 import mujoco
 import mujoco.batch
 import numpy as np
 
-from .reflex import ReflexLayout
-from .rollout import Evaluator, SimulationSettings, _Worker, build_model
+from .config import campaign_from_dict
+from .controllers import ReflexLayout, layout_from_campaign, read_parameter_file
+from .engine import BatchRollout, LocalEvaluator
 
 ACCURACY_DTS = (0.00025, 0.0005, 0.001, 0.002)  # s; the first is the reference
 ACCURACY_CONTROL_DTS = (None, 0.002, 0.005, 0.01)  # s; None = control_dt = dt
 _BARRIER_TIMEOUT = 900.0  # s, so that a crashed worker cannot hang the others forever
+
+
+def bench_campaign(variant: str = "17D50M", duration: float = 10.0):
+    """The campaign the bench runs: every default, the given variant and duration (s)."""
+    return campaign_from_dict({"name": "bench", "model": {"variant": variant}, "simulation": {"duration": duration}})
 
 
 def default_population(layout: ReflexLayout, n: int, seed: int = 0) -> np.ndarray:
@@ -62,7 +67,7 @@ def replay(model: mujoco.MjModel, state0: np.ndarray, ctrl: np.ndarray, control_
 
     Args:
         model: the model the sequence was recorded on.
-        state0: (n, nstate) mjSTATE_INTEGRATION rows at t = 0 (``_Worker.run`` "state0").
+        state0: (n, nstate) mjSTATE_INTEGRATION rows at t = 0 (``BatchRollout.run`` "state0").
         ctrl: (n, steps, nu) ctrl per control step, each held for control_steps physics steps.
         control_steps: physics steps per control step.
         chunk: physics steps per ``Batch.rollout`` call (bounds the control/record memory).
@@ -79,20 +84,20 @@ def replay(model: mujoco.MjModel, state0: np.ndarray, ctrl: np.ndarray, control_
     return qpos[:, -1] if qpos is not None else batch.bind("qpos").copy()
 
 
-def _shard(settings: SimulationSettings, layout: ReflexLayout, params: np.ndarray, barrier, conn) -> None:
+def _shard(campaign, layout: ReflexLayout, params: np.ndarray, barrier, conn) -> None:
     """One worker process: closed loop, then the open-loop replay of its ctrl, both timed."""
     try:
-        worker = _Worker(settings, layout)
+        worker = BatchRollout(campaign, layout)
         barrier.wait(_BARRIER_TIMEOUT)
         t0 = time.perf_counter()
         out = worker.run(params, stop_when_all_dead=False, return_ctrl=True)
         t1 = time.perf_counter()
         barrier.wait(_BARRIER_TIMEOUT)
         t2 = time.perf_counter()
-        replay(worker.model, out["state0"], out["ctrl"], settings.control_steps)
+        replay(worker.model, out["state0"], out["ctrl"], worker.control_steps)
         t3 = time.perf_counter()
         conn.send({"closed": (t0, t1), "limit": (t2, t3), "n": len(params),
-                   "steps": out["ctrl"].shape[1] * settings.control_steps})
+                   "steps": out["ctrl"].shape[1] * worker.control_steps})
     except BaseException as err:  # report, and let the parent raise
         barrier.abort()
         conn.send({"error": f"{type(err).__name__}: {err}"})
@@ -100,14 +105,14 @@ def _shard(settings: SimulationSettings, layout: ReflexLayout, params: np.ndarra
         conn.close()
 
 
-def _measure(settings: SimulationSettings, layout: ReflexLayout, params: np.ndarray, workers: int) -> dict:
+def _measure(campaign, layout: ReflexLayout, params: np.ndarray, workers: int) -> dict:
     """Run the batch as ``workers`` processes at once; one result row (see the module doc)."""
     ctx = mp.get_context("fork")
     barrier = ctx.Barrier(workers)
     procs, conns = [], []
     for part in np.array_split(params, workers):
         rx, tx = ctx.Pipe(duplex=False)
-        p = ctx.Process(target=_shard, args=(settings, layout, part, barrier, tx))
+        p = ctx.Process(target=_shard, args=(campaign, layout, part, barrier, tx))
         p.start()
         tx.close()
         procs.append(p)
@@ -118,9 +123,11 @@ def _measure(settings: SimulationSettings, layout: ReflexLayout, params: np.ndar
     errors = [r["error"] for r in parts if "error" in r]
     if errors:
         raise RuntimeError("bench worker failed: " + "; ".join(errors))
-    sim_s = sum(r["n"] * r["steps"] for r in parts) * settings.dt
+    dt = campaign.simulation.dt
+    sim_s = sum(r["n"] * r["steps"] for r in parts) * dt
     wall = {k: max(r[k][1] for r in parts) - min(r[k][0] for r in parts) for k in ("closed", "limit")}
-    return {"dt": settings.dt, "control_dt": settings.dt * settings.control_steps, "workers": workers,
+    control_steps = max(1, int(round(campaign.simulation.control_dt / dt)))
+    return {"dt": dt, "control_dt": dt * control_steps, "workers": workers,
             "limit_sim_s_per_s": sim_s / wall["limit"] / workers,
             "closed_loop_sim_s_per_s": sim_s / wall["closed"] / workers,
             "ratio": wall["closed"] / wall["limit"],
@@ -131,12 +138,12 @@ def _measure(settings: SimulationSettings, layout: ReflexLayout, params: np.ndar
 def throughput(duration: float = 10.0, population: int = 32, workers=(1, 2), seed: int = 0,
                variant: str = "17D50M", control_dts=None) -> list[dict]:
     """Result rows (see the module doc) for each control_dt (default: dt and the default) x workers."""
-    base = SimulationSettings(variant=variant, duration=duration)
-    layout = ReflexLayout.from_model(build_model(base))
+    base = bench_campaign(variant, duration)
+    layout = layout_from_campaign(base)
     params = default_population(layout, population, seed)
     rows = []
-    for cdt in control_dts or (base.dt, base.control_dt):
-        s = replace(base, control_dt=cdt)
+    for cdt in control_dts or (base.simulation.dt, base.simulation.control_dt):
+        s = base.with_value("simulation.control_dt", cdt)
         for w in workers:
             rows.append(_measure(s, layout, params, min(int(w), population)))
     return rows
@@ -190,13 +197,11 @@ def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURAC
     simulation's time alive in both runs (the candidate's COM linearly interpolated at the
     reference's sample times) and pooled over the n controllers as one RMS.
     """
-    base = SimulationSettings(variant=variant, duration=duration)
-    layout = ReflexLayout.from_model(build_model(base))
+    base = bench_campaign(variant, duration)
+    layout = layout_from_campaign(base)
     if params_file is None:
         params = default_population(layout, n, seed)
     else:  # controllers that do not fall at once: a parameter file and n - 1 perturbations of it
-        from .reflex import read_parameter_file
-
         x, _, _ = layout.from_dict(read_parameter_file(params_file))
         rng = np.random.default_rng(seed)
         noise = rng.standard_normal((n, layout.size)) * layout.std() * spread
@@ -206,18 +211,19 @@ def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURAC
     for dt in dts:
         seen = set()
         for cdt in control_dts:
-            s = replace(base, dt=dt, control_dt=dt if cdt is None else cdt)
-            if (cdt is not None and cdt < dt) or s.control_steps in seen:
+            steps = max(1, int(round((dt if cdt is None else cdt) / dt)))
+            if (cdt is not None and cdt < dt) or steps in seen:
                 continue
-            seen.add(s.control_steps)
-            combos.append(s)
+            seen.add(steps)
+            combos.append(base.with_value("simulation.dt", dt).with_value("simulation.control_dt", dt * steps))
     rows, ref = [], None
     for s in combos:
         t0 = time.perf_counter()
-        with Evaluator(s, layout, workers=1) as ev:
+        with LocalEvaluator(s, layout, workers=1) as ev:
             res = ev.evaluate(params, record=True)
         wall = time.perf_counter() - t0
-        tracks = [_com_track(r, s.dt) for r in res.recordings]
+        dt = s.simulation.dt
+        tracks = [_com_track(r, dt) for r in res.recordings]
         if ref is None:
             ref = (res, tracks)
         rres, rtracks = ref
@@ -231,7 +237,7 @@ def accuracy_study(duration: float = 2.0, n: int = 8, seed: int = 1, dts=ACCURAC
             ci = np.stack([np.interp(tr[keep], tc, cc[:, k]) for k in range(3)], axis=1)
             sq += float(((ci - cr[keep]) ** 2).sum())
             count += int(keep.sum())
-        rows.append({"dt": s.dt, "control_dt": s.dt * s.control_steps,
+        rows.append({"dt": dt, "control_dt": s.simulation.control_dt,
                      "rms_com_mm": 1000 * np.sqrt(sq / count) if count else float("nan"),
                      "max_abs_dcost": float(np.max(np.abs(res.cost - rres.cost))),
                      "spearman": spearman(res.cost, rres.cost), "n_fell": int(res.fell.sum()),
