@@ -1,4 +1,12 @@
-"""The ``reflexctl`` command: optimize, evaluate, bench, replay, report."""
+"""The ``reflexctl`` command: optimize, evaluate, replay, report, static, robustness, save-state,
+publish, filmstrip, bench.
+
+Every subcommand that replays a result takes a TARGET: a run folder (its best.yaml, scored under
+its best_campaign.yaml or campaign.yaml) or a parameter file (scored under --campaign, or the
+default campaign). Bad input (a flag out of range, a missing file, a campaign or parameter file
+that does not validate) is reported on stderr, naming the file or flag and the reason, with exit
+status 2 and nothing written.
+"""
 
 from __future__ import annotations
 
@@ -7,41 +15,52 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Any, Callable
 
 from . import results
-from .measures import WEIGHT_KEYS
-
-if TYPE_CHECKING:
-    from .config import Campaign
+from .runfolder import campaign_for_output, model_names  # noqa: F401  (old home of these names)
+from .runfolder import InputError, evaluate_file, load_campaign_file, load_target, params_of
 
 EXIT_INPUT = 2
+EXIT_ENVIRONMENT = 1  # the machine lacks something (OpenGL for filmstrip); the input is fine
+
+# Old names of reflexctl.runfolder's helpers, kept only until no caller uses them: import
+# load_campaign_file, params_of, evaluate_file, model_names, campaign_for_output from there.
+_campaign = load_campaign_file
+_params_of = params_of
 
 
-def model_names() -> tuple[list[str], list[str]]:
-    """Muscle and limb-joint names a campaign is checked against (the 19D50M superset: the same
-    muscles as 17D50M, plus the MTP joints)."""
-    import horse_mjcf
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line ("reflexctl CMD: error: ..."), exit 2."""
 
-    m = horse_mjcf.load("19D50M")
-    muscles = [m.actuator(i).name for i in range(m.nu)]
-    joints = [m.joint(j).name for j in range(m.njnt) if not m.joint(j).name.startswith("root_")]
-    return muscles, joints
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(EXIT_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _campaign(path: str | None):
-    from .config import campaign_from_dict, load_campaign
+def _check(a: argparse.Namespace, checks: dict[str, tuple[bool, str]]) -> None:
+    """Exit 2 with one line at the first failed check; checks maps a flag ("--draws") to
+    (whether its value is acceptable, what it must be)."""
+    for flag, (ok, must) in checks.items():
+        if not ok:
+            a.parser.error(f"{flag}: must be {must}, got {getattr(a, flag.lstrip('-').replace('-', '_'))}")
 
-    muscles, joints = model_names()
-    if path is None:
-        return campaign_from_dict({"name": "evaluate"}, muscles=muscles, joints=joints)
-    return load_campaign(path, muscles=muscles, joints=joints)
+
+def _replay_args(p: argparse.ArgumentParser, duration: bool = True) -> None:
+    """The arguments of every replaying subcommand: TARGET, --campaign and (optionally) --duration."""
+    p.add_argument("target", metavar="TARGET", help="run folder (best.yaml + campaign.yaml) or parameter file")
+    p.add_argument("--campaign", help="campaign file (default: the run folder's, else the default campaign)")
+    if duration:
+        p.add_argument("--duration", type=float, help="simulated seconds (default: the campaign's)")
 
 
-def cmd_optimize(a) -> int:
+def _duration_ok(a: argparse.Namespace) -> tuple[bool, str]:
+    return a.duration is None or a.duration > 0, "> 0 s"
+
+
+def cmd_optimize(a: argparse.Namespace) -> int:
     from .optimize import run_campaign
 
-    c = _campaign(a.campaign)
+    c = load_campaign_file(a.campaign)
     seed = a.seed
     if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
         meta = Path(a.resume) / "run.yaml"
@@ -56,79 +75,8 @@ def cmd_optimize(a) -> int:
     return 0
 
 
-def campaign_for_output(path: str, keep_state: bool = True) -> tuple["Campaign", Path | None]:
-    """(campaign of path validated without its controller.init_file and, unless keep_state, its
-    simulation.initial_state.state_file; the state file it names, resolved against its folder as the
-    loader does, whether or not it exists yet, or None): for a tool that writes those files, which
-    the campaign may already name before they exist."""
-    import yaml
-
-    from .config import campaign_from_dict, resolve_path
-
-    with open(path, encoding="utf-8") as fh:
-        raw = yaml.safe_load(fh)
-    if not isinstance(raw, dict):
-        return _campaign(path), None  # let the loader name the problem
-    ctrl = raw.get("controller") if isinstance(raw.get("controller"), dict) else {}
-    init = (raw.get("simulation") or {}).get("initial_state") if isinstance(raw.get("simulation"), dict) else None
-    named = init.get("state_file") if isinstance(init, dict) else None
-    if named is not None and not isinstance(named, (str, os.PathLike)):
-        return _campaign(path), None  # let the loader name the problem
-    base = Path(path).resolve().parent
-    state = resolve_path(base, named) if named is not None else None
-    raw = {**raw, "controller": {k: v for k, v in ctrl.items() if k != "init_file"}}
-    if isinstance(init, dict) and not keep_state:
-        raw["simulation"] = {**raw["simulation"], "initial_state": {k: v for k, v in init.items() if k != "state_file"}}
-    muscles, joints = model_names()
-    return (campaign_from_dict(raw, file=str(path), base_dir=base, muscles=muscles, joints=joints), state)
-
-
-def evaluate_file(params_path: str, campaign_path: str | Campaign | None, duration: float | None,
-                  workers: int | None = 1, record: bool = True):
-    """Evaluate one parameter file under a campaign (its path, an already loaded Campaign, or None
-    for the default one); returns (metrics dict, Recording or None, gait report or None)."""
-    import numpy as np
-
-    from . import gait
-    from .config import Campaign
-    from .optimize import layout_from_campaign, settings_from_campaign
-    from .reflex import read_parameter_file
-    from .rollout import Evaluator
-
-    c = campaign_path if isinstance(campaign_path, Campaign) else _campaign(campaign_path)
-    if duration is not None:
-        c = c.with_value("simulation.duration", duration)
-    layout = layout_from_campaign(c)
-    values = read_parameter_file(params_path)
-    layout.check_bounds(values, params_path)
-    doc = results.read_yaml(params_path)
-    found_at = doc.get("feedforward_scale") if isinstance(doc, dict) and isinstance(doc.get("parameters"), dict) else None
-    if isinstance(found_at, (int, float)) and abs(found_at - c.controller.feedforward_scale) > 1e-12:
-        print(f"note: {params_path} was found at feedforward_scale {found_at:g}; evaluating at "
-              f"{c.controller.feedforward_scale:g}", file=sys.stderr)
-    x, missing, unused = layout.from_dict(values)
-    settings = settings_from_campaign(c)
-    with Evaluator(settings, layout, workers=1) as ev:
-        res = ev.evaluate(x[None], record=record)
-    row = res.row(0)
-    metrics = {"fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
-               "mean_speed": row["mean_speed"], "mcot": row["mcot"], "cost": row["cost"],
-               "terms": {k: row[k] for k in (*WEIGHT_KEYS, "distance")},
-               "missing_parameters": len(missing), "unused_parameters": len(unused)}
-    report = None
-    rec = res.recordings[0] if record and res.recordings else None
-    if rec is not None and len(rec.time) > 2:
-        report = gait.analyze(rec.time, rec.grf[:, :, [0, 2]], rec.hoof_pos[:, :, 0], rec.com[:, 0],
-                              body_weight=rec.body_mass * 9.81)
-        g = report.to_dict()
-        metrics.update(gait=g["gait"], strides=g["strides"], duty_factor=g["duty_factor"],
-                       stride_length=g["stride_length"], stride_frequency=g["stride_frequency"], froude=g["froude"])
-    _ = np
-    return metrics, rec, report
-
-
-def cmd_evaluate(a) -> int:
-    params, campaign = _params_of(a.params)
+def cmd_evaluate(a: argparse.Namespace) -> int:
+    params, campaign = params_of(a.params)
     metrics, _, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
     if a.json:
         print(json.dumps(metrics, allow_nan=False, default=lambda v: None))
@@ -138,94 +86,43 @@ def cmd_evaluate(a) -> int:
     return 0
 
 
-def replay_target_parser(description: str) -> argparse.ArgumentParser:
-    """An argument parser with the arguments every replaying tool takes: TARGET (a run folder or
-    a parameter file), --campaign (defaults to the run folder's campaign.yaml) and --duration (s)."""
-    p = argparse.ArgumentParser(description=description)
-    p.add_argument("target", help="run folder (best.yaml + campaign.yaml) or parameter file")
-    p.add_argument("--campaign")
-    p.add_argument("--duration", type=float)
-    return p
-
-
-def ranges_ok(a: argparse.Namespace, checks: dict[str, bool]) -> bool:
-    """False (after printing "--name: out of range (value)" to stderr) at the first failed check;
-    checks maps an option ("--draws") to whether its value is acceptable. --duration is always
-    checked (None or > 0)."""
-    for name, ok in {**checks, "--duration": a.duration is None or a.duration > 0}.items():
-        if not ok:
-            print(f"{name}: out of range ({getattr(a, name[2:].replace('-', '_'))})", file=sys.stderr)
-            return False
-    return True
-
-
-def replay_target(a: argparse.Namespace) -> tuple[Path, Campaign]:
-    """(parameter file, campaign) of a replay_target_parser's arguments: the run folder's (or
-    --campaign's) campaign, the default one when there is neither, with --duration applied."""
-    params, camp = _params_of(a.target)
-    c = _campaign(a.campaign or camp)
-    if a.duration is not None:
-        c = c.with_value("simulation.duration", a.duration)
-    return params, c
-
-
-def replayed(a: argparse.Namespace, compute):
-    """(parameter file, campaign, compute(campaign, parameter file as str)) for a replaying tool,
-    or None after printing the reason to stderr when the target, campaign or parameters are bad
-    (ConfigError, ParameterFileError, FileNotFoundError) or compute refuses them (ValueError,
-    prefixed with the campaign or target); the tool then exits 2."""
-    from .config import ConfigError
-    from .reflex import ParameterFileError
-
-    try:
-        params, c = replay_target(a)
-        return params, c, compute(c, str(params))
-    except (ConfigError, ParameterFileError, FileNotFoundError) as err:
-        print(err, file=sys.stderr)
-    except ValueError as err:
-        print(f"{a.campaign or a.target}: {err}", file=sys.stderr)
-    return None
-
-
-def _params_of(target: str) -> tuple[Path, str | None]:
-    p = Path(target)
-    if p.is_dir():
-        if not (p / "best.yaml").exists():
-            raise FileNotFoundError(f"{p}: no best.yaml in this run folder")
-        for name in ("best_campaign.yaml", "campaign.yaml"):  # a fading run scored best.yaml under the first
-            if (p / name).exists():
-                return p / "best.yaml", str(p / name)
-        return p / "best.yaml", None
-    return p, None
-
-
-def cmd_replay(a) -> int:
+def cmd_replay(a: argparse.Namespace) -> int:
     from .replay import log_recording
 
-    params, campaign = _params_of(a.target)
+    params, campaign = params_of(a.target)
     _, rec, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
-    rrd = a.rrd or (str(Path(a.target) / "replay.rrd") if Path(a.target).is_dir() else str(Path(params).with_suffix(".rrd")))
+    rrd = a.rrd or (str(Path(a.target) / "replay.rrd") if Path(a.target).is_dir()
+                    else str(Path(params).with_suffix(".rrd")))
     out = log_recording(rec, rrd_path=None if a.spawn and not a.rrd else rrd, spawn=a.spawn)
     print(out or "viewer spawned")
     return 0
 
 
-def cmd_report(a) -> int:
+def write_run_report(run_dir: str | os.PathLike[str], duration: float | None = None) -> Path:
+    """Score a run folder and write its metrics.json and report/ (report.md and figures);
+    returns the report.md path."""
     from .report import write_report
 
-    run = Path(a.run_dir)
-    params, campaign = _params_of(a.run_dir)
-    metrics, rec, report = evaluate_file(str(params), campaign, a.duration)
+    run = Path(run_dir)
+    params, campaign = params_of(run)
+    metrics, rec, report = evaluate_file(str(params), campaign, duration)
     (run / "metrics.json").write_text(json.dumps(metrics, indent=1, default=lambda v: None), encoding="utf-8")
     hist = run / "history.csv"
-    print(write_report(run, rec, report, metrics, history_path=hist if hist.exists() else None))
+    return write_report(run, rec, report, metrics, history_path=hist if hist.exists() else None)
+
+
+def cmd_report(a: argparse.Namespace) -> int:
+    _check(a, {"--duration": _duration_ok(a)})
+    if not Path(a.run_dir).is_dir():
+        raise InputError(f"{a.run_dir}: not a run folder")
+    print(write_run_report(a.run_dir, a.duration))
     return 0
 
 
-def cmd_static(a) -> int:
+def cmd_static(a: argparse.Namespace) -> int:
     import horse_mjcf
 
-    from .reflex import ReflexLayout
+    from .controllers import ReflexLayout
     from .results import write_yaml
     from .static import standing_activations
 
@@ -245,16 +142,119 @@ def cmd_static(a) -> int:
     return 0
 
 
-def cmd_bench(a, rest) -> int:
+def cmd_robustness(a: argparse.Namespace) -> int:
+    from .robustness import perturbed_replays, summary_lines
+
+    _check(a, {"--draws": (a.draws >= 0, ">= 0"), "--eps": (a.eps >= 0, ">= 0"), "--starts": (a.starts >= 1, ">= 1"),
+               "--spread-scale": (a.spread_scale >= 0, ">= 0"),
+               "--feedforward-scale": (a.feedforward_scale is None or a.feedforward_scale >= 0, ">= 0"),
+               "--duration": _duration_ok(a),
+               "--workers": (a.workers is None or a.workers >= 1, ">= 1")})
+    params, c = load_target(a.target, a.campaign, a.duration)
+    if a.starts > 1 and not c.controller.optimize_initial_state and c.optimizer.robust_parameter_sd == 0:
+        a.parser.error("--starts: the campaign perturbs nothing at its starts (controller.optimize_initial_state "
+                       "is false and optimizer.robust_parameter_sd is 0); use --starts 1")
+    if a.feedforward_scale is not None and c.controller.feedforward_harmonics == 0:
+        a.parser.error("--feedforward-scale: the controller has no feedforward pattern to scale "
+                       "(controller.feedforward_harmonics is 0)")
+    out = perturbed_replays(c, params, draws=a.draws, eps=a.eps, starts=a.starts, seed=a.seed,
+                            spread_scale=a.spread_scale, feedforward_scale=a.feedforward_scale, workers=a.workers)
+    T = c.simulation.duration
+    if a.json:
+        print(json.dumps({"parameter_file": str(params), "duration": T, **{k: r.to_dict() for k, r in out.items()}}))
+        return 0
+    at = f"; pattern at scale {a.feedforward_scale:g}" if a.feedforward_scale is not None else ""
+    print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_* x "
+          f"{a.spread_scale:g}{at}")
+    print("\n".join(summary_lines(out, T)))
+    return 0
+
+
+def cmd_save_state(a: argparse.Namespace) -> int:
+    from .states import pattern_periods, save_state
+
+    _check(a, {"--time": (a.time > 0, "> 0 s")})
+    out = Path(a.out)
+    if out.is_dir() or not out.parent.is_dir():
+        a.parser.error(f"--out: {out}: " + ("is a folder" if out.is_dir() else f"no folder {out.parent}"))
+    params, own = params_of(a.target)
+    camp = a.campaign or own
+    state = save_state(params, load_campaign_file(camp), a.time, out, campaign_path=camp)
+    print(f"wrote {out} (t = {state['time']:.3f} s)")
+    periods = pattern_periods(params, state["time"])
+    if periods is not None:
+        print(f"  pattern clock at {periods:.4f} periods: a rollout from this state restarts it at 0 "
+              f"({abs(periods - round(periods)):.4f} of a period out of phase)")
+    return 0
+
+
+def cmd_publish(a: argparse.Namespace) -> int:
+    import shutil
+
+    from .publish import check_publishable, publish_run
+
+    _check(a, {"--duration": _duration_ok(a)})
+    _, _, dst = check_publishable(a.run_dir, a.name, a.into, a.reached, a.force)
+    created = not dst.exists()
+    dst = publish_run(a.run_dir, a.name, a.into, reached=a.reached, force=a.force)
+    if not a.no_report:
+        try:
+            write_run_report(dst, a.duration)
+        except BaseException:
+            if created:  # a failed publication leaves nothing behind
+                shutil.rmtree(dst, ignore_errors=True)
+            raise
+    print(f"wrote {dst}")
+    return 0
+
+
+def cmd_filmstrip(a: argparse.Namespace) -> int:
+    from .filmstrip import NoRenderer, filmstrip, frame_times
+    from .engine import build_model
+
+    _check(a, {"--every": (a.every > 0, "> 0 s"), "--duration": _duration_ok(a),
+               "--columns": (a.columns >= 1, ">= 1")})
+    out = Path(a.out)
+    if out.suffix.lower() != ".png" or not out.parent.is_dir():
+        a.parser.error(f"--out: {out}: " + ("expected a .png file" if out.suffix.lower() != ".png"
+                                            else f"no folder {out.parent}"))
+    params, c = load_target(a.target, a.campaign, a.duration)
+    _, rec, _ = evaluate_file(str(params), c)
+    try:
+        sheet = filmstrip(rec, build_model(c), every=a.every, columns=a.columns)
+    except NoRenderer as err:
+        print(f"{a.parser.prog}: {err}", file=sys.stderr)
+        return EXIT_ENVIRONMENT
+    import matplotlib.image
+
+    matplotlib.image.imsave(out, sheet)
+    times = frame_times(rec, a.every)
+    print(f"wrote {out}: {len(times)} frames at {[round(float(t), 2) for t in times]} s")
+    return 0
+
+
+def cmd_bench(rest: list[str]) -> int:
     from . import bench
 
     return bench.main(rest)
 
 
+COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
+    "optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay, "report": cmd_report,
+    "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "publish": cmd_publish,
+    "filmstrip": cmd_filmstrip}
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="reflexctl", description=__doc__)
-    sub = p.add_subparsers(dest="cmd", required=True)
-    o = sub.add_parser("optimize", help="run a campaign (CMA-ES)")
+    p = _Parser(prog="reflexctl", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+
+    def command(name: str, **kw: Any) -> argparse.ArgumentParser:
+        s = sub.add_parser(name, **kw)
+        s.set_defaults(parser=s)
+        return s
+
+    o = command("optimize", help="run a campaign (CMA-ES)")
     o.add_argument("campaign")
     o.add_argument("--resume", metavar="RUN_DIR", help="continue a single run from its checkpoint")
     o.add_argument("--workers", type=int)
@@ -262,44 +262,86 @@ def parser() -> argparse.ArgumentParser:
     o.add_argument("--generations", type=int, help="max generations (overrides the campaign's)")
     o.add_argument("--seed", type=int, help="run once with this CMA-ES seed (overrides optimizer.seed and seeds)")
     o.add_argument("--quiet", action="store_true", help="no progress line")
-    e = sub.add_parser("evaluate", help="measures of one parameter file")
+    e = command("evaluate", help="measures of one parameter file")
     e.add_argument("params", help="parameter file, or a run folder (its best.yaml and campaign.yaml)")
     e.add_argument("--campaign")
     e.add_argument("--duration", type=float)
     e.add_argument("--json", action="store_true")
     e.add_argument("--workers", type=int)
-    r = sub.add_parser("replay", help="re-simulate and log to rerun")
+    r = command("replay", help="re-simulate and log to rerun")
     r.add_argument("target", help="RUN_DIR or parameter file")
     r.add_argument("--rrd")
     r.add_argument("--spawn", action="store_true")
     r.add_argument("--campaign")
     r.add_argument("--duration", type=float)
-    rp = sub.add_parser("report", help="figures and report.md of a run folder")
+    rp = command("report", help="figures, report.md and metrics.json of a run folder")
     rp.add_argument("run_dir")
     rp.add_argument("--duration", type=float)
-    st = sub.add_parser("static", help="static-optimisation standing activations -> parameter file")
+    st = command("static", help="static-optimisation standing activations -> parameter file")
     st.add_argument("--variant", default="17D50M")
     st.add_argument("--out", default="stand_static.yaml")
+    rb = command("robustness", help="replay a result from perturbed parameters and starts: lived or fell",
+                 description="Replay TARGET as it is, then --draws times with every parameter moved by N(0, --eps) "
+                             "in its own units (clipped to its bounds, drawn from --seed), and from the --starts - 1 "
+                             "perturbed starts of the campaign's optimizer.robust_* settings (spreads times "
+                             "--spread-scale, drawn from optimizer.robust_seed). Prints each rollout's time alive, "
+                             "speed, cost and whether it lived the whole duration, then how many did.")
+    _replay_args(rb)
+    rb.add_argument("--draws", type=int, default=6, help="parameter draws (default 6)")
+    rb.add_argument("--eps", type=float, default=1e-3, help="sd of each parameter's draw (default 1e-3)")
+    rb.add_argument("--starts", type=int, default=4, help="starts K: the campaign's own + K - 1 perturbed (default 4)")
+    rb.add_argument("--spread-scale", type=float, default=1.0, help="factor on the robust_* spreads (default 1)")
+    rb.add_argument("--seed", type=int, default=0, help="seed of the parameter draws (default 0)")
+    rb.add_argument("--feedforward-scale", type=float, default=None,
+                    help="replay a hybrid controller (feedforward pattern, not the study's) at this pattern scale")
+    rb.add_argument("--workers", type=int, default=1, help="rollout processes (default 1)")
+    rb.add_argument("--json", action="store_true", help="one JSON object instead of the table")
+    ss = command("save-state", help="write a replay's state at time T as a state file",
+                 description="Replay TARGET for T s and write qpos, qvel (joint name -> value, root_x 0) and act "
+                             "(muscle name -> activation) at the last control step at or before T, for "
+                             "simulation.initial_state.state_file. A rollout that falls before T writes nothing.")
+    _replay_args(ss, duration=False)
+    ss.add_argument("--time", type=float, required=True, help="T, s")
+    ss.add_argument("--out", required=True, help="state file to write (YAML)")
+    pb = command("publish", help="copy a run's result files into a results folder, with metrics and report",
+                 description="Copy RUN_DIR's best.yaml, history.csv, run.yaml and campaign (paths made relative) "
+                             "into INTO/NAME, then score it there (metrics.json, report/).")
+    pb.add_argument("run_dir", metavar="RUN_DIR")
+    pb.add_argument("name", metavar="NAME")
+    pb.add_argument("--into", default=os.path.join("experiments", "results"),
+                    help="results folder (default experiments/results)")
+    pb.add_argument("--reached", action="store_true",
+                    help="publish a fading run's fade_reached/ candidate rather than its best.yaml")
+    pb.add_argument("--force", action="store_true", help="replace an existing INTO/NAME's files")
+    pb.add_argument("--no-report", action="store_true", help="do not score it (no metrics.json, report/)")
+    pb.add_argument("--duration", type=float, help="simulated seconds of the report (default: the campaign's)")
+    fs = command("filmstrip", help="side-view frames of a replay as one PNG (needs headless OpenGL)")
+    _replay_args(fs)
+    fs.add_argument("--out", required=True, help="PNG to write")
+    fs.add_argument("--every", type=float, default=0.25, help="s between frames (default 0.25)")
+    fs.add_argument("--columns", type=int, default=4, help="frames a row (default 4)")
     sub.add_parser("bench", help="throughput benchmark (see reflexctl bench --help)", add_help=False)
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["bench"]:
+        return cmd_bench(argv[1:])
+    if argv[:1] == ["filmstrip"] and "mujoco" not in sys.modules:
+        os.environ.setdefault("MUJOCO_GL", "egl")  # mujoco picks its GL backend when imported
+
     from .config import ConfigError, format_errors
     from .optimize import ResumeError
-    from .reflex import ParameterFileError
+    from .controllers import ParameterFileError
 
-    argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] == ["bench"]:
-        return cmd_bench(None, argv[1:])
     a = parser().parse_args(argv)
     try:
-        return {"optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay,
-                "report": cmd_report, "static": cmd_static}[a.cmd](a)
+        return COMMANDS[a.cmd](a)
     except ConfigError as err:
         print(format_errors(err), file=sys.stderr)
         return EXIT_INPUT
-    except (ParameterFileError, FileNotFoundError, ResumeError) as err:
+    except (InputError, ParameterFileError, FileNotFoundError, ResumeError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:  # output piped into head & co.
