@@ -12,20 +12,11 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(skip)
 
 
-@pytest.fixture
-def tool_refuses():
-    """assert_refused(tool, args, field, out=None): tools/<tool>.py with args exits 2 naming field
-    on stderr and, when out is given, writes nothing there."""
-    import subprocess
-    import sys
+def make_campaign(*, name: str = "t", base_dir=None, **sections):
+    """A typed Campaign from campaign-YAML sections, keys as in a campaign file; every other key
+    takes its default. Example: ``make_campaign(simulation={"duration": 0.5,
+    "initial_state": {"ground_contact": True}}, measures={"target_speed": 1.4})``.
+    Tests import it with ``from conftest import make_campaign``."""
+    from reflexctl.config import campaign_from_dict
 
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-    def assert_refused(tool, args, field, out=None):
-        proc = subprocess.run([sys.executable, os.path.join(root, "tools", f"{tool}.py"), *map(str, args)],
-                              capture_output=True, text=True, timeout=300)
-        assert proc.returncode == 2 and field in proc.stderr, proc.stderr
-        if out is not None:
-            assert not os.path.exists(out)
-
-    return assert_refused
+    return campaign_from_dict({"name": name, **sections}, base_dir=base_dir)
