@@ -23,6 +23,7 @@ from .runfolder import InputError, evaluate_file, load_campaign_file, load_targe
 
 EXIT_INPUT = 2
 EXIT_ENVIRONMENT = 1  # the machine lacks something (OpenGL for filmstrip); the input is fine
+EXIT_INTERRUPTED = 130  # ctrl-C (128 + SIGINT)
 
 # Old names of reflexctl.runfolder's helpers, kept only until no caller uses them: import
 # load_campaign_file, params_of, evaluate_file, model_names, campaign_for_output from there.
@@ -57,21 +58,51 @@ def _duration_ok(a: argparse.Namespace) -> tuple[bool, str]:
     return a.duration is None or a.duration > 0, "> 0 s"
 
 
-def cmd_optimize(a: argparse.Namespace) -> int:
-    from .optimize import run_campaign
+def _next_steps(dirs: list[Path]) -> None:
+    """Print how to look at what a run made (stderr, so that stdout stays the folder list)."""
+    done = [d for d in dirs if (d / "best.yaml").exists()]
+    if done:
+        d = done[-1]
+        print(f"next: reflexctl report {d}    (figures and report.md)\n"
+              f"      reflexctl replay {d} --spawn    (watch it in rerun)\n"
+              f"      reflexctl evaluate {d}    (its measures)", file=sys.stderr)
 
-    c = load_campaign_file(a.campaign)
-    seed = a.seed
-    if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
-        meta = Path(a.resume) / "run.yaml"
-        if meta.is_file():
-            seed = (results.read_yaml(meta) or {}).get("seed")
-    if seed is not None:  # one run with this seed instead of the campaign's seed(s)
-        c = c.with_value("seeds", None).with_value("optimizer.seed", int(seed))
-    dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
-                        resume=Path(a.resume) if a.resume else None, progress=not a.quiet)
+
+def cmd_optimize(a: argparse.Namespace) -> int:
+    from .optimize import is_pipeline, load_pipeline, run_campaign, run_pipeline, stop_requested
+
+    _check(a, {"--workers": (a.workers is None or 1 <= a.workers <= 1024, "an integer in [1, 1024]"),
+               "--generations": (a.generations is None or a.generations >= 1, "an integer >= 1")})
+    if a.resume is not None:
+        ckpt = Path(a.resume) / "checkpoint.pkl"
+        if not ckpt.is_file():
+            raise InputError(f"--resume {a.resume}: no checkpoint.pkl there (a typo? start a new run without --resume)")
+    if is_pipeline(a.campaign):
+        if a.resume or a.seed is not None or a.generations is not None:
+            a.parser.error("--resume, --seed and --generations are for a campaign; rerun a pipeline to continue it")
+        name, stages = load_pipeline(a.campaign, load_campaign_file)
+        out = Path(a.out) if a.out else stages[0].output
+        dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet, backend=a.backend)
+    else:
+        c = load_campaign_file(a.campaign)
+        seed = a.seed
+        if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
+            meta = Path(a.resume) / "run.yaml"
+            if meta.is_file():
+                seed = (results.read_yaml(meta) or {}).get("seed")
+        if seed is not None:  # one run with this seed instead of the campaign's seed(s)
+            c = c.with_value("seeds", None).with_value("optimizer.seed", int(seed))
+        dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
+                            resume=Path(a.resume) if a.resume else None, progress=not a.quiet, backend=a.backend)
     for d in dirs:
         print(d)
+    if stop_requested():
+        again = f"reflexctl optimize {a.campaign}" + (f" --out {a.out}" if a.out else "")
+        print(f"interrupted: the checkpoint is saved; continue with: {again}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    if a.report and dirs and (dirs[-1] / "best.yaml").exists():
+        print(f"report: {write_run_report(dirs[-1])}", file=sys.stderr)
+    _next_steps(dirs)
     return 0
 
 
@@ -254,8 +285,13 @@ def parser() -> argparse.ArgumentParser:
         s.set_defaults(parser=s)
         return s
 
-    o = command("optimize", help="run a campaign (CMA-ES)")
-    o.add_argument("campaign")
+    o = command("optimize", help="run a campaign or a pipeline of campaigns (CMA-ES)",
+                description="Run a campaign (every seed x sweep value) or a pipeline file (its stages in order, "
+                            "each from the previous stage's best). Rerunning the same command continues it.")
+    o.add_argument("campaign", help="campaign or pipeline YAML")
+    o.add_argument("--backend", choices=("local",), default="local",
+                   help="execution backend (default local: worker processes on this machine)")
+    o.add_argument("--report", action="store_true", help="when done, score the (last) run and write its report")
     o.add_argument("--resume", metavar="RUN_DIR", help="continue a single run from its checkpoint")
     o.add_argument("--workers", type=int)
     o.add_argument("--out", help="output directory (overrides the campaign's)")
@@ -338,6 +374,9 @@ def main(argv: list[str] | None = None) -> int:
     a = parser().parse_args(argv)
     try:
         return COMMANDS[a.cmd](a)
+    except KeyboardInterrupt:  # a second ctrl-C: abort at once, no traceback
+        print("aborted; the last checkpoint is intact (rerun the same command to continue)", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except ConfigError as err:
         print(format_errors(err), file=sys.stderr)
         return EXIT_INPUT
