@@ -1,5 +1,6 @@
-"""Campaign schema: defaults, round trips, every kind of error, sweeps and seeds."""
+"""Campaign schema: defaults, round trips, every kind of error, ranges, sweeps and seeds."""
 
+import math
 import pickle
 from pathlib import Path
 
@@ -61,9 +62,7 @@ def test_minimal_campaign_gets_every_default(tmp_path):
 def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
-                                  "alternation": 0.0, "periodicity": 0.0, "assist": 0.0,
-                                  "antiphase": 0.0, "feedforward": 0.0, "pitch": 0.0, "split": 0.0,
-                                  "clearance": 0.0}
+                                  "alternation": 0.0, "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0}
 
 
 def test_int_accepted_for_float_and_stored_as_float():
@@ -128,7 +127,7 @@ def test_error_str_has_file_key_and_reason(tmp_path):
         load_campaign(path)
     err = info.value
     assert (err.file, err.key) == (str(path), "optimizer.population")
-    assert "must be >= 2" in err.reason and "got 1" in err.reason
+    assert err.reason == "must be >= 2 and <= 10000, got 1"
     assert str(err) == f"{path}: optimizer.population: {err.reason}"
 
 
@@ -153,7 +152,7 @@ def test_several_errors_are_reported_together(tmp_path):
     lines = str(err).splitlines()
     assert len(lines) == 5 and all(line.startswith(f"{path}: ") for line in lines)
     cli = format_errors(err)
-    assert cli.splitlines()[0] == f"{path}: 5 problems:" and "  workers: must be >= 1, got 0" in cli
+    assert cli.splitlines()[0] == f"{path}: 5 problems:" and "  workers: must be >= 1 and <= 1024, got 0" in cli
 
 
 @pytest.mark.parametrize(
@@ -192,14 +191,14 @@ def test_wrong_types(data, key, text):
 @pytest.mark.parametrize(
     ("data", "key", "text"),
     [
-        ({"simulation": {"duration": -1.0}}, "simulation.duration", "must be > 0, got -1.0"),
-        ({"simulation": {"dt": 0.02}}, "simulation.dt", "<= 0.01"),
+        ({"simulation": {"duration": -1.0}}, "simulation.duration", "must be > 0 and <= 3600 s, got -1.0"),
+        ({"simulation": {"dt": 0.02}}, "simulation.dt", "<= 0.01 s"),
         (
             {"simulation": {"termination": {"min_com_height": 1.0}}},
             "simulation.termination.min_com_height",
             "< 1",
         ),
-        ({"optimizer": {"population": 1}}, "optimizer.population", "must be >= 2, got 1"),
+        ({"optimizer": {"population": 1}}, "optimizer.population", "must be >= 2 and <= 10000, got 1"),
         ({"optimizer": {"progress_window": 1}}, "optimizer.progress_window", ">= 2"),
         ({"measures": {"slow_twitch": 1.5}}, "measures.slow_twitch", "<= 1"),
         ({"controller": {"length_offset": "lin"}}, "controller.length_offset", "none, free, rect"),
@@ -207,7 +206,6 @@ def test_wrong_types(data, key, text):
         ({"measures": {"speed_from": "trunk"}}, "measures.speed_from", "com, support"),
         ({"simulation": {"termination": {"height_reference": "floor"}}}, "simulation.termination.height_reference",
          "initial, stand"),
-        ({"simulation": {"assist": {"pitch_damping": -5.0}}}, "simulation.assist.pitch_damping", ">= 0"),
         ({"name": "my run"}, "name", "letters, digits"),
         ({"model": {"variant": "21D50M"}}, "model.variant", "one of 17D50M, 19D50M"),
     ],
@@ -219,27 +217,18 @@ def test_impossible_values(data, key, text):
 
 @pytest.mark.parametrize(
     ("measures", "duration", "key", "text"),
-    [({"periodicity_min_lag": 0.8, "periodicity_max_lag": 0.5}, 5.0, "measures.periodicity_min_lag",
-      "must be <= periodicity_max_lag"),
-     ({"periodicity_max_lag": 1.5, "periodicity_start": 1.0}, 5.0, "measures.periodicity_max_lag",
-      "must be <= periodicity_start"),
-     ({"periodicity_start": 4.0, "weights": {"periodicity": 10.0}}, 4.0, "measures.periodicity_start",
-      "must be < simulation.duration"),
-     ({"antiphase_start": 5.0, "weights": {"antiphase": 10.0}}, 4.0, "measures.antiphase_start",
+    [({"antiphase_start": 5.0, "weights": {"antiphase": 10.0}}, 4.0, "measures.antiphase_start",
       "when the antiphase weight is > 0"),
      ({"antiphase_floor": 0.0}, 4.0, "measures.antiphase_floor", "must be > 0"),
-     ({"split_start": 4.0, "weights": {"split": 10.0}}, 4.0, "measures.split_start",
-      "when the split weight is > 0"),
-     ({"split_floor": 0.5, "split_target": 0.3}, 4.0, "measures.split_target", "must be > split_floor"),
-     ({"split_floor": 0.0}, 4.0, "measures.split_floor", "must be > 0"),
      ({"speed_start": 4.0}, 4.0, "measures.speed_start", "must be < simulation.duration"),
      ({"speed_start": -1.0}, 4.0, "measures.speed_start", "must be >= 0")],
 )
-def test_periodicity_and_antiphase_windows_must_fit(measures, duration, key, text):
+def test_scoring_windows_must_fit(measures, duration, key, text):
     errors = errors_of({"name": "x", "simulation": {"duration": duration}, "measures": measures})
     assert text in errors[key]
     # an unweighted term may have a window beyond the run (it then scores 1)
-    assert campaign_from_dict({"name": "x", "simulation": {"duration": 1.0}}).measures.periodicity_start == 1.0
+    c = campaign_from_dict({"name": "x", "simulation": {"duration": 1.0}, "measures": {"antiphase_start": 2.0}})
+    assert c.measures.antiphase_start == 2.0
 
 
 def test_name_is_required():
@@ -277,7 +266,7 @@ def test_unknown_muscle_and_joint_names():
     errors = errors_of(data, muscles=MUSCLES, joints=JOINTS)
     assert errors["controller.delay_overrides.l_foo"].startswith("unknown muscle 'l_foo'")
     assert "did you mean 'l_flexor'" in errors["controller.delay_overrides.l_flexr"]
-    assert "< 0.2" in errors["controller.delay_overrides.r_flexor"]
+    assert "< 0.2 s" in errors["controller.delay_overrides.r_flexor"]
     assert errors["simulation.initial_state.joint_offsets.hip"].startswith("unknown joint 'hip'")
     # Without name lists only the values are checked.
     assert set(errors_of(data)) == {"controller.delay_overrides.r_flexor"}
@@ -431,3 +420,165 @@ def test_clearance_target_must_be_positive():
     assert set(errors) == {"measures.clearance_target"} and "> 0" in errors["measures.clearance_target"]
     c = campaign_from_dict({"name": "x", "measures": {"clearance_target": 0.05, "weights": {"clearance": 10}}})
     assert c.measures.clearance_target == 0.05 and c.measures.weights["clearance"] == 10.0
+
+
+# ------------------------------------------------------------------ ranges
+
+
+@pytest.mark.parametrize(
+    ("data", "key", "text"),
+    [
+        ({"simulation": {"duration": 3601}}, "simulation.duration", "must be > 0 and <= 3600 s, got 3601.0"),
+        ({"simulation": {"dt": 0.0}}, "simulation.dt", "must be > 0 and <= 0.01 s"),
+        ({"simulation": {"control_dt": 0.2}}, "simulation.control_dt", "must be > 0 and <= 0.1 s"),
+        ({"simulation": {"initial_state": {"forward_speed": 25}}}, "simulation.initial_state.forward_speed",
+         ">= -20 and <= 20 m/s"),
+        ({"simulation": {"initial_state": {"joint_offsets": {"hip_l": 4.0}}}},
+         "simulation.initial_state.joint_offsets.hip_l", ">= -pi and <= pi rad, got 4.0"),
+        ({"simulation": {"termination": {"max_pitch": 4.0}}}, "simulation.termination.max_pitch", "<= pi rad"),
+        ({"model": {"muscle_strength": 11}}, "model.muscle_strength", "must be > 0 and <= 10"),
+        ({"controller": {"feedforward_harmonics": 5}}, "controller.feedforward_harmonics", ">= 0 and <= 4"),
+        ({"controller": {"init_std_scale": 0}}, "controller.init_std_scale", "> 0 and <= 100"),
+        ({"measures": {"target_speed": 21}}, "measures.target_speed", "must be >= 0 and <= 20 m/s, got 21.0"),
+        ({"measures": {"speed_tolerance": 6}}, "measures.speed_tolerance", ">= 0 and <= 5 m/s"),
+        ({"measures": {"weights": {"gait": 2e6}}}, "measures.weights.gait", ">= 0 and <= 1e6"),
+        ({"optimizer": {"population": 10001}}, "optimizer.population", ">= 2 and <= 10000, got 10001"),
+        ({"optimizer": {"max_generations": 0}}, "optimizer.max_generations", ">= 1 and <= 1000000, got 0"),
+        ({"optimizer": {"max_generations": 2_000_000}}, "optimizer.max_generations", "<= 1000000"),
+        ({"optimizer": {"sigma0": 0}}, "optimizer.sigma0", "must be > 0 and <= 100, got 0.0"),
+        ({"optimizer": {"sigma0": 101}}, "optimizer.sigma0", "<= 100"),
+        ({"optimizer": {"robust_starts": 65}}, "optimizer.robust_starts", ">= 1 and <= 64, got 65"),
+        ({"optimizer": {"seed": 2**32}}, "optimizer.seed", ">= 0 and <= 4294967295"),
+        ({"optimizer": {"target_fitness": 1e300}}, "optimizer.target_fitness", "<= 1e9"),
+        ({"workers": 2000}, "workers", "must be >= 1 and <= 1024, got 2000"),
+        ({"seeds": [1, 2**32]}, "seeds[1]", "<= 4294967295"),
+    ],
+)
+def test_numbers_out_of_their_range_name_the_range(data, key, text):
+    errors = errors_of({"name": "x", **data}, joints=JOINTS)
+    assert text in errors[key]
+
+
+def test_range_bounds_are_inclusive_where_documented():
+    c = campaign_from_dict({"name": "x", "simulation": {"duration": 3600, "dt": 0.01, "control_dt": 0.1},
+                            "optimizer": {"population": 10000, "max_generations": 1_000_000, "sigma0": 100,
+                                          "robust_starts": 64, "seed": 2**32 - 1},
+                            "measures": {"target_speed": 20, "speed_tolerance": 5}, "workers": 1024})
+    assert c.simulation.control_steps == 10 and c.optimizer.population_size(5) == 10000
+    c = campaign_from_dict({"name": "x", "optimizer": {"population": 2, "max_generations": 1}, "workers": 1,
+                            "measures": {"target_speed": 0, "speed_tolerance": 0}})
+    assert c.optimizer.population == 2 and c.measures.speed_range == (0.0, 0.0)
+
+
+def test_infinities_are_refused():
+    errors = errors_of({"name": "x", "optimizer": {"target_fitness": math.inf}, "measures": {"weights": {"gait": -math.inf}}})
+    assert "finite" in errors["optimizer.target_fitness"] and "finite" in errors["measures.weights.gait"]
+
+
+# ------------------------------------------------------------------ all errors at once
+
+
+def test_every_problem_of_a_file_is_reported_at_once(tmp_path):
+    path = write(
+        tmp_path,
+        "name: my run\n"
+        "model:\n  variant: 21D50M\n"
+        "simulation:\n  duration: 4\n  dt: 0.001\n  control_dt: 0.0015\n  initial_state:\n    pitch: 2\n"
+        "controller:\n  symmetric: yes please\n  free: '*'\n"
+        "measures:\n  speed_start: 5\n  weights:\n    gait: -1\n    speedd: 1\n"
+        "optimizer:\n  popsize: 8\n  robust_starts: 0\n  fade_to: 0.5\n"
+        "workers: 0\nseeds: [1, 1]\nsweep:\n  field: measures.target_sped\n  values: [1]\n",
+    )
+    with pytest.raises(ConfigError) as info:
+        load_campaign(path, joints=JOINTS)
+    keys = [k for k, _ in info.value.errors]
+    assert set(keys) == {
+        "name", "model.variant", "simulation.control_dt", "simulation.initial_state.pitch",
+        "controller.symmetric", "controller.free", "measures.weights.gait", "measures.weights.speedd",
+        "optimizer.popsize", "optimizer.robust_starts", "optimizer.fade_below", "workers", "seeds[1]",
+        "sweep.field",
+    }
+    assert len(keys) == len(set(keys))
+    assert format_errors(info.value).splitlines()[0] == f"{path}: {len(keys)} problems:"
+
+
+def test_cross_section_rules_are_reported_with_the_other_problems():
+    """A rule relating two sound sections is checked even when another section has errors."""
+    errors = errors_of({"name": "x", "simulation": {"duration": 4}, "measures": {"speed_start": 5},
+                        "optimizer": {"population": 1, "fade_to": 0.0, "fade_below": 10}, "workers": 0})
+    assert set(errors) == {"measures.speed_start", "optimizer.population", "workers"}
+    # the optimizer section is wrong, so the rules that need it (fade_to) are not judged on it
+    errors = errors_of({"name": "x", "optimizer": {"fade_to": 0.0, "fade_below": 10}, "workers": 0})
+    assert set(errors) == {"optimizer.fade_to", "workers"}
+
+
+@pytest.mark.parametrize(
+    ("data", "key", "text"),
+    [
+        ({"optimizer": {"fade_to": 0.0, "fade_below": 30}}, "optimizer.fade_to", "feedforward_harmonics > 0"),
+        ({"controller": {"feedforward_harmonics": 1, "feedforward_scale": 0.5}, "optimizer": {"fade_to": 0.6,
+          "fade_below": 30}}, "optimizer.fade_to", "at most controller.feedforward_scale (0.5)"),
+        ({"controller": {"feedforward_harmonics": 1}, "optimizer": {"fade_to": 0.0}}, "optimizer.fade_below",
+         "needs a number"),
+        ({"optimizer": {"robust_redraw": True}}, "optimizer.robust_redraw", "robust_starts >= 2"),
+        ({"optimizer": {"robust_parameter_sd": 0.01}}, "optimizer.robust_parameter_sd", "robust_starts >= 2"),
+        ({"controller": {"optimize_initial_state": False}, "optimizer": {"robust_starts": 2}},
+         "optimizer.robust_starts", "optimize_initial_state"),
+        ({"measures": {"weights": {"feedforward": 1.0}}}, "measures.weights.feedforward", "feedforward_harmonics"),
+        ({"sweep": {"field": "measures.target_speed", "values": [1], "stop_unless_target": True}},
+         "sweep.stop_unless_target", "needs optimizer.target_fitness"),
+    ],
+)
+def test_rules_between_keys(data, key, text):
+    errors = errors_of({"name": "x", **data})
+    assert set(errors) == {key} and text in errors[key]
+
+
+@pytest.mark.parametrize(
+    "data",
+    [
+        {"simulation": {"assist": {"height_stiffness": 1.0}}},
+        {"measures": {"weights": {"assist": 1.0}}},
+        {"controller": {"feedforward_gain": True}},
+        {"controller": {"feedforward_fore_scale": 0.5}},
+        {"controller": {"feedforward_pll": 1.0}},
+        {"measures": {"periodicity_start": 1.0}},
+        {"measures": {"split_floor": 1e-6}},
+        {"measures": {"weights": {"periodicity": 1.0}}},
+        {"measures": {"weights": {"pitch": 1.0}}},
+        {"optimizer": {"robust_grade_sd": 0.01}},
+        {"optimizer": {"fade_margin": 0.01}},
+        {"optimizer": {"fade_validate": 2}},
+        {"optimizer": {"gain_search_steps": 3}},
+    ],
+)
+def test_removed_keys_are_unknown(data):
+    section, inner = next(iter(data.items()))
+    key, value = next(iter(inner.items()))
+    path = f"{section}.{key}"
+    if key == "weights":  # a removed entry of a kept mapping
+        path += "." + next(iter(value))
+    errors = errors_of({"name": "x", **data})
+    assert set(errors) == {path} and "unknown" in errors[path]
+
+
+# ------------------------------------------------------------------ frozen, picklable, get
+
+
+def test_campaign_is_frozen_and_pickles_with_its_context(tmp_path):
+    c = campaign_from_dict({"name": "x", "seeds": [1, 2]}, base_dir=tmp_path, muscles=MUSCLES)
+    with pytest.raises(Exception):
+        c.optimizer.seed = 5
+    with pytest.raises(Exception):
+        c.name = "y"
+    copy = pickle.loads(pickle.dumps(c))
+    assert copy == c and copy.context == c.context and copy.context.muscles == tuple(MUSCLES)
+    assert c.with_value("optimizer.seed", 5).context == c.context
+
+
+def test_get_reads_dotted_paths():
+    c = campaign_from_dict({"name": "x", "measures": {"weights": {"gait": 50}}})
+    assert c.get("measures.weights.gait") == 50.0 and c.get("simulation.termination.max_pitch") == 0.7
+    for bad in ("measures.weights.nope", "simulation.nope", "name.x"):
+        with pytest.raises(KeyError):
+            c.get(bad)

@@ -1,0 +1,82 @@
+"""``controller``: the reflex controller's layout and where its parameters start."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import Field, ValidationInfo, field_validator
+
+from .constants import INIT_USE_MODES, LENGTH_OFFSET_MODES, MAX_DELAY
+from .fields import Flag, Integer, Number, Patterns, Range, Section, choice, name_map, path_type, rule
+
+__all__ = ["ControllerConfig"]
+
+_Delay = Annotated[Number, Range(0.0, MAX_DELAY, hi_open=True, unit="s")]
+_DelayOverrides = name_map("muscle", lambda c: c.muscles, _Delay)
+_LengthOffset = choice(LENGTH_OFFSET_MODES)
+_InitUse = choice(INIT_USE_MODES)
+_InitFile = path_type(must_exist=True, nullable=True)
+
+
+class ControllerConfig(Section):
+    """Reflex controller layout (the study's constant-gain law U = C0 + kF*F + kL*L and its options)
+    and where its parameters start."""
+
+    symmetric: Flag = Field(
+        True, description="Left and right share one parameter each (names drop the l_/r_ prefix).")
+    antagonistic: Flag = Field(
+        True, description="Include the antagonistic pathways (feedback from a muscle to each same-side muscle "
+                          "with the opposite moment arm on a joint both cross), as in the study.")
+    length_offset: _LengthOffset = Field(
+        "none",
+        description="Length feedback offset, SCONE-style, with one optimised L0ref per length pathway: 'none' "
+                    "(kL*L, the study's), 'free' (kL*(L - L0ref)) or 'rectified' (kL*max(0, L - L0ref): a "
+                    "stretch reflex silent below its threshold).")
+    delay_overrides: _DelayOverrides = Field(
+        default_factory=dict,
+        description="Muscle name -> one-way neural delay in s, in [0, 0.2), replacing the layout's default "
+                    "for that muscle. Names are checked against the model's muscles.")
+    delay_scale: Annotated[Number, Range(0.0, 10.0, lo_open=True)] = Field(
+        1.0, description="Every muscle's delay times this factor (1: the model's delays).")
+    init_file: _InitFile = Field(
+        None,
+        description="A parameter file (mean, std and best per parameter) the initial CMA-ES mean and spreads "
+                    "come from; relative to the campaign file's folder, absolute once resolved. null: the "
+                    "layout's defaults.")
+    init_use: _InitUse = Field(
+        "mean", description="Which column of init_file is the initial mean: 'mean' or 'best'.")
+    init_std_scale: Annotated[Number, Range(0.0, 100.0, lo_open=True)] = Field(
+        1.0, description="The init file's spreads times this factor.")
+    free: Patterns = Field(
+        ("*",),
+        description="Glob patterns over parameter names to optimise (a pattern starting with '!' excludes, e.g. "
+                    "['*', '!*-*'] frees all but the antagonistic pathways); the others are held at their initial "
+                    "value. Cannot be swept.",
+        json_schema_extra={"sweep": False},
+    )
+    optimize_initial_state: Flag = Field(
+        True, description="Optimise the initial state too (init.forward_speed, init.pitch, init.<joint> "
+                          "parameters).")
+    optimize_initial_velocities: Flag = Field(
+        False, description="Add init.<joint>.vel (rad/s) per limb joint to the initial-state parameters (needs "
+                           "optimize_initial_state).")
+    gait_state: Flag = Field(
+        False,
+        description="Add-on, NOT the study's constant-gain controller: switch each muscle between stance and "
+                    "swing monosynaptic parameters (<muscle>.swing.*) by its limb's ground contact.")
+    feedforward_harmonics: Annotated[Integer, Range(0, 4)] = Field(
+        0,
+        description="Add-on, NOT the study's controller: K > 0 adds a periodic pattern of K harmonics per muscle "
+                    "(parameters <muscle>.ff.a<k> / .ff.b<k> and ff.frequency in Hz; the right side half a stride "
+                    "behind) to the reflex sum. 0: off.")
+    feedforward_scale: Annotated[Number, Range(0.0, 10.0)] = Field(
+        1.0,
+        description="Multiplies the feedforward pattern (0 gives exactly the pure reflex controller): a sweep "
+                    "over it, each step from the previous best, or optimizer.fade_to fades the pattern out.")
+
+    @field_validator("optimize_initial_velocities")
+    @classmethod
+    def _needs_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
+        if value and info.data.get("optimize_initial_state") is False:
+            raise rule("needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
+        return value
