@@ -1,5 +1,6 @@
-"""Behaviour of the reflex controller: parameter layout, excitation law, parameter files,
-and MuJoCo's native delayed sensors that feed it.
+"""Behaviour of the reflex controller (``reflexctl.controllers``): parameter layout, excitation
+law, the batched controller interface, parameter files, and MuJoCo's native delayed sensors
+that feed it.
 
 Shapes: N = simulations, P = parameters, M = muscles (50 on 17D50M).
 """
@@ -11,16 +12,20 @@ import mujoco.batch
 import numpy as np
 import pytest
 
+from conftest import make_campaign
 from horse_mjcf.info import moment_arms, stand_data
-from reflexctl.reflex import ParameterFileError, ReflexGains, ReflexLayout, excitation
-from reflexctl.rollout import SimulationSettings, _Worker, build_model
+from reflexctl.controllers import (ControlInput, GaitStateController, ParameterFileError, ReflexController, ReflexGains,
+                                   ReflexLayout, SensorMap, SparseGains, build_controller, excitation, is_pure,
+                                   symmetric_parameter_name)
+from reflexctl.engine import BatchRollout, build_model
 
 DT = 0.001  # s
+CAMPAIGN = make_campaign(simulation={"dt": DT})
 
 
 @pytest.fixture(scope="module")
 def model():
-    return build_model(SimulationSettings(dt=DT))
+    return build_model(CAMPAIGN)
 
 
 @pytest.fixture(scope="module")
@@ -209,6 +214,119 @@ def test_excitation_rows_independent_bit_for_bit(model, offset):
     assert np.array_equal(excitation(gp, F[order], L[order]), u[order])
 
 
+def test_excitation_bias_is_added_before_the_clip():
+    g = _gains([[0.2, 0.9]], np.zeros((1, 2, 2)), np.zeros((1, 2, 2)))
+    F = L = np.zeros((1, 2))
+    np.testing.assert_allclose(excitation(g, F, L, np.array([[0.3, 0.3]])), [[0.5, 1.0]], atol=1e-15)
+    np.testing.assert_allclose(excitation(g, F, L, np.array([[-0.5, -0.1]])), [[0.0, 0.8]], atol=1e-15)
+
+
+# ------------------------------------------------------------------------------ batched controller
+def _signals(model, n, seed):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(0, 1.5, (n, model.nu)), rng.uniform(0.5, 1.5, (n, model.nu))
+
+
+@pytest.mark.parametrize("offset", ["none", "rectified"])
+def test_reflex_controller_steps_the_law_rows_independent(model, offset):
+    """ReflexController.step is the law of the layout's gains (its sparse pathway sum equals the
+    dense form up to rounding), each row bit for bit what it gives alone or in another order;
+    initial_excitation of one row is that row's law."""
+    lay = ReflexLayout.from_model(model, length_offset=offset)
+    rng = np.random.default_rng(5)
+    lo, hi = lay.bounds()
+    x = rng.uniform(lo, hi, (6, lay.size))
+    F, L = _signals(model, 6, 1)
+    ctl = build_controller(lay)
+    assert isinstance(ctl, ReflexController) and ctl.drives == () and is_pure(lay)
+    ctl.reset(x)
+    u = ctl.step(ControlInput(0.0, F, L, np.ones((6, 4), dtype=bool)))
+    assert u.shape == (6, model.nu) and np.all((u >= 0) & (u <= 1))
+    np.testing.assert_allclose(u, excitation(lay.gains(x), F, L), rtol=0, atol=1e-12)
+    assert ctl.outputs() == {}
+    for i in range(6):
+        ctl.reset(x[i: i + 1])
+        assert np.array_equal(ctl.step(ControlInput(0.3, F[i: i + 1], L[i: i + 1], np.ones((1, 4), bool))), u[i: i + 1])
+    order = rng.permutation(6)
+    ctl.reset(x[order])
+    assert np.array_equal(ctl.step(ControlInput(0.0, F[order], L[order], np.ones((6, 4), bool))), u[order])
+    np.testing.assert_allclose(ctl.initial_excitation(x[2], F[2:3], L[2:3]), u[2:3], rtol=0, atol=1e-12)
+
+
+def test_sparse_gains_sum_only_the_layouts_pathways(model, layout):
+    """SparseGains over the layout's pathway mask equal the dense law; a mask without a
+    muscle's own pathway is refused."""
+    rng = np.random.default_rng(2)
+    lo, hi = layout.bounds()
+    g = layout.gains(rng.uniform(lo, hi, (3, layout.size)))
+    F, L = _signals(model, 3, 4)
+    mask = layout.pathway_mask()
+    assert mask.trace() == model.nu and mask.sum() == model.nu + len(layout.pathways)
+    sparse = SparseGains.from_dense(g, mask)
+    assert len(sparse.source) == mask.sum()
+    np.testing.assert_allclose(excitation(sparse, F, L), excitation(g, F, L), rtol=0, atol=1e-12)
+    bad = mask.copy()
+    bad[3] = False
+    with pytest.raises(ValueError, match="pathway"):
+        SparseGains.from_dense(g, bad)
+
+
+def test_build_controller_composes_what_the_layout_asks_for(model):
+    """A gait-state layout gets a GaitStateController; a feedforward pattern becomes a drive whose
+    value the controller reports (for the feedforward cost term) and adds before the clip; at
+    feedforward_scale 0 there is no drive and the controller is the study's (is_pure)."""
+    assert isinstance(build_controller(ReflexLayout.from_model(model, gait_state=True)), GaitStateController)
+    assert not is_pure(ReflexLayout.from_model(model, gait_state=True))
+    off = ReflexLayout.from_model(model, feedforward_harmonics=1, feedforward_scale=0.0)
+    assert is_pure(off) and build_controller(off).drives == ()
+    ff = ReflexLayout.from_model(model, feedforward_harmonics=1)
+    assert not is_pure(ff)
+    ctl = build_controller(ff)
+    assert [d.name for d in ctl.drives] == ["feedforward"]
+    x = ff.mean()
+    x[ff.index("vasti.ff.a1")] = 0.2
+    x[ff.index("ff.frequency")] = 1.0
+    F, L = _signals(model, 1, 6)
+    ctl.reset(x[None])
+    u = ctl.step(ControlInput(0.1, F, L, np.ones((1, 4), bool)))
+    bias = ctl.outputs()["feedforward"]
+    assert bias.shape == (1, model.nu)
+    i = [ff.muscle_names.index(m) for m in ("l_vasti", "r_vasti")]
+    np.testing.assert_allclose(bias[0, i], [0.2 * np.cos(0.2 * np.pi), -0.2 * np.cos(0.2 * np.pi)], atol=1e-12)
+    assert np.count_nonzero(bias) == 2  # right runs half a period behind
+    np.testing.assert_allclose(u, excitation(ff.gains(x), F, L, bias), rtol=0, atol=1e-12)
+
+
+def test_gait_state_controller_switches_per_limb(model):
+    """Each muscle takes the swing law while its limb is unloaded, the stance law otherwise."""
+    lay = ReflexLayout.from_model(model, gait_state=True)
+    lo, hi = lay.bounds()
+    x = np.random.default_rng(8).uniform(lo, hi, (2, lay.size))
+    F, L = _signals(model, 2, 9)
+    stance = np.array([[True, False, True, False], [False, True, False, True]])
+    ctl = build_controller(lay)
+    ctl.reset(x)
+    u = ctl.step(ControlInput(0.0, F, L, stance))
+    limb = np.array(lay.muscle_limb)
+    want = np.where(stance[:, limb], excitation(lay.gains(x), F, L), excitation(lay.gains(x, "swing"), F, L))
+    np.testing.assert_allclose(u, want, rtol=0, atol=1e-12)
+    assert not np.allclose(excitation(lay.gains(x), F, L), excitation(lay.gains(x, "swing"), F, L))
+
+
+def test_sensor_map_normalises_force_and_fibre_length(model):
+    """F = -force / F0 and L = (length - lengthrange start) / L0 + range0, read at each muscle's
+    delayed sensor addresses."""
+    sm = SensorMap.from_model(model)
+    rng = np.random.default_rng(1)
+    data = np.zeros((2, model.nsensordata))
+    frc, length = rng.uniform(-5000, 0, (2, model.nu)), rng.uniform(0.1, 0.5, (2, model.nu))
+    data[:, sm.frc_adr], data[:, sm.len_adr] = frc, length
+    F, L = sm.signals(data)
+    np.testing.assert_allclose(F, -frc / sm.f0, rtol=1e-12)
+    np.testing.assert_allclose(L, (length - sm.lr0) / sm.l0 + sm.range0, rtol=1e-12)
+    np.testing.assert_allclose(sm.fibre_length(length), L, rtol=1e-12)
+
+
 # ------------------------------------------------------------------------------ parameter files
 def test_parameter_file_round_trip(layout, tmp_path):
     rng = np.random.default_rng(1)
@@ -272,9 +390,8 @@ def _sensor_ids(model, kind):
 
 
 def _prefilled_data(model, layout):
-    """MjData at t = 0 loaded with _Worker.initial_state (history prefilled), forwarded."""
-    worker = _Worker(SimulationSettings(dt=DT), layout)
-    st = worker.initial_state(layout.mean())
+    """MjData at t = 0 loaded with BatchRollout.initial_state (history prefilled), forwarded."""
+    st = BatchRollout(CAMPAIGN, layout).initial_state(layout.mean())
     d = mujoco.MjData(model)
     for k, v in st.items():
         getattr(d, k)[:] = v
@@ -293,7 +410,7 @@ def test_prefilled_delayed_sensors_read_initial_value(model, layout):
 
 
 def test_prefill_survives_batch_state_rows(model, layout):
-    """What _Worker.run does: the prefilled history travels in the batch's state rows."""
+    """What BatchRollout.run does: the prefilled history travels in the batch's state rows."""
     _, st = _prefilled_data(model, layout)
     batch = mujoco.batch.Batch(model, 2, nthread=1)
     f = {k: batch.bind(k) for k in ("qpos", "qvel", "act", "history", "time", "sensordata", "actuator_length")}
@@ -351,7 +468,8 @@ def test_delayed_sensor_equals_undelayed_value_delay_plus_one_step_earlier(model
 def test_delay_is_model_sensor_delay(model):
     """delay_scale and overrides reach sensor_delay, and the history covers them."""
     names = _names(model)
-    m2 = build_model(SimulationSettings(dt=DT, delay_scale=2.0, delay_overrides={names[0]: 0.01}))
+    m2 = build_model(make_campaign(simulation={"dt": DT},
+                                   controller={"delay_scale": 2.0, "delay_overrides": {names[0]: 0.01}}))
     for kind in ("len", "frc"):
         ids = _sensor_ids(model, kind)
         np.testing.assert_allclose(m2.sensor_delay[ids[1:]], 2.0 * model.sensor_delay[ids[1:]])
@@ -371,8 +489,6 @@ def test_select_with_exclusions():
 
 
 def test_symmetric_parameter_name_drops_sides_of_every_muscle():
-    from reflexctl.reflex import symmetric_parameter_name
-
     assert symmetric_parameter_name("l_glut_med.KL") == "glut_med.KL"
     assert symmetric_parameter_name("r_iliopsoas-r_glut_med.KF") == "iliopsoas-glut_med.KF"
     assert symmetric_parameter_name("l_vasti.swing.C0") == "vasti.swing.C0"

@@ -1,25 +1,38 @@
-"""Behaviour of the batched closed-loop engine: determinism, termination, recording,
-cost bookkeeping, and the open-loop replay the benchmark relies on.
+"""Behaviour of the batched closed-loop engine (``reflexctl.engine``): determinism, termination,
+recording, cost bookkeeping, starts, and the open-loop replay the benchmark relies on.
 
 Short rollouts (0.3-0.5 s simulated) keep the file fast; the default controllers of the
 layout fall within about 0.3 s, which exercises termination too.
 """
 
+import os
+
 import mujoco
 import numpy as np
 import pytest
 
+import horse_mjcf
+from conftest import make_campaign
 from reflexctl.bench import default_population, replay
-from reflexctl.measures import gait_score, speed_score
-from reflexctl.reflex import ReflexLayout
-from reflexctl.rollout import Evaluator, SimulationSettings, _Worker, build_model
+from reflexctl.config import ConfigError, load_campaign
+from reflexctl.controllers import ReflexLayout, layout_from_campaign, muscle_limbs, read_parameter_file
+from reflexctl.costs.gait import gait_score, speed_score
+from reflexctl.engine import (BatchRollout, LocalEvaluator, RolloutSpec, StartState, build_model, hoof_spheres,
+                              muscle_passive_force)
 
-SETTINGS = SimulationSettings(duration=0.5)
+CAMPAIGN = make_campaign(simulation={"duration": 0.5})
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _sim(**simulation):
+    """A campaign with these simulation keys (the rest default); initial_state and termination
+    are sections of their own."""
+    return make_campaign(simulation=simulation)
 
 
 @pytest.fixture(scope="module")
 def layout():
-    return ReflexLayout.from_model(build_model(SETTINGS))
+    return ReflexLayout.from_model(build_model(CAMPAIGN))
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +42,7 @@ def params(layout):
 
 @pytest.fixture(scope="module")
 def local(layout):
-    with Evaluator(SETTINGS, layout, workers=1) as ev:
+    with LocalEvaluator(CAMPAIGN, layout, workers=1) as ev:
         yield ev
 
 
@@ -52,7 +65,7 @@ def _zero_controller(layout):
 def test_same_results_any_worker_count_batch_and_order(layout, params, local):
     ref = local.evaluate(params)
     assert np.all(np.isfinite(ref.cost))
-    with Evaluator(SETTINGS, layout, workers=2) as ev2:
+    with LocalEvaluator(CAMPAIGN, layout, workers=2) as ev2:
         _assert_same(ref, ev2.evaluate(params))
         recs2 = ev2.evaluate(params, record=True).recordings  # rows dealt out in turn, put back in order
     recs1 = local.evaluate(params, record=True).recordings
@@ -66,13 +79,22 @@ def test_same_results_any_worker_count_batch_and_order(layout, params, local):
     _assert_same(ref, local.evaluate(params))  # repeat: no state left over between calls
 
 
+def test_evaluator_refuses_wrong_shapes(layout, params, local):
+    with pytest.raises(ValueError, match="parameters"):
+        local.evaluate(params[:, :-1])
+    with pytest.raises(ValueError, match="start_ids"):
+        local.evaluate(params, start_ids=np.zeros(3, dtype=int))
+    with pytest.raises(ValueError, match="start_ids"):
+        local.evaluate(params, start_ids=np.ones(4, dtype=int))  # the campaign has one start
+
+
 # ------------------------------------------------------------------------------ termination
 def test_zero_excitation_falls_early(layout):
-    s = SimulationSettings(duration=1.0)
-    with Evaluator(s, layout, workers=1) as ev:
+    c = _sim(duration=1.0)
+    with LocalEvaluator(c, layout, workers=1) as ev:
         res = ev.evaluate(_zero_controller(layout))
     assert res.fell[0]
-    assert 0.0 < res.time_simulated[0] < s.duration
+    assert 0.0 < res.time_simulated[0] < c.simulation.duration
     assert res.terms["time_simulated"][0] <= res.time_simulated[0]
     assert np.isfinite(res.cost[0])
 
@@ -86,8 +108,8 @@ def test_nan_row_does_not_spoil_the_batch(layout, params, local, case):
         bad[layout.select(["*.KL", "*.KF"])] *= 1e6
     batch = np.vstack([params[0], bad, params[2]])
     res = local.evaluate(batch)
-    if case == "speed":  # MuJoCo flags the instability and resets that row at once
-        assert res.fell[1] and res.time_simulated[1] == pytest.approx(SETTINGS.control_dt)
+    if case == "speed":  # the blow-up is caught at the first measure sample
+        assert res.fell[1] and res.time_simulated[1] == pytest.approx(CAMPAIGN.simulation.control_dt)
     # (huge gains make every excitation bang-bang 0 or 1; whether that row falls within 0.5 s
     # depends on the model, so only its neighbours are checked)
     alone = local.evaluate(params[[0, 2]])
@@ -99,10 +121,11 @@ def test_nan_row_does_not_spoil_the_batch(layout, params, local, case):
 
 # ------------------------------------------------------------------------------ recording
 def test_recording_shapes_grf_and_com(layout):
-    s = SimulationSettings(duration=0.3, control_dt=0.001)
+    c = _sim(duration=0.3, control_dt=0.001)
+    s = c.simulation
     x = np.zeros((1, layout.size))
     x[0, layout.select(["*.C0"])] = 0.5  # co-contraction: stands a little longer
-    with Evaluator(s, layout, workers=1) as ev:
+    with LocalEvaluator(c, layout, workers=1) as ev:
         res = ev.evaluate(x, record=True)
         model = ev.model
     (rec,) = res.recordings
@@ -136,21 +159,23 @@ def test_recording_shapes_grf_and_com(layout):
 # ------------------------------------------------------------------------------ measures
 def test_cost_is_weighted_sum_of_terms(layout, params, local):
     res = local.evaluate(params)
-    total = sum(w * res.terms[k] for k, w in SETTINGS.weights.items())
+    weights = CAMPAIGN.measures.weights
+    assert all(k in res.terms for k, w in weights.items() if w)
+    total = sum(w * res.terms[k] for k, w in weights.items() if k in res.terms)
     np.testing.assert_allclose(res.cost, total, rtol=1e-12, atol=0)
     row = res.row(0)
     assert row["cost"] == res.cost[0] and row["fell"] == bool(res.fell[0])
+    assert row["time_simulated"] == res.time_simulated[0] and row["gait"] == res.terms["gait"][0]
 
 
 # ------------------------------------------------------------------------------ replay (bench)
 def test_open_loop_replay_reproduces_closed_loop(layout, params):
-    s = SimulationSettings(duration=0.3)
-    w = _Worker(s, layout)
+    w = BatchRollout(_sim(duration=0.3), layout)
     out = w.run(params[:2], record=True, stop_when_all_dead=False, return_ctrl=True)
-    assert out["ctrl"].shape == (2, s.n_control, w.model.nu)
+    assert out["ctrl"].shape == (2, w.n_control, w.model.nu)
     assert out["state0"].shape == (2, mujoco.mj_stateSize(w.model, mujoco.mjtState.mjSTATE_INTEGRATION))
-    assert all(len(r.time) == s.n_control for r in out["recordings"])  # full duration despite falls
-    qpos = replay(w.model, out["state0"], out["ctrl"], s.control_steps, chunk=37)
+    assert all(len(r.time) == w.n_control for r in out["recordings"])  # full duration despite falls
+    qpos = replay(w.model, out["state0"], out["ctrl"], w.control_steps, chunk=37)
     closed = np.stack([r.qpos[-1] for r in out["recordings"]])
     assert np.array_equal(qpos, closed)
     # stopping early keeps the results up to termination: same measures
@@ -160,9 +185,7 @@ def test_open_loop_replay_reproduces_closed_loop(layout, params):
 
 
 def test_passive_force_matches_mujoco():
-    import horse_mjcf
     from horse_mjcf.muscle_params import model_l0_f0
-    from reflexctl.rollout import muscle_passive_force
 
     m = horse_mjcf.load("17D50M")
     l0, f0 = model_l0_f0(m)
@@ -175,22 +198,28 @@ def test_passive_force_matches_mujoco():
 
 
 # ------------------------------------------------------------------------------ initial state
+def _start(ground_contact=False, **initial_state):
+    return make_campaign(simulation={"duration": 0.5,
+                                     "initial_state": {"ground_contact": ground_contact, **initial_state}})
+
+
 def test_ground_contact_sets_the_lowest_hoof_on_the_floor():
     """With offsets that lift every hoof, ground_contact puts the lowest sphere at z = 0;
     without it the keyframe height is kept and the horse starts in the air."""
-    m = build_model(SETTINGS)
+    m = build_model(CAMPAIGN)
     offsets = {"l_hip": -0.3, "r_hip": -0.3, "l_sct": -0.3, "r_sct": -0.3, "r_elbow": -0.5, "r_wrist": 0.8}
     lay = ReflexLayout.from_model(m, joint_offsets=offsets)
+    spheres = hoof_spheres(m)
+    assert len(spheres) == 20
     gaps = {}
     for on in (False, True):
-        w = _Worker(SimulationSettings(duration=0.5, ground_contact=on), lay)
+        w = BatchRollout(_start(ground_contact=on), lay)
         st = w.initial_state(lay.mean())
         d = mujoco.MjData(w.model)
         d.qpos[:] = st["qpos"]
         mujoco.mj_kinematics(w.model, d)
-        bottom = d.geom_xpos[w.hoof_geoms, 2] - w.model.geom_size[w.hoof_geoms, 0]
+        bottom = d.geom_xpos[spheres, 2] - w.model.geom_size[spheres, 0]
         gaps[on] = bottom.min()
-        assert len(w.hoof_geoms) == 20
     assert abs(gaps[True]) < 1e-9
     assert gaps[False] > 1e-3
 
@@ -198,35 +227,36 @@ def test_ground_contact_sets_the_lowest_hoof_on_the_floor():
 def test_hoof_floor_clearance_is_each_hoofs_lowest_sphere_above_the_floor():
     """At 'stand' set on the floor the lowest hoof reads 0 and every hoof stands within 1 cm;
     raising the trunk 5 cm raises every hoof's reading 5 cm; one hoof's spheres are its own."""
-    w = _Worker(SimulationSettings(duration=0.5, ground_contact=True), ReflexLayout.from_model(build_model(SETTINGS)))
-    d = mujoco.MjData(w.model)
+    w = BatchRollout(_start(ground_contact=True), ReflexLayout.from_model(build_model(CAMPAIGN)))
+    m = w.model
+    d = mujoco.MjData(m)
     d.qpos[:] = w.initial_state(w.layout.mean())["qpos"]
-    mujoco.mj_kinematics(w.model, d)
+    mujoco.mj_kinematics(m, d)
     on_floor = w.hoof_floor_clearance(d.geom_xpos[None])[0]
     assert on_floor.shape == (4,) and abs(on_floor.min()) < 1e-9 and on_floor.max() < 0.01
-    d.qpos[w.root_z_adr] += 0.05
-    mujoco.mj_kinematics(w.model, d)
+    d.qpos[m.jnt_qposadr[m.joint("root_z").id]] += 0.05
+    mujoco.mj_kinematics(m, d)
     assert w.hoof_floor_clearance(d.geom_xpos[None])[0] == pytest.approx(on_floor + 0.05, abs=1e-9)
-    assert all(set(g) <= set(w.hoof_geoms) and len(g) == 5 for g in w.hoof_sphere_grid)
-    assert [w.model.geom_bodyid[g[0]] for g in w.hoof_sphere_grid] == list(w.hoof_body)
+    assert all(set(g) <= set(hoof_spheres(m)) and len(g) == 5 for g in w.hoof_sphere_grid)
+    assert [m.geom_bodyid[g[0]] for g in w.hoof_sphere_grid] == list(w.hoof_body)
 
 
-def _started(worker, layout, vec):
-    st = worker.initial_state(vec)
-    d = mujoco.MjData(worker.model)
+def _started(rollout, vec):
+    st = rollout.initial_state(vec)
+    d = mujoco.MjData(rollout.model)
     d.qpos[:], d.qvel[:] = st["qpos"], st["qvel"]
-    mujoco.mj_forward(worker.model, d)
+    mujoco.mj_forward(rollout.model, d)
     return st, d
 
 
-def _hoof_velocity(worker, d, limb):
+def _hoof_velocity(rollout, d, limb):
     """(vx, vz, wy) of the hoof's lowest contact point, world frame."""
-    m = worker.model
-    g = worker.hoof_geoms_of[limb]
+    m = rollout.model
+    g = rollout.starts.hoof_geoms_of[limb]
     low = g[np.argmin(d.geom_xpos[g, 2])]
     point = d.geom_xpos[low] - np.array([0.0, 0.0, m.geom_size[low, 0]])
     jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
-    mujoco.mj_jac(m, d, jacp, jacr, point, worker.hoof_body[limb])
+    mujoco.mj_jac(m, d, jacp, jacr, point, rollout.hoof_body[limb])
     return np.array([jacp[0] @ d.qvel, jacp[2] @ d.qvel, jacr[1] @ d.qvel])
 
 
@@ -236,14 +266,16 @@ def test_stance_at_rest_starts_planted_hooves_at_rest(variant):
     joint velocities that keep their contact point still and the hoof unrotated; the lifted
     hooves move with the trunk; without the option every hoof slides at 1.4 m/s."""
     offsets = {"l_hip": -0.3, "l_knee": 0.2, "l_elbow": -0.5, "l_wrist": 0.8}
-    m = build_model(SimulationSettings(variant=variant))
+    m = build_model(make_campaign(model={"variant": variant}))
     lay = ReflexLayout.from_model(m, joint_offsets=offsets, forward_speed=1.4)
     for on in (False, True):
-        w = _Worker(SimulationSettings(variant=variant, duration=0.5, ground_contact=True, stance_at_rest=on), lay)
-        st, d = _started(w, lay, lay.mean())
-        planted = w.planted_limbs(d)
+        c = make_campaign(model={"variant": variant}, simulation={
+            "duration": 0.5, "initial_state": {"ground_contact": True, "stance_at_rest": on}})
+        w = BatchRollout(c, lay)
+        st, d = _started(w, lay.mean())
+        planted = w.starts.planted_limbs(d)
         assert planted.tolist() == [False, False, True, True]  # LH LF RF RH
-        assert st["qvel"][w.root_x_dof] == pytest.approx(1.4)
+        assert st["qvel"][m.jnt_dofadr[m.joint("root_x").id]] == pytest.approx(1.4)
         for limb in range(4):
             v = _hoof_velocity(w, d, limb)
             if on and planted[limb]:
@@ -255,23 +287,21 @@ def test_stance_at_rest_starts_planted_hooves_at_rest(variant):
 
 def test_initial_joint_velocities_are_parameters():
     """init.<joint>.vel (rad/s) is added to that joint's initial velocity; others stay 0."""
-    m = build_model(SETTINGS)
+    m = build_model(CAMPAIGN)
     lay = ReflexLayout.from_model(m, optimize_initial_velocities=True, joint_velocities={"l_hip": -1.0})
     assert "init.l_hip.vel" in lay.names and "init.r_ankle.vel" in lay.names
     assert lay.mean()[lay.index("init.l_hip.vel")] == -1.0
     vec = lay.mean()
     vec[lay.index("init.r_shoulder.vel")] = 2.5
-    w = _Worker(SimulationSettings(duration=0.5), lay)
-    qvel = w.initial_state(vec)["qvel"]
+    qvel = BatchRollout(CAMPAIGN, lay).initial_state(vec)["qvel"]
     expect = np.zeros(m.nv)
     expect[m.jnt_dofadr[m.joint("l_hip").id]] = -1.0
     expect[m.jnt_dofadr[m.joint("r_shoulder").id]] = 2.5
     assert np.array_equal(qvel, expect)
-    # without the parameters, fixed settings.joint_velocities apply instead
+    # without the parameters, the campaign's fixed initial_state.joint_velocities apply instead
     plain = ReflexLayout.from_model(m)
     assert not any(n.endswith(".vel") for n in plain.names)
-    w = _Worker(SimulationSettings(duration=0.5, joint_velocities={"r_knee": 0.7}), plain)
-    qvel = w.initial_state(plain.mean())["qvel"]
+    qvel = BatchRollout(_start(joint_velocities={"r_knee": 0.7}), plain).initial_state(plain.mean())["qvel"]
     assert qvel[m.jnt_dofadr[m.joint("r_knee").id]] == 0.7 and np.count_nonzero(qvel) == 1
     with pytest.raises(ValueError, match="needs optimize_initial_state"):
         ReflexLayout.from_model(m, optimize_initial_state=False, optimize_initial_velocities=True)
@@ -279,31 +309,42 @@ def test_initial_joint_velocities_are_parameters():
 
 def test_fixed_initial_state_applies_without_optimize_initial_state():
     """With optimize_initial_state off, the campaign's forward speed, pitch and joint offsets
-    still set the start (held fixed, no init.* parameters), not 'stand' at rest."""
-    m = build_model(SETTINGS)
+    still set the start (held fixed, no init.* parameters), not 'stand' at rest; the campaign's
+    layout (controllers.layout_from_campaign) does the same."""
+    m = build_model(CAMPAIGN)
     fixed = ReflexLayout.from_model(m, optimize_initial_state=False, forward_speed=0.8, pitch=0.05,
                                     joint_offsets={"l_elbow": -0.3})
     assert not any(n.startswith("init.") for n in fixed.names)
     optimised = ReflexLayout.from_model(m, forward_speed=0.8, pitch=0.05, joint_offsets={"l_elbow": -0.3})
-    a = _Worker(SimulationSettings(duration=0.5), fixed).initial_state(fixed.mean())
-    b = _Worker(SimulationSettings(duration=0.5), optimised).initial_state(optimised.mean())
+    a = BatchRollout(CAMPAIGN, fixed).initial_state(fixed.mean())
+    b = BatchRollout(CAMPAIGN, optimised).initial_state(optimised.mean())
     assert np.array_equal(a["qpos"], b["qpos"]) and np.array_equal(a["qvel"], b["qvel"])
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, m.key("stand").id)
     elbow = m.jnt_qposadr[m.joint("l_elbow").id]
     assert a["qpos"][elbow] == pytest.approx(d.qpos[elbow] - 0.3)
     assert a["qvel"][m.jnt_dofadr[m.joint("root_x").id]] == pytest.approx(0.8)
+    c = make_campaign(controller={"optimize_initial_state": False}, simulation={
+        "duration": 0.5, "initial_state": {"forward_speed": 0.8, "pitch": 0.05, "joint_offsets": {"l_elbow": -0.3}}})
+    lay = layout_from_campaign(c)
+    assert lay.names == fixed.names
+    own = BatchRollout(c).initial_state(lay.mean())
+    assert np.array_equal(own["qpos"], a["qpos"]) and np.array_equal(own["qvel"], a["qvel"])
 
 
 def test_height_reference_stand_measures_falls_from_the_stand_not_a_crouched_start():
     """A start crouched ~4 % below the stand is alive with the default (its own start as the
     reference) and terminated at once with height_reference 'stand' and a 97 % threshold."""
-    m = build_model(SETTINGS)
+    m = build_model(CAMPAIGN)
     layout = ReflexLayout.from_model(m, joint_offsets={"l_knee": 0.3, "r_knee": 0.3, "l_ankle": -0.4,
                                                        "r_ankle": -0.4, "l_elbow": -0.3, "r_elbow": -0.3})
-    base = dict(duration=0.05, min_com_height=0.97, ground_contact=True)
-    own = _Worker(SimulationSettings(**base), layout)
-    stand = _Worker(SimulationSettings(**base, height_reference="stand"), layout)
+
+    def campaign(**termination):
+        return make_campaign(simulation={"duration": 0.05, "initial_state": {"ground_contact": True},
+                                         "termination": {"min_com_height": 0.97, **termination}})
+
+    own = BatchRollout(campaign(), layout)
+    stand = BatchRollout(campaign(height_reference="stand"), layout)
     st = own.initial_state(layout.mean())
     d = mujoco.MjData(m)
     d.qpos[:] = st["qpos"]
@@ -314,36 +355,56 @@ def test_height_reference_stand_measures_falls_from_the_stand_not_a_crouched_sta
     assert stand.run(layout.mean()[None])["time_simulated"][0] <= 0.005 + 1e-9
 
 
-def test_reciprocal_apparatus_is_read_from_the_campaign():
-    from reflexctl.config import campaign_from_dict
-    from reflexctl.optimize import settings_from_campaign
+def test_start_ids_pick_each_rows_start():
+    """A RolloutSpec with several starts: a row run from start k gives bit for bit what the same
+    row gives in a rollout whose only start is k, whatever the other rows start from."""
+    lay = ReflexLayout.from_model(build_model(CAMPAIGN))
+    c = _sim(duration=0.2)
+    base = BatchRollout(c, lay)
+    st = base.initial_state(lay.mean(), with_controller=False)
+    m = base.model
+    push = np.zeros(m.nv)
+    push[m.jnt_dofadr[m.joint("root_x").id]] = 0.5  # m/s
+    starts = (StartState(), StartState(st["qpos"], st["qvel"] + push))
+    both = BatchRollout(RolloutSpec(c, starts), lay)
+    x = np.tile(lay.mean(), (3, 1))
+    out = both.run(x, start_ids=np.array([1, 0, 1]))
+    assert out["cost"][0] == out["cost"][2] != out["cost"][1]
+    for k in (0, 1):
+        alone = BatchRollout(RolloutSpec(c, (starts[k],)), lay).run(x[:1])
+        for row in np.flatnonzero(np.array([1, 0, 1]) == k):
+            assert alone["cost"][0] == out["cost"][row] and alone["time_simulated"][0] == out["time_simulated"][row]
+            for t in alone["terms"]:
+                assert alone["terms"][t][0] == out["terms"][t][row], t
+    with pytest.raises(ValueError, match="start_ids"):
+        both.run(x, start_ids=np.array([0, 1, 2]))
 
-    s = settings_from_campaign(campaign_from_dict({"name": "x", "model": {"reciprocal_apparatus": True}}))
-    names = {build_model(s).tendon(i).name for i in range(build_model(s).ntendon)}
-    assert {"l_reciprocal", "r_reciprocal"} <= names
-    assert "l_reciprocal" not in {build_model(SETTINGS).tendon(i).name for i in range(build_model(SETTINGS).ntendon)}
+
+def test_reciprocal_apparatus_is_read_from_the_campaign():
+    def tendons(c):
+        m = build_model(c)
+        return {m.tendon(i).name for i in range(m.ntendon)}
+
+    assert {"l_reciprocal", "r_reciprocal"} <= tendons(make_campaign(model={"reciprocal_apparatus": True}))
+    assert "l_reciprocal" not in tendons(CAMPAIGN)
 
 
 def test_muscle_strength_is_read_from_the_campaign_and_checked():
     """model.muscle_strength reaches the rollout's model (F0 x factor; 1 leaves the study's model
     as it is) and a value <= 0 stops the campaign with the field named."""
-    from reflexctl.config import ConfigError, campaign_from_dict
-    from reflexctl.optimize import settings_from_campaign
-
-    base = build_model(SETTINGS).actuator_gainprm[:, 2]
-    s = settings_from_campaign(campaign_from_dict({"name": "x", "model": {"muscle_strength": 2.0}}))
-    np.testing.assert_allclose(build_model(s).actuator_gainprm[:, 2], 2.0 * base)
-    one = settings_from_campaign(campaign_from_dict({"name": "x"}))
-    np.testing.assert_array_equal(build_model(one).actuator_gainprm[:, 2], base)
-    with pytest.raises(ConfigError, match=r"model\.muscle_strength: must be > 0"):
-        campaign_from_dict({"name": "x", "model": {"muscle_strength": 0}})
+    base = build_model(CAMPAIGN).actuator_gainprm[:, 2]
+    np.testing.assert_allclose(build_model(make_campaign(model={"muscle_strength": 2.0})).actuator_gainprm[:, 2],
+                               2.0 * base)
+    np.testing.assert_array_equal(build_model(make_campaign()).actuator_gainprm[:, 2], base)
+    with pytest.raises(ConfigError) as info:
+        make_campaign(model={"muscle_strength": 0})
+    assert "model.muscle_strength" in dict(info.value.errors)
 
 
 # ------------------------------------------------------------------------------ gait-state option
 def test_muscle_limbs():
-    from reflexctl.reflex import LIMB_ORDER, muscle_limbs
-
-    m = build_model(SETTINGS)
+    LIMB_ORDER = horse_mjcf.LIMB_ORDER
+    m = build_model(CAMPAIGN)
     limbs = muscle_limbs(m)
     names = [m.actuator(i).name for i in range(m.nu)]
     for name, limb in zip(names, limbs):
@@ -356,7 +417,7 @@ def test_muscle_limbs():
 def test_gait_state_with_equal_phases_is_the_pure_controller():
     """Swing parameters equal to the stance ones give bit-identical rollouts to the pure
     layout; the pure layout has no .swing. parameters."""
-    m = build_model(SETTINGS)
+    m = build_model(CAMPAIGN)
     pure = ReflexLayout.from_model(m, forward_speed=1.0)
     gs = ReflexLayout.from_model(m, forward_speed=1.0, gait_state=True)
     assert not any(".swing." in n for n in pure.names)
@@ -368,9 +429,9 @@ def test_gait_state_with_equal_phases_is_the_pure_controller():
     for n in gs.names:
         if ".swing." in n:
             y[gs.index(n)] = values[n.replace(".swing.", ".")]
-    s = SimulationSettings(duration=0.4, ground_contact=True)
-    a = _Worker(s, pure).run(x[None], return_ctrl=True)
-    b = _Worker(s, gs).run(y[None], return_ctrl=True)
+    c = make_campaign(simulation={"duration": 0.4, "initial_state": {"ground_contact": True}})
+    a = BatchRollout(c, pure).run(x[None], return_ctrl=True)
+    b = BatchRollout(c, gs).run(y[None], return_ctrl=True)
     assert np.array_equal(a["ctrl"], b["ctrl"]) and np.array_equal(a["cost"], b["cost"])
 
 
@@ -378,7 +439,7 @@ def test_gait_state_uses_swing_gains_for_limbs_in_the_air():
     """A muscle whose stance C0 is 0 and swing C0 is 1 (every KL, KF 0) is fully excited
     exactly at the control steps where its limb's vertical GRF (read after the previous
     step) is at or below 2 % body weight; left limbs start lifted, so both phases occur."""
-    m = build_model(SETTINGS)
+    m = build_model(CAMPAIGN)
     offsets = {"l_hip": -0.3, "l_knee": 0.2, "l_elbow": -0.5, "l_wrist": 0.8}
     lay = ReflexLayout.from_model(m, joint_offsets=offsets, gait_state=True)
     x = lay.mean()
@@ -388,8 +449,8 @@ def test_gait_state_uses_swing_gains_for_limbs_in_the_air():
     for muscle in ("iliopsoas", "biceps"):
         x[lay.index(f"{muscle}.C0")] = 0.0
         x[lay.index(f"{muscle}.swing.C0")] = 1.0
-    w = _Worker(SimulationSettings(duration=0.3, ground_contact=True), lay)
-    out = w.run(x[None], record=True)
+    c = make_campaign(simulation={"duration": 0.3, "initial_state": {"ground_contact": True}})
+    out = BatchRollout(c, lay).run(x[None], record=True)
     rec = out["recordings"][0]
     names = [m.actuator(i).name for i in range(m.nu)]
     threshold = 0.02 * rec.body_mass * 9.81
@@ -403,29 +464,28 @@ def test_gait_state_uses_swing_gains_for_limbs_in_the_air():
     assert seen == {True, False}
 
 
-def test_settings_refuse_unknown_height_reference_and_speed_source():
-    with pytest.raises(ValueError, match="height_reference"):
-        SimulationSettings(height_reference="floor")
-    with pytest.raises(ValueError, match="speed_from"):
-        SimulationSettings(speed_from="trunk")
-
-
-def test_speed_start_scores_only_the_run_after_it(layout):
+def test_speed_start_scores_only_the_run_after_it():
     """A limp horse pushed at 1.4 m/s (band 1.2-1.6 m/s) pitches forward and speeds up. With
     speed_start 0.3 s the gait term is what the recording gives for the run after 0.3 s alone:
     in the COM form 1 - (sum of per-step speed scores x dt after 0.3 s) / 0.3 s, in the support
     form the gait score of min(COM, mean hoof) travel from the sample at 0.3 s to the end, over
     0.3 s. speed_start 0 is the default bit for bit; one at or past the duration is refused."""
-    lay = ReflexLayout.from_model(build_model(SETTINGS), forward_speed=1.4)
+    lay = ReflexLayout.from_model(build_model(CAMPAIGN), forward_speed=1.4)
     push = np.zeros((1, lay.size))
     push[0, lay.index("init.forward_speed")] = 1.4
-    base = dict(duration=0.6, min_com_height=0.0, v_min=1.2, v_max=1.6, ground_contact=True, weights={"gait": 1.0})
+
+    def campaign(**measures):
+        return make_campaign(
+            simulation={"duration": 0.6, "initial_state": {"ground_contact": True},
+                        "termination": {"min_com_height": 0.01}},
+            measures={"target_speed": 1.4, "speed_tolerance": 0.2, "weights": {"gait": 1.0}, **measures})
+
     gait = {}
     for source in ("com", "support"):
         for t in (0.0, 0.3):
-            out = _Worker(SimulationSettings(**base, speed_from=source, speed_start=t), lay).run(push, record=True)
+            out = BatchRollout(campaign(speed_from=source, speed_start=t), lay).run(push, record=True)
             gait[source, t], rec = out["terms"]["gait"][0], out["recordings"][0]
-        default = _Worker(SimulationSettings(**base, speed_from=source), lay).run(push)
+        default = BatchRollout(campaign(speed_from=source), lay).run(push)
         assert default["terms"]["gait"][0] == gait[source, 0.0]
         assert abs(gait[source, 0.3] - gait[source, 0.0]) > 0.01
         dt = rec.time[1] - rec.time[0]
@@ -438,40 +498,8 @@ def test_speed_start_scores_only_the_run_after_it(layout):
             travel = min(rec.com[-1, 0] - rec.com[k, 0], (rec.hoof_pos[-1, :, 0] - rec.hoof_pos[k, :, 0]).mean())
             expected = gait_score(0.3, 0.3, travel / 0.3, 1.2, 1.6)
         assert gait[source, 0.3] == pytest.approx(expected, rel=1e-9), source
-    with pytest.raises(ValueError, match="speed_start"):
-        SimulationSettings(duration=0.6, speed_start=0.6)
-
-
-# ------------------------------------------------------------------------------ slopes
-def test_grade_wrench_is_the_tilt_of_gravity_on_every_body():
-    """The per-body forces of a grade add up to the whole weight's tilt: M g sin(theta) forward
-    (+x, downhill) and M g (1 - cos theta) up, with nothing on the world body."""
-    worker = _Worker(SETTINGS, ReflexLayout.from_model(build_model(SETTINGS)))
-    m = worker.model
-    grades = np.array([0.0, 0.05, -0.1])
-    w = worker.grade_wrench(grades)
-    assert w.shape == (3, m.nbody, 6)
-    mass, g, theta = m.body_mass.sum(), 9.81, np.arctan(grades)
-    np.testing.assert_allclose(w[:, :, 0].sum(1), mass * g * np.sin(theta), rtol=1e-6)
-    np.testing.assert_allclose(w[:, :, 2].sum(1), mass * g * (1 - np.cos(theta)), rtol=1e-6)
-    assert not w[:, 0].any() and not w[:, :, [1, 3, 4, 5]].any()
-    assert not w[0].any()
-
-
-def test_a_level_grade_is_the_plain_rollout_and_a_slope_pushes_downhill(layout, local):
-    """grades of 0 give bit-identical results to no grades; on a 20 % grade a limp horse (all
-    excitations 0) slides and tips further downhill (+x) than uphill, by the grade's sign;
-    a wrong shape is refused."""
-    off = np.zeros((3, layout.size))
-    _assert_same(local.evaluate(off), local.evaluate(off, grades=np.zeros(3)))
-    worker = _Worker(SimulationSettings(duration=0.4, min_com_height=0.0), layout)
-    r = worker.run(off, record=True, grades=np.array([-0.2, 0.0, 0.2]))
-    dx = [rec.com[-1, 0] - rec.com[0, 0] for rec in r["recordings"]]
-    assert dx[0] < dx[1] < dx[2]
-    with pytest.raises(ValueError, match="grades"):
-        local.evaluate(off, grades=np.zeros(2))
-    with pytest.raises(ValueError, match="slope"):
-        worker.run(off, return_ctrl=True, grades=np.array([0.1, 0.0, 0.0]))
+    with pytest.raises((ConfigError, ValueError), match="speed_start"):
+        BatchRollout(campaign(speed_start=0.6), lay).run(push)
 
 
 def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
@@ -479,13 +507,7 @@ def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     with every cost, term, fall and time alive bit for bit what stepping them on gives: here a
     committed 20 s walk (the hybrid teacher, pattern at 0.42) for 3 s with its shaping terms on, beside
     copies of it moved far enough to fall at different times."""
-    import os
-
-    from reflexctl.config import load_campaign
-    from reflexctl.optimize import layout_from_campaign, settings_from_campaign
-    from reflexctl.reflex import read_parameter_file
-
-    walk = os.path.join(os.path.dirname(__file__), "..", "experiments", "results", "walk_stand20_cfade17_s042")
+    walk = os.path.join(ROOT, "experiments", "results", "walk_stand20_cfade17_s042")
     c = load_campaign(os.path.join(walk, "campaign.yaml")).with_value("simulation.duration", 3.0)
     lay = layout_from_campaign(c)
     x, missing, _ = lay.from_dict(read_parameter_file(os.path.join(walk, "best.yaml")))
@@ -493,7 +515,7 @@ def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     rng = np.random.default_rng(4)
     spread = np.array([0.2, 0.5, 1.0, 2.0])[:, None] * lay.std()  # x the layout's default spreads
     rows = lay.clip(np.vstack([x, x + spread * rng.standard_normal((4, lay.size))]))
-    w = _Worker(settings_from_campaign(c), lay)
+    w = BatchRollout(c, lay)
     skipped, stepped = w.run(rows), w.run(rows, step_dead=True)
     t = skipped["time_simulated"]
     assert t[0] == 3.0 and len(set(t[1:])) == 4 and (t[1:] < 3.0).all()  # four falls at four times
@@ -502,11 +524,9 @@ def test_fallen_rows_are_not_stepped_and_nothing_measured_changes():
     assert skipped["terms"].keys() == stepped["terms"].keys()
     for k in skipped["terms"]:
         assert np.array_equal(skipped["terms"][k], stepped["terms"][k]), k
-    # the same through Evaluator with recordings: step_dead=False keeps each row's recording up to its
-    # fall bit for bit and freezes it from then on (what tools/track_shoot.py scores)
-    from reflexctl.rollout import Evaluator
-
-    with Evaluator(settings_from_campaign(c), lay, workers=1) as ev:
+    # the same through the evaluator with recordings: step_dead=False keeps each row's recording up
+    # to its fall bit for bit and freezes it from then on
+    with LocalEvaluator(c, lay, workers=1) as ev:
         frozen, full = ev.evaluate(rows, record=True, step_dead=False), ev.evaluate(rows, record=True)
     assert np.array_equal(frozen.cost, full.cost) and np.array_equal(frozen.time_simulated, full.time_simulated)
     for i, (a, b) in enumerate(zip(frozen.recordings, full.recordings)):
