@@ -3,7 +3,6 @@ limits), and the other tools' names for our keys that an unknown-key message sug
 
 from __future__ import annotations
 
-import math
 from types import MappingProxyType
 from typing import Mapping
 
@@ -37,7 +36,6 @@ MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s; the longest one-way neural delay a muscle may be given
 MAX_DURATION = 3600.0  # s; the longest rollout (and the latest start of a scoring window)
 MAX_SEED = 2**32 - 1  # random seeds: what numpy and pycma accept everywhere
-PI = math.pi
 
 # Names other tools (pycma, SCONE, MyoAssist) or British spelling use for our keys.
 KEY_ALIASES: Mapping[str, str] = MappingProxyType({
