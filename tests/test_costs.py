@@ -1,30 +1,123 @@
-"""Behaviour of the cost terms and the rollout accumulator, against closed forms."""
+"""Behaviour of the cost terms (``reflexctl.costs``) against closed forms: each term's functions,
+each term's meter on a small synthetic sequence of samples, the registry and ``combine``.
+
+Limbs in LIMB_ORDER (LH, LF, RF, RH); girdles LH-RH and LF-RF.
+"""
+
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from reflexctl.measures import (
-    AlternationMeter,
-    GirdlePhaseMeter,
-    antiphase_term,
-    clearance_term,
-    StepCounter,
-    alternation_term,
-    row_sum,
-    stepping_term,
-    MeasureAccumulator,
-    cost_of_transport,
-    gait_score,
-    joint_limit_torque,
-    speed_score,
-)
+from conftest import make_campaign
+from reflexctl.config import DEFAULT_WEIGHTS
+from reflexctl.costs import (CORE_TERMS, SHAPING_TERMS, TERMS, RolloutEnd, RolloutInfo, Sample, build_meters, combine,
+                             row_sum)
+from reflexctl.costs.alternation import AlternationMeter, alternation_term
+from reflexctl.costs.antiphase import FiniteDifference, GirdlePhaseMeter, antiphase_term
+from reflexctl.costs.clearance import clearance_term
+from reflexctl.costs.effort import EffortMeter
+from reflexctl.costs.gait import gait_score, speed_score
+from reflexctl.costs.joint_limit import LimitMeter, joint_limit_torque
+from reflexctl.costs.mcot import cost_of_transport
+from reflexctl.costs.stepping import stepping_term
+from reflexctl.costs.swings import StepCounter
+from reflexctl.costs.tracking import Channels, TrackingReference, sample_scores
+
+CONTACT = 100.0  # N: contact threshold of the synthetic rollouts
 
 
+# ------------------------------------------------------------------------------ synthetic rollouts
+def _info(n, duration, sample_dt=0.01, body_mass=100.0, reference=None, start_ids=None, measures=None, **keys):
+    """RolloutInfo of n rows with the campaign's measures section (keys given as in a campaign's
+    ``measures``); control steps of 5 ms (5 physics steps of 1 ms)."""
+    m = measures if measures is not None else make_campaign(measures=keys).measures
+    return RolloutInfo(n, duration, sample_dt, 0.005, body_mass, body_mass * 9.81, CONTACT, m, reference,
+                       start_ids, 0.001, 5)
+
+
+def _sample(t, dt, alive, **fields):
+    """A Sample of len(alive) rows: every field not given is zeros (2 muscles, 1 limited joint)."""
+    alive = np.asarray(alive, dtype=bool)
+    n = len(alive)
+    base = dict(qpos=np.zeros((n, 3)), qvel=np.zeros((n, 3)), com=np.zeros((n, 3)), u=np.zeros((n, 2)),
+                power=np.zeros(n), com_vx=np.zeros(n), limit_torque=np.zeros((n, 1)), grf_z=np.zeros((n, 4)),
+                hoof_x=np.zeros((n, 4)), hoof_rel_x=np.zeros((n, 4)), hoof_clearance=np.zeros((n, 4)),
+                hoof_pos=np.zeros((n, 4, 3)))
+    base.update({k: np.asarray(v, dtype=float) for k, v in fields.items()})
+    return Sample(t=float(t), dt=float(dt), alive=alive, **base)
+
+
+def _end(duration, time_alive, com_x_end=None, com_x_window=None, hoof_x_window=None, hoof_x_end=None):
+    """RolloutEnd with COM x starting at 0; time_simulated = time_alive."""
+    t = np.asarray(time_alive, dtype=float)
+    n = len(t)
+    zero4 = np.zeros((n, 4))
+    return RolloutEnd(duration, t, t.copy(), np.zeros(n),
+                      np.zeros(n) if com_x_end is None else np.asarray(com_x_end, dtype=float),
+                      np.zeros(n) if com_x_window is None else np.asarray(com_x_window, dtype=float),
+                      zero4 if hoof_x_window is None else np.asarray(hoof_x_window, dtype=float),
+                      zero4 if hoof_x_end is None else np.asarray(hoof_x_end, dtype=float))
+
+
+def _meter(name, info):
+    return TERMS[name].meter(info)
+
+
+# ------------------------------------------------------------------------------ registry and combine
+def test_registry_holds_the_study_terms_and_the_shaping_terms():
+    """The study's terms are core; every other term is a shaping term; every campaign weight
+    names a registered term; tracking is measured only with a reference."""
+    assert set(CORE_TERMS) == {"gait", "mcot", "joint_limit", "effort"}
+    assert {n for n, t in TERMS.items() if t.core} == set(CORE_TERMS)
+    assert set(TERMS) == set(CORE_TERMS) | set(SHAPING_TERMS)
+    assert set(DEFAULT_WEIGHTS) <= set(TERMS)
+    assert all(TERMS[n].name == n and TERMS[n].__doc__ for n in TERMS)
+    info = _info(2, 1.0)
+    assert set(build_meters(info)) == set(TERMS) - {"tracking"}
+    ref = TrackingReference(np.zeros((1, 3, 1)), Channels(np.array([0]), 0, 0, 0.0, np.array([1.0])))
+    assert "tracking" in build_meters(_info(2, 1.0, reference=ref, start_ids=np.zeros(2, dtype=int)))
+
+
+def test_combine_weighs_terms_and_refuses_a_weight_on_an_unmeasured_term():
+    terms = {"mcot": np.array([2.0, 4.0]), "gait": np.array([0.5, 1.0]), "joint_limit": np.array([3.0, 0.0])}
+    w = {"mcot": 0.1, "gait": 100.0, "joint_limit": 0.01, "clearance": 0.0}
+    np.testing.assert_allclose(combine(terms, w, 2), [0.2 + 50.0 + 0.03, 0.4 + 100.0])
+    assert combine(terms, {}, 2).tolist() == [0.0, 0.0]
+    for name in ("clearance", "stepping", "speed"):
+        with pytest.raises(ValueError, match=name):
+            combine(terms, {"gait": 1.0, name: 5.0}, 2)
+
+
+def test_row_sum_does_not_depend_on_the_batch():
+    """A row's sum is bit-identical whether it is summed alone or among others."""
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(7, 50)) * 10.0 ** rng.integers(-3, 4, size=(7, 50))
+    together = row_sum(a)
+    for i in range(len(a)):
+        assert together[i] == row_sum(a[i:i + 1])[0]
+    assert np.allclose(together, a.sum(axis=1), rtol=1e-12, atol=1e-9)
+    assert row_sum(np.zeros((3, 0))).tolist() == [0.0, 0.0, 0.0]
+
+
+# ------------------------------------------------------------------------------ mcot
 def test_cost_of_transport_known_and_minimum_distance():
     cot = cost_of_transport(np.array([5000.0, 5000.0, 5000.0]), 500.0, np.array([10.0, 0.3, -4.0]))
     np.testing.assert_allclose(cot, [1.0, 10.0, 10.0])
 
 
+def test_mcot_meter_is_energy_over_mass_and_distance():
+    """Constant metabolic power for 1 s (one row dead after 0.5 s, its power then NaN):
+    energy / (body mass x max(1 m, COM distance))."""
+    meter = _meter("mcot", _info(3, 1.0, body_mass=100.0))
+    for k in range(100):
+        alive = np.array([True, True, k < 50])
+        meter.sample(_sample((k + 1) * 0.01, 0.01, alive, power=[300.0, 600.0, 100.0 if k < 50 else np.nan]))
+    term = meter.finish(_end(1.0, [1.0, 1.0, 0.5], com_x_end=[1.5, 0.3, -2.0]))
+    np.testing.assert_allclose(term, [300.0 / (100 * 1.5), 600.0 / 100, 50.0 / 100])
+
+
+# ------------------------------------------------------------------------------ gait
 def test_speed_score():
     s = speed_score(np.array([1.5, 1.0, 2.0, 0.5, 0.0, -2.0, 3.0]), 1.0, 2.0)
     # scale = min(1, 2) = 1
@@ -32,6 +125,8 @@ def test_speed_score():
     # scale never below 0.1
     assert speed_score(0.1, 0.0, 1.0) == pytest.approx(1.0)
     assert speed_score(-0.05, 0.0, 1.0) == pytest.approx(0.5)
+    with pytest.raises(ValueError):
+        speed_score(1.0, 2.0, 1.0)
 
 
 def test_gait_score():
@@ -42,81 +137,105 @@ def test_gait_score():
     np.testing.assert_allclose(g, [0.0, 0.5, 0.5, 1.0])
 
 
+def test_gait_meter_integrates_the_speed_score_over_the_time_alive():
+    """Band 1-2 m/s over 1 s: in the band scores 0, half-way below it 0.5; a row that falls at
+    0.5 s (its speed NaN after) scores 0.5: the unsimulated time earns nothing."""
+    meter = _meter("gait", _info(3, 1.0, target_speed=1.5, speed_tolerance=0.5))
+    for k in range(100):
+        alive = np.array([True, True, k < 50])
+        meter.sample(_sample((k + 1) * 0.01, 0.01, alive, com_vx=[1.5, 0.5, 1.5 if k < 50 else np.nan]))
+    np.testing.assert_allclose(meter.finish(_end(1.0, [1.0, 1.0, 0.5])), [0.0, 0.5, 0.5], atol=1e-12)
+
+
+def _coast(speed_start, speed_from="com"):
+    """A coast: 1.5 m/s for the first 2 s, then 0.5 m/s for 2 s (band 0.9-1.6); row 1 falls at 1.5 s."""
+    meter = _meter("gait", _info(2, 4.0, target_speed=1.25, speed_tolerance=0.35, speed_start=speed_start,
+                                 speed_from=speed_from))
+    for k in range(400):
+        alive = np.array([True, k < 150])
+        meter.sample(_sample((k + 1) * 0.01, 0.01, alive, com_vx=np.full(2, 1.5 if k < 200 else 0.5)))
+    return meter
+
+
+def test_speed_start_scores_only_the_speed_after_it():
+    """Without speed_start the per-sample score averages the two halves of the coast; with
+    speed_start 2 s only the slow half counts, over a 2 s window. The support form measures its
+    distances (and the time alive) from speed_start as well; a row that fell before speed_start
+    has no scored time (gait 1). A speed_start at the duration is refused."""
+    end = _end(4.0, [4.0, 1.5], com_x_end=[4.0, 2.25])
+    slow, fast = speed_score(0.5, 0.9, 1.6), speed_score(1.5, 0.9, 1.6)
+    plain, late = _coast(0.0).finish(end), _coast(2.0).finish(end)
+    assert plain[0] == pytest.approx(1.0 - (fast + slow) / 2)
+    assert late[0] == pytest.approx(1.0 - slow)
+    assert late[1] == pytest.approx(1.0)  # fell at 1.5 s: nothing scored after 2 s
+    assert plain[1] == pytest.approx(1.0 - fast * 1.5 / 4.0)
+    windowed = _end(4.0, [4.0, 1.5], com_x_end=[4.0, 2.25], com_x_window=[3.0, 2.25],
+                    hoof_x_window=np.zeros((2, 4)), hoof_x_end=np.array([[1.0] * 4, [0.0] * 4]))
+    support = _coast(2.0, "support").finish(windowed)
+    assert support[0] == pytest.approx(gait_score(2.0, 2.0, 1.0 / 2.0, 0.9, 1.6))
+    assert support[1] == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="speed_start"):
+        _coast(2.0).finish(_end(2.0, [2.0, 1.5]))
+
+
+def test_support_distance_caps_the_speed_credit():
+    """speed_from support scores the mean speed of min(COM, mean hoof) travel: a trunk that moved
+    2 m over hooves that moved 0.5 m in 4 s is scored at 0.5 m of travel; where the hooves went
+    further the COM's 2 m count. The COM form scores the per-sample COM speed instead."""
+    rows = 2
+    for source in ("com", "support"):
+        meter = _meter("gait", _info(rows, 4.0, target_speed=1.25, speed_tolerance=0.35, speed_from=source))
+        for k in range(400):
+            meter.sample(_sample((k + 1) * 0.01, 0.01, np.ones(rows, bool), com_vx=np.full(rows, 0.5)))
+        gait = meter.finish(_end(4.0, [4.0, 4.0], com_x_end=[2.0, 2.0],
+                                 hoof_x_end=np.array([[0.5] * 4, [3.0] * 4])))
+        if source == "com":
+            np.testing.assert_allclose(gait, 1.0 - speed_score(0.5, 0.9, 1.6))
+        else:
+            assert gait[0] == pytest.approx(gait_score(4.0, 4.0, 0.5 / 4.0, 0.9, 1.6))
+            assert gait[1] == pytest.approx(gait_score(4.0, 4.0, 2.0 / 4.0, 0.9, 1.6))  # COM is the lesser
+            assert gait[0] > gait[1]
+
+
+# ------------------------------------------------------------------------------ joint_limit
 def test_joint_limit_torque_signs():
     q = np.array([[0.5, -1.2, 0.0], [1.2, 0.0, -0.7]])
     tau = joint_limit_torque(q, lower=np.array([-1.0, -1.0, -0.5]), upper=np.array([1.0, 1.0, 0.5]))
     np.testing.assert_allclose(tau, [[0.0, 100.0, 0.0], [-100.0, 0.0, 100.0]])
+    with pytest.raises(ValueError):
+        joint_limit_torque(q, lower=np.array([1.0, 0.0, 0.0]), upper=np.array([0.0, 1.0, 1.0]))
 
 
-def _run(acc, steps, power, vx, tau, u, alive_until=None):
-    for k in range(steps):
-        alive = np.ones(acc.n, bool) if alive_until is None else k < alive_until
-        acc.update(alive, power, vx, tau, u)
+def test_joint_limit_meter_is_the_time_mean_of_the_limit_torque():
+    """sum_j |tau_j| integrated over the time alive / duration (N m); a threshold frees the first
+    N m of every joint; a dead row stops accumulating."""
+    tau = np.array([[30.0, -5.0], [-20.0, 0.0], [10.0, 10.0]])
+    info = _info(3, 1.0)
+    meter, freed = _meter("joint_limit", info), LimitMeter(info, threshold=10.0)
+    for k in range(100):
+        s = _sample((k + 1) * 0.01, 0.01, np.array([True, True, k < 25]), limit_torque=tau)
+        meter.sample(s)
+        freed.sample(s)
+    end = _end(1.0, [1.0, 1.0, 0.25])
+    np.testing.assert_allclose(meter.finish(end), [35.0, 20.0, 5.0])
+    np.testing.assert_allclose(freed.finish(end), [20.0, 10.0, 0.0])
 
 
-def test_accumulator_constant_inputs_closed_form():
-    n, dt, steps = 2, 0.01, 100  # T = 1 s
-    acc = MeasureAccumulator(n, dt, v_min=1.0, v_max=2.0, limit_torque_threshold=10.0)
-    power = np.array([300.0, 600.0])
-    vx = np.array([1.5, 0.5])
-    tau = np.array([[30.0, -5.0], [-20.0, 0.0]])  # excess over 10: 20 and 10
-    u = np.array([[0.5, 0.5, 0.0], [1.0, 0.0, 0.0]])
-    _run(acc, steps, power, vx, tau, u)
-    res = acc.result(np.zeros(n), np.array([1.5, 0.5]), duration=1.0, body_mass=100.0,
-                     weights={"mcot": 1.0})
-    np.testing.assert_allclose(acc.energy, [300.0, 600.0])
-    np.testing.assert_allclose(res["time_simulated"], [1.0, 1.0])
-    np.testing.assert_allclose(res["mcot"], [300.0 / (100 * 1.5), 600.0 / 100])
-    np.testing.assert_allclose(res["gait"], [0.0, 0.5], atol=1e-12)
-    np.testing.assert_allclose(res["joint_limit"], [20.0, 10.0])
-    np.testing.assert_allclose(res["effort"], [0.5, 1.0])
-    np.testing.assert_allclose(res["distance"], [1.5, 0.5])
-    np.testing.assert_allclose(res["mean_speed"], [1.5, 0.5])
-    np.testing.assert_allclose(res["cost"], res["mcot"])
-    res3 = acc.result(np.zeros(n), np.ones(n), 1.0, 100.0, {}, effort_exponent=3)
-    np.testing.assert_allclose(res3["effort"], [0.25, 1.0])
-    np.testing.assert_allclose(res3["cost"], 0.0)
-
-
-def test_accumulator_masking_stops_dead_sims():
-    n, dt = 2, 0.1
-    acc = MeasureAccumulator(n, dt, v_min=1.0, v_max=2.0)
-    power = np.array([100.0, 100.0])
-    for k in range(10):  # duration 1 s; sim 1 falls after 5 steps
-        alive = np.array([True, k < 5])
-        vx = np.array([1.5, 1.5 if k < 5 else np.nan])  # dead state may be NaN
-        acc.update(alive, power, vx, np.zeros((n, 1)), np.zeros((n, 2)))
-    res = acc.result(np.zeros(n), np.array([1.5, 0.75]), 1.0, 50.0, {"gait": 100.0})
-    np.testing.assert_allclose(acc.energy, [100.0, 50.0])
-    np.testing.assert_allclose(res["time_simulated"], [1.0, 0.5])
-    np.testing.assert_allclose(res["gait"], [0.0, 0.5], atol=1e-12)
-    np.testing.assert_allclose(res["mean_speed"], [1.5, 1.5])
-    np.testing.assert_allclose(res["mcot"], [100 / (50 * 1.5), 50 / 50])
-    np.testing.assert_allclose(res["cost"], [0.0, 50.0], atol=1e-9)
-    assert np.all(np.isfinite(acc.speed_score_integral))
-
-
-def test_weights_combine_and_unknown_key_raises():
-    acc = MeasureAccumulator(1, 0.5, v_min=1.0, v_max=2.0)
-    _run(acc, 2, np.array([200.0]), np.array([0.5]), np.array([[3.0]]), np.array([[1.0, 1.0]]))
-    w = {"mcot": 0.1, "gait": 100.0, "joint_limit": 0.01, "effort": 2.0}
-    res = acc.result(np.zeros(1), np.array([2.0]), 1.0, 10.0, w)
-    terms = {"mcot": 200 / (10 * 2.0), "gait": 0.5, "joint_limit": 3.0, "effort": 2.0}
-    for k, v in terms.items():
-        assert res[k][0] == pytest.approx(v)
-    assert res["cost"][0] == pytest.approx(sum(w[k] * terms[k] for k in w))
-    with pytest.raises(ValueError, match="speed"):
-        acc.result(np.zeros(1), np.ones(1), 1.0, 10.0, {"speed": 1.0})
+# ------------------------------------------------------------------------------ effort
+@pytest.mark.parametrize("p, expect", [(2, [0.5, 1.0, 0.5]), (3, [0.25, 1.0, 0.5])])
+def test_effort_meter_is_the_mean_sum_of_powered_excitations(p, expect):
+    """mean over the duration of sum_i u_i^p; excitations above 1 count as 1; the time after a
+    fall counts 0 (row 2 falls at half time)."""
+    u = np.array([[0.5, 0.5], [1.0, 0.0], [1.5, 0.0]])
+    meter = _meter("effort", _info(3, 1.0, effort_exponent=p))
+    for k in range(100):
+        meter.sample(_sample((k + 1) * 0.01, 0.01, np.array([True, True, k < 50]), u=u))
+    np.testing.assert_allclose(meter.finish(_end(1.0, [1.0, 1.0, 0.5])), expect)
     with pytest.raises(ValueError, match="effort_exponent"):
-        acc.result(np.zeros(1), np.ones(1), 1.0, 10.0, {}, effort_exponent=4)
+        EffortMeter(_info(1, 1.0, measures=SimpleNamespace(effort_exponent=4)))
 
 
-def test_accumulator_bad_shape_raises():
-    acc = MeasureAccumulator(3, 0.01, 1.0, 2.0)
-    with pytest.raises(ValueError, match="metabolic_power"):
-        acc.update(np.ones(3, bool), np.ones(2), np.ones(3), np.zeros((3, 1)), np.zeros((3, 1)))
-
-
+# ------------------------------------------------------------------------------ stepping (and the step counter)
 def _trace(counter, alive, times, fz, x):
     for t, f, xx in zip(times, fz, x):
         counter.update(alive, t, f, xx)
@@ -150,6 +269,65 @@ def test_step_counter_counts_real_steps_only():
     assert c.steps.tolist() == [[2]]
 
 
+def test_step_counter_with_partners_needs_alternation():
+    """Two limbs of a girdle: swinging together (pronk) counts nothing with partners, two
+    steps each without; alternating (each lifts while the other stands) counts every step."""
+    times = np.arange(0.005, 2.0001, 0.005)
+    phase = times % 1.0
+    together = np.where(phase < 0.3, 0.0, 1000.0)
+    x_step = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
+    fz = np.stack([together, together], axis=1)[:, None, :]
+    x = np.stack([x_step, x_step], axis=1)[:, None, :]
+    free, paired = StepCounter(1, 2, 100.0), StepCounter(1, 2, 100.0, partner=[1, 0])
+    _trace(free, np.array([True]), times, fz, x)
+    _trace(paired, np.array([True]), times, fz, x)
+    assert free.steps.tolist() == [[2, 2]] and paired.steps.tolist() == [[0, 0]]
+    a = np.where(phase < 0.3, 0.0, 1000.0)
+    b = np.where((phase >= 0.5) & (phase < 0.8), 0.0, 1000.0)
+    xa = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
+    xb = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.8, 0.0, 0.5)
+    alt = StepCounter(1, 2, 100.0, partner=[1, 0])
+    _trace(alt, np.array([True]), times, np.stack([a, b], axis=1)[:, None, :], np.stack([xa, xb], axis=1)[:, None, :])
+    assert alt.steps.tolist() == [[2, 2]]
+    with pytest.raises(ValueError, match="partner"):
+        StepCounter(1, 2, 100.0, partner=[1, 0, 2])
+
+
+def test_stepping_term():
+    steps = np.array([[2, 2, 2, 2], [0, 0, 0, 0], [1, 2, 4, 0]])
+    assert stepping_term(steps, 2.0).tolist() == [0.0, 1.0, pytest.approx(1 - (0.5 + 1 + 1 + 0) / 4)]
+    with pytest.raises(ValueError):
+        stepping_term(steps, 0.0)
+
+
+def _walk_contacts(times, duty, offsets):
+    """(T, 4) vertical GRF (N) of limbs in LIMB_ORDER loaded for `duty` of each 1 s cycle,
+    starting at the given phase offsets."""
+    return np.stack([np.where(((times - o) % 1.0) < duty, 1000.0, 0.0) for o in offsets], axis=1)
+
+
+WALK = (0.0, 0.25, 0.75, 0.5)  # LH, LF, RF, RH phase offsets of a lateral-sequence walk
+BOUND = (0.0, 0.5, 0.5, 0.0)  # left and right of each girdle in phase
+
+
+@pytest.mark.parametrize("needs_support", [True, False])
+def test_stepping_meter_credits_alternating_steps(needs_support):
+    """Synthetic 3 s at 5 ms (duty 0.6, hooves advancing 1 m/s, so every 0.4 s swing lands 0.4 m
+    ahead), step_rate 0.5/s: a walk takes 2-3 steps per limb, more than the 1.5 for full credit,
+    and scores 0; a stand scores 1; a bound scores 1 when a step needs the other limb of its
+    girdle loaded at lift-off (step_needs_support), 0 otherwise; a row dead from the start 1."""
+    times = np.arange(0.005, 3.0001, 0.005)
+    traces = [_walk_contacts(times, 0.6, WALK), np.full((len(times), 4), 1000.0),
+              _walk_contacts(times, 0.6, BOUND), _walk_contacts(times, 0.6, WALK)]
+    meter = _meter("stepping", _info(4, 3.0, sample_dt=0.005, step_rate=0.5, step_needs_support=needs_support))
+    for i, t in enumerate(times):
+        meter.sample(_sample(t, 0.005, [True, True, True, False], grf_z=np.stack([tr[i] for tr in traces]),
+                             hoof_x=np.full((4, 4), t)))
+    term = meter.finish(_end(3.0, [3.0, 3.0, 3.0, 0.0]))
+    assert term.tolist() == [0.0, 1.0, 1.0 if needs_support else 0.0, 1.0]
+
+
+# ------------------------------------------------------------------------------ clearance
 def test_step_counter_grades_swing_clearance_from_the_lift_off_height():
     """One live and one dead simulation, three limbs, 5 ms samples: (0) two 0.3 s swings rising
     4 cm then 2 cm above a 1 cm lift-off height, landing where they lifted (clearance is graded
@@ -182,57 +360,29 @@ def test_step_counter_grades_swing_clearance_from_the_lift_off_height():
         StepCounter(1, 1, 100.0, clearance_target=0.0)
 
 
-def test_clearance_weight_needs_the_term():
-    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
-    with pytest.raises(ValueError, match="clearance"):
-        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "clearance": 5.0})
-    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "clearance": 5.0}, clearance=np.array([0.2]))
-    assert out["cost"][0] == pytest.approx(out["gait"][0] + 1.0)
+def test_clearance_meter_grades_every_swing_against_the_target():
+    """Each limb in turn takes one 0.3 s swing (2.5 s at 5 ms), its hoof rising 4 cm above the
+    floor, target 8 cm: each swing falls half short and the term is 0.5; swings rising 10 cm
+    score 0; a stand has no swing and scores 1."""
+    times = np.arange(0.005, 2.5001, 0.005)
+    grf, bump = np.full((len(times), 4), 1000.0), np.zeros((len(times), 4))
+    for limb in range(4):
+        a = 0.2 + 0.5 * limb
+        s = (times >= a - 1e-9) & (times < a + 0.3 - 1e-9)
+        grf[s, limb] = 0.0
+        bump[s, limb] = np.sin(np.pi * (times[s] - a) / 0.3)
+    grfs = [grf, grf, np.full_like(grf, 1000.0)]
+    heights = [0.04 * bump, 0.10 * bump, np.zeros_like(bump)]
+    meter = _meter("clearance", _info(3, 2.5, sample_dt=0.005, clearance_target=0.08))
+    for i, t in enumerate(times):
+        meter.sample(_sample(t, 0.005, np.ones(3, bool), grf_z=np.stack([g[i] for g in grfs]),
+                             hoof_clearance=np.stack([h[i] for h in heights])))
+    term = meter.finish(_end(2.5, [2.5, 2.5, 2.5]))
+    assert term[0] == pytest.approx(0.5, abs=1e-3)
+    assert term[1] == 0.0 and term[2] == 1.0
 
 
-def test_stepping_term():
-    steps = np.array([[2, 2, 2, 2], [0, 0, 0, 0], [1, 2, 4, 0]])
-    assert stepping_term(steps, 2.0).tolist() == [0.0, 1.0, pytest.approx(1 - (0.5 + 1 + 1 + 0) / 4)]
-    with pytest.raises(ValueError):
-        stepping_term(steps, 0.0)
-
-
-def test_stepping_weight_needs_the_term():
-    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
-    with pytest.raises(ValueError, match="stepping"):
-        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0})
-    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "stepping": 5.0}, stepping=np.array([0.5]))
-    assert out["stepping"][0] == 0.5 and out["cost"][0] == pytest.approx(out["gait"][0] + 2.5)
-
-
-def test_step_counter_with_partners_needs_alternation():
-    """Two limbs of a girdle: swinging together (pronk) counts nothing with partners, two
-    steps each without; alternating (each lifts while the other stands) counts every step."""
-    times = np.arange(0.005, 2.0001, 0.005)
-    phase = times % 1.0
-    together = np.where(phase < 0.3, 0.0, 1000.0)
-    x_step = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
-    fz = np.stack([together, together], axis=1)[:, None, :]
-    x = np.stack([x_step, x_step], axis=1)[:, None, :]
-    free, paired = StepCounter(1, 2, 100.0), StepCounter(1, 2, 100.0, partner=[1, 0])
-    _trace(free, np.array([True]), times, fz, x)
-    _trace(paired, np.array([True]), times, fz, x)
-    assert free.steps.tolist() == [[2, 2]] and paired.steps.tolist() == [[0, 0]]
-    a = np.where(phase < 0.3, 0.0, 1000.0)
-    b = np.where((phase >= 0.5) & (phase < 0.8), 0.0, 1000.0)
-    xa = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.3, 0.0, 0.5)
-    xb = np.floor(times / 1.0) * 0.5 + np.where(phase < 0.8, 0.0, 0.5)
-    alt = StepCounter(1, 2, 100.0, partner=[1, 0])
-    _trace(alt, np.array([True]), times, np.stack([a, b], axis=1)[:, None, :], np.stack([xa, xb], axis=1)[:, None, :])
-    assert alt.steps.tolist() == [[2, 2]]
-
-
-def _walk_contacts(times, duty, offsets):
-    """(T, 4) vertical GRF (N) of limbs in LIMB_ORDER loaded for `duty` of each 1 s cycle,
-    starting at the given phase offsets."""
-    return np.stack([np.where(((times - o) % 1.0) < duty, 1000.0, 0.0) for o in offsets], axis=1)
-
-
+# ------------------------------------------------------------------------------ alternation
 def test_alternation_meter_and_term_tell_walk_from_bound_and_held_limb():
     """Measured on synthetic contact traces (4 s at 5 ms): a walk (duty 0.6, LH 0, LF 0.25,
     RF 0.75, RH 0.5) leaves each limb alone in its girdle 40 % of the time and scores 0; a
@@ -240,8 +390,8 @@ def test_alternation_meter_and_term_tell_walk_from_bound_and_held_limb():
     girdles concerned; dead simulations stop accumulating."""
     dt, times = 0.005, np.arange(0.0, 4.0, 0.005)
     traces = {
-        "walk": _walk_contacts(times, 0.6, (0.0, 0.25, 0.75, 0.5)),
-        "bound": _walk_contacts(times, 0.6, (0.0, 0.5, 0.5, 0.0)),
+        "walk": _walk_contacts(times, 0.6, WALK),
+        "bound": _walk_contacts(times, 0.6, BOUND),
         "held": np.stack([np.full_like(times, 1000.0), np.zeros_like(times), np.full_like(times, 1000.0),
                           np.full_like(times, 1000.0)], axis=1),
     }
@@ -258,82 +408,37 @@ def test_alternation_meter_and_term_tell_walk_from_bound_and_held_limb():
     assert term[3] == pytest.approx(1.0 - 0.8 / 1.2, abs=0.01)
     with pytest.raises(ValueError):
         alternation_term(meter.alone, 4.0, 0.0)
+    with pytest.raises(ValueError):
+        AlternationMeter(1, threshold=-1.0)
 
 
-def test_alternation_weight_needs_the_term():
-    acc = MeasureAccumulator(1, 0.01, 1.0, 2.0)
-    with pytest.raises(ValueError, match="alternation"):
-        acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "alternation": 5.0})
-    out = acc.result(np.zeros(1), np.ones(1), 1.0, 500.0, {"gait": 1.0, "alternation": 5.0},
-                     alternation=np.array([0.2]))
-    assert out["alternation"][0] == 0.2 and out["cost"][0] == pytest.approx(out["gait"][0] + 1.0)
+def test_alternation_term_meter_reads_contacts_at_the_rollouts_threshold():
+    """The registered term over Samples: a walk scores 0, a bound 1 (alternation_fraction 0.3);
+    loads at or below the rollout's contact threshold are no contact."""
+    times = np.arange(0.005, 4.0001, 0.005)
+    walk = _walk_contacts(times, 0.6, WALK)
+    light = np.where(walk > 0, CONTACT, 0.0)  # the walk's loads, at the threshold: never in contact
+    traces = [walk, _walk_contacts(times, 0.6, BOUND), light + np.array([0.0, 0.0, 0.0, 1000.0])]
+    meter = _meter("alternation", _info(3, 4.0, sample_dt=0.005, alternation_fraction=0.3))
+    for i, t in enumerate(times):
+        meter.sample(_sample(t, 0.005, np.ones(3, bool), grf_z=np.stack([tr[i] for tr in traces])))
+    term = meter.finish(_end(4.0, [4.0, 4.0, 4.0]))
+    assert term.tolist() == [0.0, 1.0, 1.0]
 
 
-def test_row_sum_does_not_depend_on_the_batch():
-    """A row's sum is bit-identical whether it is summed alone or among others."""
-    rng = np.random.default_rng(3)
-    a = rng.normal(size=(7, 50)) * 10.0 ** rng.integers(-3, 4, size=(7, 50))
-    together = row_sum(a)
-    for i in range(len(a)):
-        assert together[i] == row_sum(a[i:i + 1])[0]
-    assert np.allclose(together, a.sum(axis=1), rtol=1e-12, atol=1e-9)
-    assert row_sum(np.zeros((3, 0))).tolist() == [0.0, 0.0, 0.0]
-
-
-def test_support_distance_caps_the_speed_credit():
-    """With support_distance the gait measure scores the mean speed of min(COM, hoof) travel:
-    a trunk that moved 2 m over hooves that moved 0.5 m is scored at 0.5 m of travel."""
-    acc = MeasureAccumulator(2, 0.01, 0.9, 1.6)
-    for _ in range(400):
-        acc.update(np.array([True, True]), np.full(2, 500.0), np.full(2, 0.5), np.zeros((2, 1)), np.zeros((2, 1)))
-    args = (np.zeros(2), np.array([2.0, 2.0]), 4.0, 500.0, {"gait": 1.0})
-    plain = acc.result(*args)
-    capped = acc.result(*args, support_distance=np.array([0.5, 3.0]))
-    assert capped["gait"][0] == pytest.approx(gait_score(4.0, 4.0, 0.5 / 4.0, 0.9, 1.6))
-    assert capped["gait"][1] == pytest.approx(gait_score(4.0, 4.0, 2.0 / 4.0, 0.9, 1.6))  # COM is the lesser
-    assert capped["gait"][0] > capped["gait"][1]
-    assert plain["gait"][0] == pytest.approx(1.0 - speed_score(0.5, 0.9, 1.6))  # per-step COM score
-
-
-def test_speed_start_scores_only_the_speed_after_it():
-    """A coast: 1.5 m/s for the first 2 s, then 0.5 m/s for 2 s (band 0.9-1.6). Without
-    speed_start the per-step score averages the two halves; with speed_start 2 s only the slow
-    half counts, over a 2 s window. The support form measures its distances (and the time alive)
-    from speed_start as well; a row that fell before speed_start has no scored time (gait 1).
-    The reported mean speed still covers the whole run."""
-    def coast(speed_start):
-        acc = MeasureAccumulator(2, 0.01, 0.9, 1.6, speed_start=speed_start)
-        for k in range(400):
-            alive = np.array([True, k < 150])
-            acc.update(alive, np.full(2, 500.0), np.full(2, 1.5 if k < 200 else 0.5), np.zeros((2, 1)),
-                       np.zeros((2, 1)))
-        return acc
-    end = np.array([4.0, 2.25])  # COM x at termination, m
-    plain = coast(0.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0})
-    late = coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0})
-    slow, fast = speed_score(0.5, 0.9, 1.6), speed_score(1.5, 0.9, 1.6)
-    assert plain["gait"][0] == pytest.approx(1.0 - (fast + slow) / 2)
-    assert late["gait"][0] == pytest.approx(1.0 - slow)
-    assert late["gait"][1] == pytest.approx(1.0)  # fell at 1.5 s: nothing scored after 2 s
-    assert plain["gait"][1] == pytest.approx(1.0 - fast * 1.5 / 4.0)
-    np.testing.assert_allclose(late["mean_speed"], plain["mean_speed"])
-    support = coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0},
-                                support_distance=np.array([1.0, 0.0]), com_x_speed_start=np.array([3.0, 2.25]))
-    assert support["gait"][0] == pytest.approx(gait_score(2.0, 2.0, 1.0 / 2.0, 0.9, 1.6))
-    assert support["gait"][1] == pytest.approx(1.0)
-    with pytest.raises(ValueError, match="com_x_speed_start"):
-        coast(2.0).result(np.zeros(2), end, 4.0, 500.0, {"gait": 1.0}, support_distance=np.ones(2))
-    with pytest.raises(ValueError, match="speed_start"):
-        coast(2.0).result(np.zeros(2), end, 2.0, 500.0, {"gait": 1.0})
-    with pytest.raises(ValueError, match="speed_start"):
-        MeasureAccumulator(2, 0.01, 0.9, 1.6, speed_start=-1.0)
-
-
+# ------------------------------------------------------------------------------ antiphase
 def _hoof_swings(times, phases, amplitude=0.4):
     """(T, 4) hoof fore-aft positions relative to the COM, m: sinusoids at 1 Hz with the given
     phase per limb (fractions of a cycle, LIMB_ORDER), offset fore (+0.7) and hind (-0.7)."""
     offset = np.array([-0.7, 0.7, 0.7, -0.7])
     return offset + amplitude * np.sin(2 * np.pi * (times[:, None] - np.asarray(phases)[None, :]))
+
+
+def test_finite_difference():
+    fd = FiniteDifference()
+    assert fd.update(0.0, np.array([1.0])) is None
+    np.testing.assert_allclose(fd.update(0.5, np.array([2.0])), [2.0])
+    assert fd.update(0.5, np.array([3.0])) is None  # not later than the previous sample
 
 
 @pytest.mark.parametrize(("signal", "tiny"), [("velocity", 0.004), ("position", 0.014)])
@@ -346,7 +451,7 @@ def test_antiphase_term_grades_walk_bound_stand_and_falls(signal, tiny):
     swing below the floor (std 5 cm, or 5 cm/s) earns little. Same for both signals."""
     dt, duration, start = 0.005, 6.0, 1.0
     times = np.arange(dt, duration + dt / 2, dt)
-    walk = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5))
+    walk = _hoof_swings(times, WALK)
     traces = [walk, _hoof_swings(times, (0.0, 0.25, 0.25, 0.0)), np.tile(walk[0], (len(times), 1)),
               _hoof_swings(times, (0.0, 0.25, 0.375, 0.125)), walk]
     meter = GirdlePhaseMeter(len(traces), start, signal)
@@ -367,7 +472,7 @@ def test_antiphase_term_grades_walk_bound_stand_and_falls(signal, tiny):
     assert term[3] == pytest.approx((1 + np.cos(2 * np.pi * 0.125)) / 2, abs=1e-3)
     assert term[4] == pytest.approx(0.5 * 0.0 + 0.5 * 1.0, abs=2e-3)
     jitter = GirdlePhaseMeter(1, start, signal)
-    small = _hoof_swings(times, (0.0, 0.25, 0.75, 0.5), amplitude=tiny)
+    small = _hoof_swings(times, WALK, amplitude=tiny)
     for i, t in enumerate(times):
         jitter.update(np.array([True]), t, small[i:i + 1])
     assert 0.4 < antiphase_term(jitter, np.array([duration]), duration, 0.05)[0] < 0.5
@@ -394,3 +499,85 @@ def test_antiphase_velocity_signal_ignores_slow_drift_that_the_position_signal_r
         GirdlePhaseMeter(1, 1.0, "acceleration")
 
 
+def test_antiphase_term_meter_reads_the_hooves_relative_to_the_com():
+    """The registered term over Samples (window from antiphase_start 1 s of 4 s): a walk scores
+    about 0, a bound about 1; a rollout too short to reach the window scores 1 for every row."""
+    times = np.arange(0.005, 4.0001, 0.005)
+    traces = [_hoof_swings(times, WALK), _hoof_swings(times, BOUND)]
+    meter = _meter("antiphase", _info(2, 4.0, sample_dt=0.005, antiphase_start=1.0))
+    for i, t in enumerate(times):
+        meter.sample(_sample(t, 0.005, np.ones(2, bool), hoof_rel_x=np.stack([tr[i] for tr in traces])))
+    term = meter.finish(_end(4.0, [4.0, 4.0]))
+    assert term[0] == pytest.approx(0.0, abs=1e-3) and term[1] == pytest.approx(1.0, abs=1e-3)
+    short = _meter("antiphase", _info(2, 0.5, sample_dt=0.005, antiphase_start=1.0))
+    assert short.finish(_end(0.5, [0.5, 0.2])).tolist() == [1.0, 1.0]
+
+
+# ------------------------------------------------------------------------------ feedforward
+def test_feedforward_meter_is_the_mean_pattern_size_over_the_time_alive():
+    """Once per control step (5 ms) the controller's "feedforward" output (N, M): the term is the
+    mean over the time alive of |pattern| averaged over muscles; a row that falls halfway keeps
+    its mean; a controller without the pattern scores 0."""
+    info = _info(3, 1.0)
+    meter, pure = _meter("feedforward", info), _meter("feedforward", info)
+    bias = np.array([[0.2, -0.2, 0.0, 0.0], [0.4, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]])
+    for k in range(200):
+        alive = np.array([True, k < 100, True])
+        meter.control(alive, 0.005, {"feedforward": bias})
+        pure.control(alive, 0.005, {})
+    end = RolloutEnd(1.0, np.array([1.0, 0.5, 1.0]), np.array([1.0, 0.5, 1.0]), np.zeros(3), np.zeros(3),
+                     np.zeros(3), np.zeros((3, 4)), np.zeros((3, 4)))
+    np.testing.assert_allclose(meter.finish(end), [0.1, 0.1, 0.0], rtol=1e-12)
+    assert pure.finish(end).tolist() == [0.0, 0.0, 0.0]
+
+
+# ------------------------------------------------------------------------------ tracking
+def _tracking(values, alive_cap=1.0, speed_band=0.5):
+    """Reference over channels qpos[1] (0.03 m), qpos[2] (0.05 rad) and the forward speed qvel[0]
+    (0.2 m/s), values (K, S, 3)."""
+    channels = Channels(np.array([1, 2]), 0, 0, 0.0, np.array([0.03, 0.05, 0.2]))
+    return TrackingReference(np.asarray(values, dtype=float), channels, alive_cap, speed_band)
+
+
+def _state(values):
+    """qpos (N, 3), qvel (N, 3) whose tracked channels are values (N, 3)."""
+    v = np.asarray(values, dtype=float)
+    n = len(v)
+    qpos, qvel = np.zeros((n, 3)), np.zeros((n, 3))
+    qpos[:, 1], qpos[:, 2], qvel[:, 0] = v[:, 0], v[:, 1], v[:, 2]
+    return qpos, qvel
+
+
+def test_tracking_meter_scores_the_mean_scaled_error_against_each_rows_start():
+    """Two starts, four samples each. A row that copies its start's reference scores 0; one off by
+    one scale on one of the three channels scores 1/3; one that falls after two samples scores
+    the mean of 0, 0, 1, 1; samples the rollout never reached score 1."""
+    rng = np.random.default_rng(0)
+    ref = _tracking(rng.normal(size=(2, 4, 3)))
+    ids = np.array([0, 1, 1])
+    info = _info(3, 0.02, sample_dt=0.005, reference=ref, start_ids=ids)
+    meter, cut = _meter("tracking", info), _meter("tracking", info)
+    for j in range(4):
+        values = ref.values[ids, j].copy()
+        values[1, 0] += 0.03
+        qpos, qvel = _state(values)
+        s = _sample((j + 1) * 0.005, 0.005, np.array([True, True, j < 2]), qpos=qpos, qvel=qvel)
+        meter.sample(s)
+        if j < 3:
+            cut.sample(s)
+    np.testing.assert_allclose(meter.finish(_end(0.02, [0.02] * 3)), [0.0, 1 / 3, 0.5], atol=1e-12)
+    np.testing.assert_allclose(cut.finish(_end(0.02, [0.02] * 3)), [0.25, 0.5, 0.5], atol=1e-12)
+
+
+def test_tracking_sample_scores_cap_and_speed_band():
+    """A sample scores min(alive_cap, mean squared scaled error); with alive_cap < 1 a live
+    sample more than speed_band m/s off the reference's speed scores 1; a dead or non-finite one
+    scores 1."""
+    scale = np.array([0.1, 0.2])
+    ref = np.zeros((4, 2))
+    values = np.array([[0.1, 0.0], [1.0, 0.0], [0.0, 0.5], [np.nan, 0.0]])
+    alive = np.array([True, True, True, True])
+    np.testing.assert_allclose(sample_scores(values, ref, scale, alive), [0.5, 1.0, 1.0, 1.0])
+    capped = sample_scores(values, ref, scale, alive, alive_cap=0.3, speed_band=0.4)
+    np.testing.assert_allclose(capped, [0.3, 0.3, 1.0, 1.0])  # row 2: 0.5 m/s off the reference speed
+    assert sample_scores(values[:1], ref[:1], scale, np.array([False])).tolist() == [1.0]
