@@ -6,15 +6,20 @@ import numpy as np
 import pytest
 
 import horse_mjcf
-from reflexctl.cli import _campaign
-from reflexctl.config import ConfigError, campaign_from_dict
-from reflexctl.optimize import layout_from_campaign, settings_from_campaign
-from reflexctl.reflex import ReflexLayout, excitation, read_parameter_file
-from reflexctl.rollout import _Worker
+from reflexctl.config import ConfigError, campaign_from_dict, load_campaign
+from reflexctl.controllers import (ReflexLayout, excitation, feedforward_pattern, is_pure, layout_from_campaign,
+                                   read_parameter_file)
+from reflexctl.engine import BatchRollout
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "experiments", "results")
 RESULT = os.path.join(RESULTS, "walk_track87")  # the pure gait: from a mid-walk state, init.* != 0
+
+
+def _result_campaign(duration=None):
+    """The pure gait's campaign, shortened to ``duration`` s."""
+    c = load_campaign(os.path.join(RESULT, "campaign.yaml"))
+    return c if duration is None else c.with_value("simulation.duration", duration)
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +40,7 @@ def test_feedforward_layout_names_and_pattern(model):
     coef = [i for i, n in enumerate(ff.names) if ".ff." in n]
     x[coef] = rng.uniform(-0.3, 0.3, len(coef))
     x[ff.index("ff.frequency")] = 0.8
-    pat = ff.feedforward(x)
+    pat = feedforward_pattern(ff, x)
     period = 1 / 0.8
     left = [i for i, m in enumerate(ff.muscle_names) if m.startswith("l_")]
     right = [ff.muscle_names.index("r_" + ff.muscle_names[i][2:]) for i in left]
@@ -44,28 +49,26 @@ def test_feedforward_layout_names_and_pattern(model):
         np.testing.assert_allclose(pat.at(t + period / 2)[:, left], pat.at(t)[:, right], atol=1e-12)
     assert np.abs(pat.at(0.2)).max() > 0.05
     a = ff.mean()
-    F, L = rng.uniform(0, 1, (1, ff._M)), rng.uniform(0.8, 1.2, (1, ff._M))
-    zero = ff.feedforward(a).at(0.5)
+    M = len(ff.muscle_names)
+    F, L = rng.uniform(0, 1, (1, M)), rng.uniform(0.8, 1.2, (1, M))
+    zero = feedforward_pattern(ff, a).at(0.5)
     assert np.all(zero == 0.0)
     xp, _, _ = pure.from_dict(ff.to_dict(a))
     np.testing.assert_array_equal(excitation(ff.gains(a), F, L, zero), excitation(pure.gains(xp), F, L))
-    assert pure.feedforward(pure.mean()) is None
+    assert feedforward_pattern(pure, pure.mean()) is None
 
 
 def test_feedforward_rollout_with_zero_pattern_is_the_pure_rollout():
     """A rollout with the option on and all coefficients 0 costs exactly what the pure one does;
     a nonzero pattern changes it."""
-    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    c = _result_campaign(1.0)
     vals = read_parameter_file(os.path.join(RESULT, "best.yaml"))
     costs = []
     for k in (0, 1):
         ck = c.with_value("controller.feedforward_harmonics", k)
         lay = layout_from_campaign(ck)
         x, _, _ = lay.from_dict(vals)
-        s = settings_from_campaign(ck)
-        import dataclasses
-
-        w = _Worker(dataclasses.replace(s, duration=1.0), lay)
+        w = BatchRollout(ck, lay)
         costs.append(w.run(x[None])["cost"][0])
         if k:
             x[lay.index("glut_med.ff.a1")] = 0.3
@@ -77,14 +80,11 @@ def test_feedforward_rollout_with_zero_pattern_is_the_pure_rollout():
 def test_feedforward_scale_fades_the_pattern_to_the_pure_controller():
     """controller.feedforward_scale multiplies the pattern; at 0 a rollout with nonzero
     coefficients costs exactly what the pure controller with the same gains does."""
-    import dataclasses
-
-    c = _campaign(os.path.join(RESULT, "campaign.yaml"))
+    c = _result_campaign(1.0)
     vals = read_parameter_file(os.path.join(RESULT, "best.yaml"))
     pure_lay = layout_from_campaign(c)
     xp, _, _ = pure_lay.from_dict(vals)
-    short = dataclasses.replace(settings_from_campaign(c), duration=1.0)
-    pure_cost = _Worker(short, pure_lay).run(xp[None])["cost"][0]
+    pure_cost = BatchRollout(c, pure_lay).run(xp[None])["cost"][0]
     costs, pats = [], []
     for scale in (1.0, 0.5, 0.0):
         ck = c.with_value("controller.feedforward_harmonics", 1).with_value("controller.feedforward_scale", scale)
@@ -92,8 +92,9 @@ def test_feedforward_scale_fades_the_pattern_to_the_pure_controller():
         x, _, _ = lay.from_dict(vals)
         x[lay.index("ff.frequency")] = 1.0
         x[[i for i, n in enumerate(lay.names) if n.endswith(".ff.a1")]] = 0.2
-        pats.append(lay.feedforward(x))
-        costs.append(_Worker(short, lay).run(x[None])["cost"][0])
+        pats.append(feedforward_pattern(lay, x))
+        costs.append(BatchRollout(ck, lay).run(x[None])["cost"][0])
+        assert is_pure(lay) == (scale == 0.0)
     np.testing.assert_allclose(pats[1].at(0.3), 0.5 * pats[0].at(0.3), atol=1e-15)
     assert pats[2] is None and costs[2] == pure_cost and costs[0] != pure_cost
 
@@ -102,12 +103,10 @@ def test_feedforward_term_is_the_mean_pattern_size():
     """The feedforward cost term is the mean |pattern| over muscles and the time alive: 0 for
     zero coefficients; one cosine of amplitude a on 2 of 50 muscles over whole periods gives
     a x 2/50 x 2/pi."""
-    import dataclasses
-
-    c = _campaign(os.path.join(RESULT, "campaign.yaml")).with_value("controller.feedforward_harmonics", 1)
+    c = _result_campaign(2.0).with_value("controller.feedforward_harmonics", 1)
     lay = layout_from_campaign(c)
     x, _, _ = lay.from_dict(read_parameter_file(os.path.join(RESULT, "best.yaml")))
-    w = _Worker(dataclasses.replace(settings_from_campaign(c), duration=2.0), lay)
+    w = BatchRollout(c, lay)
     assert w.run(x[None])["terms"]["feedforward"][0] == 0.0
     x[lay.index("ff.frequency")] = 1.0
     x[lay.index("glut_med.ff.a1")] = 0.2
