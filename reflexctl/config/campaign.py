@@ -29,6 +29,7 @@ from .measures import MeasuresConfig
 from .model import ModelConfig
 from .optimizer import OptimizerConfig
 from .simulation import SimulationConfig
+from .tracking import TrackingConfig
 from .validation import cross_section_problems, translate
 from .yaml_loader import parse_yaml
 
@@ -91,6 +92,9 @@ class Campaign(Section):
         None, description="Worker processes for the rollouts; null: the number of CPUs.")
     output: _Output = Field(
         "runs", description="Folder the runs are written to, relative to the campaign file's folder.")
+    tracking: Optional[TrackingConfig] = Field(
+        None, description="Track a reference gait from its own states (NOT the study's method; null: off).",
+        json_schema_extra=_NOT_SWEPT)
     sweep: Optional[SweepConfig] = Field(
         None, description="Run in sequence at each value of one field (null: one run).",
         json_schema_extra=_NOT_SWEPT)
@@ -193,7 +197,7 @@ class Campaign(Section):
         return f"{self.name}_{dotted.rsplit('.', 1)[-1]}-{_format_value(value)}_seed-{seed}"
 
 
-_SECTIONS = ("model", "simulation", "controller", "measures", "optimizer", "sweep")
+_SECTIONS = ("model", "simulation", "controller", "measures", "optimizer", "tracking", "sweep")
 
 
 # --------------------------------------------------------------------------- sweeps
@@ -291,7 +295,7 @@ def validate_campaign(raw: Any, context: ValidationContext) -> tuple[Campaign | 
     sound: dict[str, Any] = {}
     for name in _SECTIONS:
         value = raw.get(name)
-        if name in bad or (name == "sweep" and value is None):
+        if name in bad or (name in ("sweep", "tracking") and value is None):
             continue
         try:
             sound[name] = section_class(Campaign.model_fields[name]).model_validate(

@@ -30,7 +30,7 @@ ANTIPHASE_SIGNALS = ("velocity", "position")  # measures.antiphase_signal
 # measures.weights: every cost term and its default weight (given keys replace these one by one).
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
     {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0}
+     "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0, "tracking": 0.0}
 )
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s; the longest one-way neural delay a muscle may be given

@@ -111,9 +111,18 @@ def cross_section_problems(sections: Mapping[str, Any]) -> list[tuple[str, str]]
     """Problems of the rules that relate sections, among the sound sections given by name
     (model, simulation, controller, measures, optimizer, sweep); a rule whose sections are not
     all given is skipped."""
-    sim, meas, ctrl, opt, sweep = (sections.get(k) for k in
-                                   ("simulation", "measures", "controller", "optimizer", "sweep"))
+    sim, meas, ctrl, opt, sweep, track = (sections.get(k) for k in
+                                          ("simulation", "measures", "controller", "optimizer", "sweep", "tracking"))
     found: list[tuple[str, str]] = []
+    if meas is not None and track is None and meas.weights.get("tracking", 0.0) > 0 and "tracking" in sections:
+        found.append(("measures.weights.tracking", "must be 0 without a tracking section (there is no reference)"))
+    if track is not None and opt is not None and opt.robust_starts > 1:
+        found.append(("optimizer.robust_starts", "must be 1 with a tracking section (its start_times are the starts)"))
+    if track is not None and sim is not None:
+        steps = [t for t in track.start_times if abs(t / sim.control_dt - round(t / sim.control_dt)) > 1e-6]
+        if steps:
+            found.append(("tracking.start_times", f"must be multiples of simulation.control_dt ({sim.control_dt:g} "
+                                                  f"s), got {', '.join(f'{t:g}' for t in steps)}"))
     if sim is not None and meas is not None:
         if meas.speed_start >= sim.duration:
             found.append(("measures.speed_start",

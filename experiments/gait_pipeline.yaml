@@ -1,0 +1,16 @@
+# The published pure-reflex walk, reproduced from the committed hybrid teacher
+# (results/walk_stand20_cfade17_s042: reflexes plus a feedforward pattern at 0.42 of its size).
+# Seven stages, each a campaign in gait_pipeline/, each starting from the previous stage's best:
+# five tracking stages over growing windows (0.5, 1, 2, 4, 8 s) from 6 of the teacher's
+# mid-walk states, then the usual 20 s walking objective from one start and from 4 perturbed
+# starts. Every stage optimises the study's controller (constant gains, no pattern).
+#   reflexctl optimize experiments/gait_pipeline.yaml      (rerun the same command to resume)
+name: gait_pipeline
+stages:
+  - campaign: gait_pipeline/track_w05.yaml
+  - campaign: gait_pipeline/track_w1.yaml
+  - campaign: gait_pipeline/track_w2.yaml
+  - campaign: gait_pipeline/track_w4.yaml
+  - campaign: gait_pipeline/track_w8.yaml
+  - campaign: gait_pipeline/walk20.yaml
+  - campaign: gait_pipeline/walk20_robust.yaml
