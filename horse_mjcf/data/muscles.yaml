@@ -76,11 +76,11 @@ muscles:
     members: gastrocnemius medial + lateral heads
     mass: [1.625, D, "0.817 + 0.808 kg (payne2005h)"]
     fascicle: [0.052, D, "mass-weighted 48 / 56 mm (payne2005h)"]
-    # Not fitted: the independent stifle x hock grid gave L0 0.266 m (5x the fascicles) and
-    # F0 1.7 kN, leaving the hock extensors 0.42 kN m at best (0.77 N m/kg) and every gait
-    # optimisation with a collapsed hock. In the horse the reciprocal apparatus makes stifle
-    # and hock flex together, which cancels most of this muscle's excursion, so the grid
-    # overstates it; L0 = fascicle gives F0 8.8 kN (issue 6 note).
+    # Not fitted: fitting over the independent stifle x hock grid would give L0 0.266 m (5x the
+    # fascicles) and F0 1.7 kN, leaving the hock extensors 0.42 kN m at best (0.77 N m/kg), a
+    # hock that every gait optimisation collapses. In the horse the reciprocal apparatus makes
+    # stifle and hock flex together, which cancels most of this muscle's excursion, so the grid
+    # overstates it; L0 = fascicle gives F0 8.8 kN.
     tuning: fascicle
     delay: *distdelay
     crosses: {knee: [flex, 0.05], ankle: [extend, 0.09]}
@@ -175,12 +175,12 @@ muscles:
     crosses: {sct: [retract, 0.06], shoulder: [flex, 0.06]}
     path: [[torso, -0.15, 1.50], [scapula, 0.00, -0.10], [humerus, 0.60, -0.05]]
   supraspin:
-    # Issue 6, session 5: the infraspinatus was in no group (horse_data lists it, 1.0-1.5 kg
-    # [E]); it inserts on the greater tubercle beside the supraspinatus and the paper's
-    # aggregation puts muscles of like sagittal action in one group, so it joins this one and
-    # keeps the supraspinatus' line of action (the infraspinatus' own sagittal arm changes
-    # sign with posture; it is mainly the shoulder's lateral collateral). Coupled forelimb
-    # support capacity 0.71 -> 0.92 BW (python -m horse_mjcf.info).
+    # The infraspinatus (horse_data lists it, 1.0-1.5 kg [E]) fits no other group: it inserts
+    # on the greater tubercle beside the supraspinatus and the paper's aggregation puts muscles
+    # of like sagittal action in one group, so it joins this one and keeps the supraspinatus'
+    # line of action (the infraspinatus' own sagittal arm changes sign with posture; it is
+    # mainly the shoulder's lateral collateral). Coupled forelimb support capacity: 0.92 BW
+    # with it, 0.71 BW without (python -m horse_mjcf.info).
     members: "supraspinatus + infraspinatus"
     mass: [2.420, E, "supraspinatus mid-range 1.170 kg (watson2007) + infraspinatus ~1.25 kg (1.0-1.5, not found)"]
     fascicle: [0.086, D, "mid-range of 47-124 mm (watson2007)"]
@@ -200,19 +200,19 @@ muscles:
     members: "biceps brachii (heaviest) + brachialis"
     mass: [1.149, E, "biceps lateral 0.257 + medial 0.392 kg (mid-ranges, watson2007) + brachialis ~0.5 kg [E]"]
     fascicle: [0.031, D, "medial head mid-range 22-40 mm (watson2007)"]
-    # Not fitted (issue 6, session 4): the independent shoulder x elbow grid gave L0 0.170 m
+    # Not fitted: fitting over the independent shoulder x elbow grid would give L0 0.170 m
     # (5.5x the fascicles) and F0 1.9 kN, less than the supraspinatus (4.6 kN), although the
     # biceps has the larger isometric capacity of the two (watson2007) and with its internal
-    # tendon is the horse's passive shoulder stay. The single-limb shoulder capacity was
+    # tendon is the horse's passive shoulder stay; the single-limb shoulder capacity would be
     # 0.81 BW. L0 = fascicle gives F0 10.5 kN (1.44 BW); the MTU goes slack when the elbow
     # flexes with the shoulder extended and pulls passively (a stay) when the shoulder
     # flexes with the elbow straight, as the horse's biceps tendon does.
     tuning: fascicle
     delay: *middelay
     crosses: {shoulder: [extend, 0.06], elbow: [flex, 0.05]}
-    # Humerus and forearm points moved in session 4 (were [humerus, 0.50, 0.07], [forearm,
-    # 0.15, 0.04]): the old line missed the elbow cylinder and gave a 0.067 m elbow arm, more
-    # than the 0.05 m tabled above; now the path wraps it (0.052 m). See triceps_long.
+    # Humerus and forearm points placed so that the path wraps the elbow cylinder (0.052 m
+    # elbow arm, tabled 0.05 m above); a line through [humerus, 0.50, 0.07] and [forearm,
+    # 0.15, 0.04] would miss it and give 0.067 m. See triceps_long.
     path: [[scapula, 0.90, 0.07], [humerus, 0.70, 0.06], [forearm, 0.12, 0.03]]
   triceps_long:
     members: triceps brachii long head
@@ -221,14 +221,14 @@ muscles:
     tuning: proximal
     delay: *middelay
     crosses: {shoulder: [flex, 0.06], elbow: [extend, 0.08]}
-    # Origin moved in session 4 from [scapula, 0.50, -0.08] (mid caudal border), which gave a
-    # 0.169 m shoulder arm against the 0.06 m tabled above: with it, biceps and triceps long
-    # head could never extend shoulder and elbow together (biceps shoulder/elbow arm ratio 0.9
-    # < the long head's 1.66: no Lombard pairing), so one forelimb could hold only 0.49 BW
-    # with all muscles on (python -m horse_mjcf.info, coupled). At the distal caudal border
-    # (infraglenoid region, where the long head's fibres converge) the arm is 0.067 m, the
-    # fitted L0 becomes 0.226 m (= the anatomical fascicle length) and the coupled forelimb
-    # capacity 0.71 BW.
+    # Origin at the distal caudal border of the scapula (infraglenoid region, where the long
+    # head's fibres converge): shoulder arm 0.067 m (tabled 0.06 m above), fitted L0 0.226 m
+    # (= the anatomical fascicle length). At the mid caudal border ([scapula, 0.50, -0.08]) the
+    # arm would be 0.169 m, and biceps and triceps long head could never extend shoulder and
+    # elbow together (biceps shoulder/elbow arm ratio 0.9 < the long head's 1.66: no Lombard
+    # pairing), so one forelimb could hold only 0.49 BW with all muscles on, against 0.71 BW
+    # with this origin and the supraspinatus alone in its group (0.92 BW with the
+    # infraspinatus; python -m horse_mjcf.info, coupled).
     path: [[scapula, 0.80, -0.05], [humerus, 0.55, -0.07], [forearm, -0.25, -0.05]]
   triceps_short:
     members: triceps brachii lateral + medial heads
