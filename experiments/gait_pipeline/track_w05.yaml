@@ -10,6 +10,7 @@ controller:
   symmetric: true
   init_file: ../results/walk_stand20_cfade17_s042/best.yaml   # the teacher's reflex gains (its pattern is dropped)
   init_use: best
+  init_spread: layout   # the teacher's own spreads are those of a converged search (~1e-4)
   optimize_initial_state: false
 tracking:
   reference: ../results/walk_stand20_cfade17_s042

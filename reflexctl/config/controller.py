@@ -15,6 +15,7 @@ _Delay = Annotated[Number, Range(0.0, MAX_DELAY, hi_open=True, unit="s")]
 _DelayOverrides = name_map("muscle", lambda c: c.muscles, _Delay)
 _LengthOffset = choice(LENGTH_OFFSET_MODES)
 _InitUse = choice(INIT_USE_MODES)
+_InitSpread = choice(("file", "layout"))
 _InitFile = path_type(must_exist=True, nullable=True)
 
 
@@ -45,6 +46,10 @@ class ControllerConfig(Section):
                     "layout's defaults.")
     init_use: _InitUse = Field(
         "mean", description="Which column of init_file is the initial mean: 'mean' or 'best'.")
+    init_spread: _InitSpread = Field(
+        "file", description="Where the initial spreads come from: 'file' (init_file's std column, where it has "
+                            "one) or 'layout' (the layout's default spreads, e.g. to search widely around a "
+                            "converged result).")
     init_std_scale: Annotated[Number, Range(0.0, 100.0, lo_open=True)] = Field(
         1.0, description="The init file's spreads times this factor.")
     free: Patterns = Field(

@@ -55,7 +55,7 @@ def start_point(c, layout: ReflexLayout) -> StartPoint:
             if copied:
                 notes.append(f"{path}: {len(copied)} swing-phase parameters start at their stance values")
         x0, missing, unused = layout.from_dict(values, base=x0)
-        if stds:
+        if stds and c.controller.init_spread == "file":
             s0, _, _ = layout.from_dict(stds, base=s0)
         s0 = s0 * c.controller.init_std_scale
         if missing:
