@@ -1,0 +1,111 @@
+"""Tracking a reference gait: starts and reference from the tracking section, the tracking term,
+its config errors, and pipelines of stages that continue from the previous best."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from reflexctl.config import ConfigError, campaign_from_dict
+from reflexctl.controllers import layout_from_campaign, read_parameter_file
+from reflexctl.engine import LocalEvaluator
+from reflexctl.optimize import load_pipeline, rollout_spec, run_pipeline
+from reflexctl.runfolder import load_campaign_file
+
+ROOT = Path(__file__).resolve().parents[1]
+GAIT = ROOT / "experiments" / "results" / "walk_track87"
+TRACK = ROOT / "experiments" / "gait_pipeline" / "track_w05.yaml"
+
+
+def _tracking_campaign(duration=0.5, start_times=(1.0, 2.5), **tracking):
+    d = load_campaign_file(TRACK).to_dict()
+    d["tracking"].update(reference=str(GAIT), start_times=list(start_times), **tracking)
+    d["simulation"]["duration"] = duration
+    d["controller"]["init_file"] = str(GAIT / "best.yaml")
+    return campaign_from_dict(d)
+
+
+def test_a_controller_tracking_its_own_gait_scores_near_0_and_a_perturbed_one_more():
+    c = _tracking_campaign()
+    spec = rollout_spec(c)
+    assert len(spec.starts) == 2 and spec.reference.values.shape[:2] == (2, 100)  # 0.5 s of 5 ms samples
+    lay = layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(GAIT / "best.yaml"))
+    moved = lay.clip(x + 0.05 * lay.std() * np.random.default_rng(0).standard_normal(lay.size))
+    with LocalEvaluator(spec, lay, workers=1) as ev:
+        r = ev.evaluate(np.stack([x, x, moved, moved]), start_ids=[0, 1, 0, 1])
+    own, other = r.terms["tracking"][:2], r.terms["tracking"][2:]
+    assert (own < 0.03).all()  # only the delayed sensors' prefilled history differs from the reference
+    assert (other > 2 * own).all()
+    assert not r.fell.any()
+    # the cost is the weighted tracking term alone in this campaign (every other weight 0)
+    np.testing.assert_array_equal(r.cost, r.terms["tracking"])
+
+
+def test_a_start_time_must_fall_on_a_control_step_and_the_reference_must_exist():
+    with pytest.raises(ConfigError) as err:
+        _tracking_campaign(start_times=(1.0023,))
+    assert "tracking.start_times" in str(err.value)
+    d = load_campaign_file(TRACK).to_dict()
+    d["tracking"]["reference"] = "no/such/run"
+    d["optimizer"]["robust_starts"] = 3
+    with pytest.raises(ConfigError) as err:
+        campaign_from_dict(d)
+    text = str(err.value)
+    assert "tracking.reference" in text and "no such run folder" in text
+    d["tracking"]["reference"] = str(GAIT)
+    with pytest.raises(ConfigError) as err:
+        campaign_from_dict(d)
+    assert "optimizer.robust_starts" in str(err.value)
+    d = load_campaign_file(TRACK).to_dict()
+    d["tracking"] = None
+    d["measures"]["weights"]["tracking"] = 1.0
+    with pytest.raises(ConfigError) as err:
+        campaign_from_dict(d)
+    assert "measures.weights.tracking" in str(err.value)
+
+
+def test_a_reference_that_falls_before_the_last_window_ends_is_refused():
+    c = _tracking_campaign(duration=0.5, start_times=(1.0, 60.0))  # the gait lives ~42 s
+    with pytest.raises(ValueError, match="falls at"):
+        rollout_spec(c)
+
+
+def _stage(tmp_path: Path, name: str, window: float, seed: int) -> Path:
+    d = yaml.safe_load(TRACK.read_text())
+    d.update(name=name, output=str(tmp_path / "runs"))
+    d["simulation"]["duration"] = window
+    d["tracking"].update(reference=str(GAIT), start_times=[1.0, 2.0])
+    d["controller"].update(init_file=str(GAIT / "best.yaml"), init_spread="file", free=["*.C0"])
+    d["optimizer"].update(population=4, max_generations=2, seed=seed)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(d))
+    return path
+
+
+def test_a_pipeline_runs_its_stages_in_order_each_from_the_previous_best(tmp_path):
+    _stage(tmp_path, "short", 0.1, 1)
+    _stage(tmp_path, "long", 0.2, 2)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml"}, {"campaign": "long.yaml"}]}))
+    name, stages = load_pipeline(pipe, load_campaign_file)
+    dirs = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)
+    assert [d.name for d in dirs] == ["01_short", "02_long"]
+    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(dirs[0] / "best.yaml")
+    assert second["controller"]["init_use"] == "best"
+    history = (dirs[1] / "history.csv").read_text()
+    again = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)  # finished: returns at once
+    assert again == dirs and (dirs[1] / "history.csv").read_text() == history
+
+
+def test_a_bad_pipeline_names_the_file_and_every_bad_stage(tmp_path):
+    _stage(tmp_path, "ok", 0.1, 1)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "p", "stages": [{"campaign": "ok.yaml"}, {"campaign": "missing.yaml"},
+                                                             {"campain": "ok.yaml"}], "extra": 1}))
+    with pytest.raises(ConfigError) as err:
+        load_pipeline(pipe, load_campaign_file)
+    text = str(err.value)
+    assert str(pipe) in text and "stages[1].campaign" in text and "stages[2]" in text and "extra" in text
