@@ -76,7 +76,7 @@ def muscle_table(variant: str) -> str:
     return "\n".join(rows)
 
 
-def _limb_support_setup(model: mujoco.MjModel, limb: str):
+def limb_support_setup(model: mujoco.MjModel, limb: str):
     """'stand' data, moment arms (M, nv), active isometric force at full activation (M,) N,
     the limb's joints [(name, dof)] from hoof to trunk, and the generalised force per body
     weight of vertical GRF at the sole point (nv,) N m."""
@@ -112,7 +112,7 @@ def support_capacity(model: mujoco.MjModel, limb: str) -> dict:
     taken alone: a biarticular muscle counts at every joint where it helps, even where it
     hinders the next joint; :func:`coupled_support_capacity` removes that optimism.
     """
-    arms, fmax, joints, need_all = _limb_support_setup(model, limb)
+    arms, fmax, joints, need_all = limb_support_setup(model, limb)
     out = {}
     for name, dof in joints:
         need = float(need_all[dof])
@@ -130,7 +130,7 @@ def coupled_support_capacity(model: mujoco.MjModel, limb: str, free: tuple[str, 
     extension limit) are left out of the balance. A linear programme (scipy)."""
     from scipy.optimize import linprog
 
-    arms, fmax, joints, need = _limb_support_setup(model, limb)
+    arms, fmax, joints, need = limb_support_setup(model, limb)
     dofs = [dof for name, dof in joints if name not in free]
     muscles = [i for i in range(model.nu) if np.any(np.abs(arms[i, dofs]) > 1e-9)]
     # unknowns: activations of the limb's muscles, then W; sum_i arm_i F_i a_i = need * W

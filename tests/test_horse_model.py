@@ -245,7 +245,7 @@ def test_fascicle_tuned_biceps_is_a_shoulder_stay():
 def test_coupled_support_capacity_is_bounded_by_each_joint():
     """One activation pattern for all joints cannot carry more than any joint alone allows;
     its activations are in [0, 1] and balance the needed moments at every joint."""
-    from horse_mjcf.info import _limb_support_setup, coupled_support_capacity, support_capacity
+    from horse_mjcf.info import limb_support_setup, coupled_support_capacity, support_capacity
 
     m = horse_mjcf.load("17D50M")
     for limb, free in (("LH", ()), ("LF", ("l_wrist",))):
@@ -253,7 +253,7 @@ def test_coupled_support_capacity_is_bounded_by_each_joint():
         single = support_capacity(m, limb)
         assert 0 < bw <= min(v[2] for k, v in single.items() if k not in free) + 1e-9
         assert all(0 < a <= 1 + 1e-9 for a in active.values())
-        arms, fmax, joints, need = _limb_support_setup(m, limb)
+        arms, fmax, joints, need = limb_support_setup(m, limb)
         a = np.zeros(m.nu)
         for name, val in active.items():
             a[m.actuator(name).id] = val
