@@ -1,6 +1,8 @@
-"""Campaign runs: resume == uninterrupted, run folder contents, CLI errors."""
+"""Campaign runs (``reflexctl.optimize``): resume == uninterrupted, the checkpoint, run folder
+contents, robust starts, the feedforward fade, CLI errors."""
 
 import json
+import pickle
 from pathlib import Path
 
 import numpy as np
@@ -9,8 +11,11 @@ import yaml
 
 from reflexctl import cli
 from reflexctl.config import ConfigError, campaign_from_dict
-from reflexctl.optimize import Optimization, ResumeError
+from reflexctl.controllers import layout_from_campaign
+from reflexctl.engine import LocalEvaluator
+from reflexctl.optimize import Optimization, ResumeError, SearchState
 from reflexctl.results import read_history
+from reflexctl.runfolder import evaluate_file, params_of
 
 EXPERIMENTS = Path(__file__).resolve().parents[1] / "experiments"
 
@@ -21,18 +26,68 @@ def _campaign(tmp_path, **opt):
                                "workers": 1}, base_dir=tmp_path)
 
 
+def _strip(rows):
+    """History rows without their timings."""
+    return [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+
+
 def test_resume_equals_uninterrupted(tmp_path):
+    """3 generations + resume + 3 equal 6 in one go, bit for bit, whatever numpy's global random
+    state does in between (CMA-ES draws from the run's own Generator, kept in the checkpoint)."""
     c = _campaign(tmp_path)
+    np.random.seed(0)
     one = Optimization(c, tmp_path / "one", progress=False).run()
+    np.random.seed(123)
     Optimization(c, tmp_path / "two", progress=False).run(max_generations=3)
+    np.random.seed(456)
     two = Optimization(c, tmp_path / "two", progress=False).run()
-    assert two["generation"] == one["generation"] == 6
+    assert two.generation == one.generation == 6
     h1, h2 = read_history(tmp_path / "one" / "history.csv"), read_history(tmp_path / "two" / "history.csv")
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
-    assert strip(h1) == strip(h2)
+    assert _strip(h1) == _strip(h2)
     assert (tmp_path / "one" / "best.yaml").read_text().split("mean:")[0] == \
         (tmp_path / "two" / "best.yaml").read_text().split("mean:")[0]
-    assert (one["best_x"] == two["best_x"]).all()
+    assert (one.best_x == two.best_x).all()
+
+
+def test_checkpoint_is_the_search_state(tmp_path):
+    """checkpoint.pkl is a pickled SearchState: generation, evaluations, history, the best so far
+    (as in best.yaml and history.csv), the pycma strategy and its numpy Generator."""
+    c = _campaign(tmp_path, max_generations=2)
+    Optimization(c, tmp_path / "run", progress=False).run()
+    st = pickle.loads((tmp_path / "run" / "checkpoint.pkl").read_bytes())
+    assert isinstance(st, SearchState)
+    assert st.generation == 2 and len(st.history) == 2 and st.stop == "max generations"
+    assert st.evaluations == 2 * c.optimizer.population
+    assert st.best_cost == min(h["best"] for h in st.history)
+    assert [h["best"] for h in st.history] == [r["best"] for r in read_history(tmp_path / "run" / "history.csv")]
+    lay = layout_from_campaign(c)
+    assert st.best_x.shape == (lay.size,)
+    best = yaml.safe_load((tmp_path / "run" / "best.yaml").read_text())
+    assert best["cost"] == pytest.approx(st.best_cost, rel=1e-12)
+    np.testing.assert_array_equal(lay.from_dict(best["parameters"])[0], st.best_x)
+    assert isinstance(st.rng, np.random.Generator) and st.scale is None
+    assert st.es.countiter == 2
+
+
+def test_a_checkpoint_that_is_not_a_search_state_is_refused(tmp_path):
+    c = _campaign(tmp_path, max_generations=1)
+    run = tmp_path / "run"
+    Optimization(c, run, progress=False).run()
+    (run / "checkpoint.pkl").write_bytes(pickle.dumps({"generation": 1, "es": None}))  # an older format
+    with pytest.raises(ResumeError, match="not a checkpoint"):
+        Optimization(c, run, progress=False).run(max_generations=2)
+
+
+def test_runs_do_not_depend_on_numpys_global_random_state(tmp_path):
+    """The same campaign gives the same history after any np.random.seed; another
+    optimizer.seed gives another."""
+    c = _campaign(tmp_path, max_generations=2)
+    hist = []
+    for k, (seed, campaign) in enumerate(((1, c), (2, c), (1, c.with_value("optimizer.seed", 8)))):
+        np.random.seed(seed)
+        Optimization(campaign, tmp_path / str(k), progress=False).run()
+        hist.append(_strip(read_history(tmp_path / str(k) / "history.csv")))
+    assert hist[0] == hist[1] and hist[0] != hist[2]
 
 
 def test_stopped_run_extends_with_an_explicit_limit(tmp_path):
@@ -41,13 +96,13 @@ def test_stopped_run_extends_with_an_explicit_limit(tmp_path):
     start for the generations they share."""
     c = _campaign(tmp_path, max_generations=3)
     done = Optimization(c, tmp_path / "run", progress=False).run()
-    assert done["stop"] == "max generations" and done["generation"] == 3
-    assert Optimization(c, tmp_path / "run", progress=False).run()["generation"] == 3
+    assert done.stop == "max generations" and done.generation == 3
+    assert Optimization(c, tmp_path / "run", progress=False).run().generation == 3
     more = Optimization(c, tmp_path / "run", progress=False).run(max_generations=5)
-    assert more["generation"] == 5 and more["stop"] == "max generations"
+    assert more.generation == 5 and more.stop == "max generations"
     ref = Optimization(_campaign(tmp_path, max_generations=5), tmp_path / "ref", progress=False).run()
-    strip = lambda rows: [r["best"] for r in rows]
-    assert strip(read_history(tmp_path / "run" / "history.csv")) == strip(read_history(tmp_path / "ref" / "history.csv"))
+    bests = lambda rows: [r["best"] for r in rows]  # noqa: E731
+    assert bests(read_history(tmp_path / "run" / "history.csv")) == bests(read_history(tmp_path / "ref" / "history.csv"))
 
 
 def test_run_folder_contents(tmp_path):
@@ -181,9 +236,8 @@ def test_rerunning_an_interrupted_sweep_resumes_every_stage(tmp_path):
     again = run_campaign(c, out=tmp_path / "part", progress=False)
     assert [d.name for d in again] == [d.name for d in whole]
     assert (part[0] / "history.csv").read_text() == done_before  # finished: not rerun
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
     for a, b in zip(whole, again):
-        assert strip(read_history(a / "history.csv")) == strip(read_history(b / "history.csv"))
+        assert _strip(read_history(a / "history.csv")) == _strip(read_history(b / "history.csv"))
         assert (a / "best.yaml").read_text().split("mean:")[0] == (b / "best.yaml").read_text().split("mean:")[0]
 
 
@@ -201,7 +255,7 @@ def test_resume_refuses_another_campaign_or_model(tmp_path, capsys):
     Optimization(c, run, progress=False).run(max_generations=1)
     # more generations is a continuation, not another campaign
     more = c.with_value("optimizer.max_generations", 2)
-    assert Optimization(more, run, progress=False).run()["generation"] == 2
+    assert Optimization(more, run, progress=False).run().generation == 2
     other = c.with_value("simulation.duration", 0.3)
     with pytest.raises(ResumeError, match="different campaign"):
         Optimization(other, run, progress=False).run()
@@ -222,8 +276,8 @@ def test_diagonal_cma_runs_resumes_and_reports_its_spread(tmp_path):
     one = Optimization(c, tmp_path / "one", progress=False).run()
     Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
     two = Optimization(c, tmp_path / "two", progress=False).run()
-    assert (one["best_x"] == two["best_x"]).all() and one["generation"] == 4
-    assert np.shape(one["es"].C) == ()  # no full covariance matrix kept
+    assert (one.best_x == two.best_x).all() and one.generation == 4
+    assert np.shape(one.es.C) == ()  # no full covariance matrix kept
     std = yaml.safe_load((tmp_path / "one" / "best.yaml").read_text())["std"]
     spread = [v for v in std.values()]
     assert all(v > 0 for v in spread) and len(set(spread)) > 1  # per-parameter, adapted
@@ -232,10 +286,7 @@ def test_diagonal_cma_runs_resumes_and_reports_its_spread(tmp_path):
 def test_gait_state_campaign_starts_swing_from_the_stance_values(tmp_path):
     """Continuing a pure parameter file as a gait-state controller: every .swing. parameter
     starts at (and with the spread of) its stance counterpart."""
-    import yaml
-
-    from reflexctl.config import campaign_from_dict
-    from reflexctl.optimize import layout_from_campaign, start_point
+    from reflexctl.optimize import start_point
 
     init = tmp_path / "pure.yaml"
     init.write_text(yaml.safe_dump({"parameters": {"vasti.C0": 0.4, "vasti.KF": 0.7},
@@ -288,7 +339,7 @@ def test_resume_accepts_a_checkpoint_from_before_a_new_schema_field(tmp_path):
     del saved["measures"]["step_needs_support"]
     del saved["measures"]["weights"]["stepping"]
     (run / "campaign.yaml").write_text(yaml.safe_dump(saved))
-    assert Optimization(c, run, progress=False).run(max_generations=2)["generation"] == 2
+    assert Optimization(c, run, progress=False).run(max_generations=2).generation == 2
     saved["measures"]["step_needs_support"] = False
     (run / "campaign.yaml").write_text(yaml.safe_dump(saved))
     with pytest.raises(ResumeError, match="different campaign"):
@@ -299,8 +350,7 @@ def test_robust_starts_score_the_mean_over_perturbed_starts(tmp_path):
     """optimizer.robust_starts K: each candidate's cost is the mean of K rollouts, from the
     campaign's start and K - 1 starts perturbed on the init.* parameters only (fixed by
     robust_seed); K = 1 is the plain run bit for bit."""
-    from reflexctl.optimize import evaluate_robust, layout_from_campaign, settings_from_campaign, start_perturbations
-    from reflexctl.rollout import Evaluator
+    from reflexctl.optimize import evaluate_robust, start_perturbations
 
     base = _campaign(tmp_path, max_generations=2)
     robust = base.with_value("optimizer.robust_starts", 3).with_value("optimizer.robust_speed_sd", 0.2)
@@ -312,16 +362,16 @@ def test_robust_starts_score_the_mean_over_perturbed_starts(tmp_path):
     assert np.array_equal(d, start_perturbations(robust, lay))  # fixed by the seed
     assert not np.array_equal(d, start_perturbations(robust.with_value("optimizer.robust_seed", 1), lay))
     run = Optimization(robust, tmp_path / "robust", progress=False).run()
-    x = run["best_x"][None]
-    with Evaluator(settings_from_campaign(robust), lay, workers=1) as ev:
+    x = run.best_x[None]
+    with LocalEvaluator(robust, lay, workers=1) as ev:
         each = ev.evaluate(lay.clip(x + d)).cost
         agg = evaluate_robust(ev, lay, x, d)
-    assert agg.cost[0] == pytest.approx(each.mean()) == pytest.approx(run["best_cost"])
+    assert agg.cost[0] == pytest.approx(each.mean()) == pytest.approx(run.best_cost)
     assert np.ptp(each) > 0  # the starts differ
-    assert run["evaluations"] == 2 * 3 * robust.optimizer.population  # rollouts: K per candidate
+    assert run.evaluations == 2 * 3 * robust.optimizer.population  # rollouts: K per candidate
     plain = Optimization(base, tmp_path / "plain", progress=False).run()
     again = Optimization(base.with_value("optimizer.robust_starts", 1), tmp_path / "one", progress=False).run()
-    assert plain["best_cost"] == again["best_cost"] and (plain["best_x"] == again["best_x"]).all()
+    assert plain.best_cost == again.best_cost and (plain.best_x == again.best_x).all()
 
 
 def test_robust_starts_need_initial_state_parameters():
@@ -347,17 +397,16 @@ def test_fade_lowers_the_scale_after_each_generation_that_meets_fade_below(tmp_p
     st = Optimization(c, tmp_path / "run", progress=False).run()
     scales = [h["feedforward_scale"] for h in read_history(tmp_path / "run" / "history.csv")]
     assert scales == pytest.approx([0.02, 0.015, 0.01, 0.005, 0.0, 0.0])
-    assert st["scale"] == 0.0
+    assert st.scale == 0.0
     best = yaml.safe_load((tmp_path / "run" / "best.yaml").read_text())
     assert best["feedforward_scale"] == 0.0 and best["generation"] >= 5  # the best at 0 is from generation 5 or 6
     assert yaml.safe_load((tmp_path / "run" / "best_campaign.yaml").read_text())["controller"]["feedforward_scale"] == 0.0
     assert yaml.safe_load((tmp_path / "run" / "campaign.yaml").read_text())["controller"]["feedforward_scale"] == 0.02
     reached = yaml.safe_load((tmp_path / "run" / "fade_reached" / "best.yaml").read_text())
     assert reached["feedforward_scale"] == pytest.approx(0.005) and reached["generation"] == 4
-    metrics, _, _ = cli.evaluate_file(*map(str, cli._params_of(str(tmp_path / "run"))), None, record=False)
+    metrics, _, _ = evaluate_file(*params_of(tmp_path / "run"), record=False)
     assert metrics["cost"] == pytest.approx(best["cost"], rel=1e-9)
-    metrics, _, _ = cli.evaluate_file(*map(str, cli._params_of(str(tmp_path / "run" / "fade_reached"))), None,
-                                      record=False)
+    metrics, _, _ = evaluate_file(*params_of(tmp_path / "run" / "fade_reached"), record=False)
     assert metrics["cost"] == pytest.approx(reached["cost"], rel=1e-9)
 
 
@@ -365,7 +414,7 @@ def test_fade_holds_the_scale_while_fade_below_is_missed(tmp_path):
     c = _fade_campaign(tmp_path, fade_below=-1.0e9, max_generations=3)
     st = Optimization(c, tmp_path / "run", progress=False).run()
     assert [h["feedforward_scale"] for h in read_history(tmp_path / "run" / "history.csv")] == [0.02] * 3
-    assert st["scale"] == 0.02 and not (tmp_path / "run" / "fade_reached").exists()
+    assert st.scale == 0.02 and not (tmp_path / "run" / "fade_reached").exists()
 
 
 def test_fade_resume_equals_uninterrupted(tmp_path):
@@ -373,15 +422,14 @@ def test_fade_resume_equals_uninterrupted(tmp_path):
     one = Optimization(c, tmp_path / "one", progress=False).run()
     Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
     two = Optimization(c, tmp_path / "two", progress=False).run()
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
-    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(read_history(tmp_path / "two" / "history.csv"))
-    assert (one["best_x"] == two["best_x"]).all() and one["scale"] == two["scale"]
+    assert _strip(read_history(tmp_path / "one" / "history.csv")) == _strip(read_history(tmp_path / "two" / "history.csv"))
+    assert (one.best_x == two.best_x).all() and one.scale == two.scale
 
 
 def test_fade_target_fitness_counts_only_at_the_end_of_the_fade(tmp_path):
     st = Optimization(_fade_campaign(tmp_path, fade_below=1.0e9, target_fitness=1.0e9), tmp_path / "run",
                       progress=False).run()
-    assert st["stop"] == "target fitness" and st["scale"] == 0.0 and st["generation"] == 5
+    assert st.stop == "target fitness" and st.scale == 0.0 and st.generation == 5
 
 
 @pytest.mark.parametrize("controller, opt, key, reason", [
@@ -405,8 +453,7 @@ def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
     """optimizer.robust_redraw: the perturbed starts differ from generation to generation (row 0
     stays the campaign's own start), depend only on (robust_seed, generation), and a resumed
     run equals an uninterrupted one; it needs robust_starts >= 2."""
-    from reflexctl.config import ConfigError
-    from reflexctl.optimize import layout_from_campaign, start_perturbations
+    from reflexctl.optimize import start_perturbations
 
     c = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=4)
     lay = layout_from_campaign(c)
@@ -419,9 +466,8 @@ def test_redrawn_starts_change_every_generation_and_resume_the_same(tmp_path):
     one = Optimization(c, tmp_path / "one", progress=False).run()
     Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
     two = Optimization(c, tmp_path / "two", progress=False).run()
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
-    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(read_history(tmp_path / "two" / "history.csv"))
-    assert (one["best_x"] == two["best_x"]).all()
+    assert _strip(read_history(tmp_path / "one" / "history.csv")) == _strip(read_history(tmp_path / "two" / "history.csv"))
+    assert (one.best_x == two.best_x).all()
     plain = Optimization(_campaign(tmp_path, robust_starts=3, max_generations=4), tmp_path / "plain", progress=False).run()
     assert [r["best"] for r in read_history(tmp_path / "plain" / "history.csv")] != \
         [r["best"] for r in read_history(tmp_path / "one" / "history.csv")]
@@ -434,8 +480,7 @@ def test_robust_parameter_sd_gives_the_perturbed_starts_other_controllers(tmp_pa
     """optimizer.robust_parameter_sd: every parameter that is not init.* of each perturbed start
     moves by N(0, sd) in its own units; start 0 is the candidate
     itself; the init.* draws are the same as without it; the scores change; needs >= 2 starts."""
-    from reflexctl.config import ConfigError
-    from reflexctl.optimize import layout_from_campaign, start_perturbations
+    from reflexctl.optimize import start_perturbations
 
     plain = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2)
     moved = _campaign(tmp_path, robust_starts=3, robust_redraw=True, max_generations=2, robust_parameter_sd=0.02)
@@ -458,33 +503,30 @@ def test_robust_parameter_sd_gives_the_perturbed_starts_other_controllers(tmp_pa
 def test_evaluate_mean_scores_the_cma_mean_as_one_candidate(tmp_path):
     """optimizer.evaluate_mean: one of generation g's candidates is the CMA-ES mean after generation
     g - 1: rolling that mean out (from the checkpoint) gives history's ``mean`` cost; the run
-    resumes the same; without the option there is no ``mean`` column value."""
-    from reflexctl.optimize import layout_from_campaign, settings_from_campaign
-    from reflexctl.rollout import Evaluator
-
+    resumes the same; without the option history.csv has no ``mean`` column."""
     c = _campaign(tmp_path, max_generations=3, diagonal=True, evaluate_mean=True)
     Optimization(c, tmp_path / "two", progress=False).run(max_generations=2)
     opt = Optimization(c, tmp_path / "two", progress=False)
-    mean_after_2 = opt.mean_x(opt._load())
+    mean_after_2 = opt.mean_x(pickle.loads((tmp_path / "two" / "checkpoint.pkl").read_bytes()))
     three = opt.run()
     one = Optimization(c, tmp_path / "one", progress=False).run()
     h = read_history(tmp_path / "two" / "history.csv")
     assert [r["generation"] for r in h] == [1, 2, 3]
-    with Evaluator(settings_from_campaign(c), layout_from_campaign(c), workers=1) as ev:
+    with LocalEvaluator(c, layout_from_campaign(c), workers=1) as ev:
         cost = ev.evaluate(mean_after_2[None]).cost[0]
     assert h[2]["mean"] == pytest.approx(cost, rel=1e-12)
     assert all(r["mean"] >= r["best"] for r in h)
-    assert (one["best_x"] == three["best_x"]).all()
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]  # noqa: E731
-    assert strip(read_history(tmp_path / "one" / "history.csv")) == strip(h)
+    assert (one.best_x == three.best_x).all()
+    assert _strip(read_history(tmp_path / "one" / "history.csv")) == _strip(h)
     plain = Optimization(c.with_value("optimizer.evaluate_mean", False), tmp_path / "plain", progress=False).run()
-    assert plain["generation"] == 3
-    assert all(r["mean"] is None for r in read_history(tmp_path / "plain" / "history.csv"))
+    assert plain.generation == 3
+    assert all("mean" not in r for r in read_history(tmp_path / "plain" / "history.csv"))  # no such column
 
 
 def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
     """A terminal's ctrl-C signals the run and its worker processes alike: the run says once that
-    it will stop, finishes the generation, checkpoints and exits 0; a rerun resumes from there."""
+    it will stop, finishes the generation, checkpoints and exits 130 saying how to continue; a
+    rerun resumes from there."""
     import os
     import signal
     import subprocess
@@ -510,8 +552,8 @@ def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         raise AssertionError("the run did not stop after ctrl-C to its process group")
-    assert proc.returncode == 0, err
-    assert err.count("stopping after this generation") == 1, err
+    assert proc.returncode == 130, err  # interrupted (128 + SIGINT), with the way to continue
+    assert err.count("stopping after this generation") == 1 and "continue with" in err, err
     done = len(read_history(history))
     assert 2 <= done < 100000
     more = subprocess.run(cmd[:-1] + ["--generations", str(done + 1), str(camp)],
