@@ -50,6 +50,8 @@ def _replay_args(p: argparse.ArgumentParser, duration: bool = True) -> None:
     """The arguments of every replaying subcommand: TARGET, --campaign and (optionally) --duration."""
     p.add_argument("target", metavar="TARGET", help="run folder (best.yaml + campaign.yaml) or parameter file")
     p.add_argument("--campaign", help="campaign file (default: the run folder's, else the default campaign)")
+    p.add_argument("--ignore-unknown-parameters", action="store_true",
+                   help="score a parameter file even if it names parameters this layout does not have")
     if duration:
         p.add_argument("--duration", type=float, help="simulated seconds (default: the campaign's)")
 
@@ -108,7 +110,8 @@ def cmd_optimize(a: argparse.Namespace) -> int:
 
 def cmd_evaluate(a: argparse.Namespace) -> int:
     params, campaign = params_of(a.params)
-    metrics, _, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
+    metrics, _, _ = evaluate_file(str(params), a.campaign or campaign, a.duration,
+                                  unknown_ok=a.ignore_unknown_parameters)
     if a.json:
         print(json.dumps(metrics, allow_nan=False, default=lambda v: None))
     else:
@@ -121,7 +124,8 @@ def cmd_replay(a: argparse.Namespace) -> int:
     from .replay import log_recording
 
     params, campaign = params_of(a.target)
-    _, rec, _ = evaluate_file(str(params), a.campaign or campaign, a.duration)
+    _, rec, _ = evaluate_file(str(params), a.campaign or campaign, a.duration,
+                              unknown_ok=a.ignore_unknown_parameters)
     rrd = a.rrd or (str(Path(a.target) / "replay.rrd") if Path(a.target).is_dir()
                     else str(Path(params).with_suffix(".rrd")))
     out = log_recording(rec, rrd_path=None if a.spawn and not a.rrd else rrd, spawn=a.spawn)
@@ -304,12 +308,16 @@ def parser() -> argparse.ArgumentParser:
     e.add_argument("--duration", type=float)
     e.add_argument("--json", action="store_true")
     e.add_argument("--workers", type=int)
+    e.add_argument("--ignore-unknown-parameters", action="store_true",
+                   help="score a parameter file even if it names parameters this layout does not have")
     r = command("replay", help="re-simulate and log to rerun")
     r.add_argument("target", help="RUN_DIR or parameter file")
     r.add_argument("--rrd")
     r.add_argument("--spawn", action="store_true")
     r.add_argument("--campaign")
     r.add_argument("--duration", type=float)
+    r.add_argument("--ignore-unknown-parameters", action="store_true",
+                   help="replay a parameter file even if it names parameters this layout does not have")
     rp = command("report", help="figures, report.md and metrics.json of a run folder")
     rp.add_argument("run_dir")
     rp.add_argument("--duration", type=float)
@@ -386,6 +394,10 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # output piped into head & co.
         sys.stdout = open(os.devnull, "w")
         return 0
+    except OSError as err:  # disk full, permission, read-only folder: the input was fine
+        where = f"{err.filename}: " if getattr(err, "filename", None) else ""
+        print(f"error: {where}{err.strerror or err}", file=sys.stderr)
+        return EXIT_ENVIRONMENT
 
 
 if __name__ == "__main__":

@@ -121,8 +121,27 @@ def campaign_for_output(path: str | os.PathLike[str], keep_state: bool = True) -
     return campaign_from_dict(raw, file=str(path), base_dir=base, muscles=muscles, joints=joints), state
 
 
+def model_note(run_yaml: Path, variant: str) -> str | None:
+    """A note (also printed on stderr) when the run.yaml beside a result names another model
+    variant or another build of it (model_sha256) than the one it is replayed on; else None."""
+    if not run_yaml.is_file():
+        return None
+    import horse_mjcf  # noqa: PLC0415
+
+    meta = results.read_yaml(run_yaml) or {}
+    note = None
+    if meta.get("variant") not in (None, variant):
+        note = f"note: {run_yaml}: made on model {meta['variant']}, replayed on {variant}"
+    elif meta.get("model_sha256") and meta["model_sha256"] != results.model_hash(horse_mjcf.model_path(variant)):
+        note = (f"note: {run_yaml}: made on another build of {variant} (model_sha256 "
+                f"{meta['model_sha256'][:12]}...); its measures may differ from those it was found with")
+    if note:
+        print(note, file=sys.stderr)
+    return note
+
+
 def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLike[str] | Campaign | None,
-                  duration: float | None = None, record: bool = True
+                  duration: float | None = None, record: bool = True, unknown_ok: bool = False
                   ) -> tuple[dict[str, Any], Recording | None, GaitReport | None]:
     """Score one parameter file under a campaign (its file, an already loaded Campaign, or None for
     the default one), ``duration`` s (None: the campaign's) from the campaign's own start.
@@ -145,7 +164,8 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
         c = c.with_value("simulation.duration", float(duration))
     layout = layout_from_campaign(c)
     values = read_parameter_file(params_path)
-    layout.check_bounds(values, params_path)
+    layout.check_bounds(values, params_path, unknown_ok=unknown_ok)
+    model_note(Path(params_path).parent / "run.yaml", c.model.variant)
     doc = results.read_yaml(params_path)
     has_meta = isinstance(doc, dict) and isinstance(doc.get("parameters"), dict)
     found_at = doc.get("feedforward_scale") if has_meta else None

@@ -68,8 +68,9 @@ def test_a_start_time_must_fall_on_a_control_step_and_the_reference_must_exist()
 
 def test_a_reference_that_falls_before_the_last_window_ends_is_refused():
     c = _tracking_campaign(duration=0.5, start_times=(1.0, 60.0))  # the gait lives ~42 s
-    with pytest.raises(ValueError, match="falls at"):
+    with pytest.raises(ConfigError, match="falls at") as err:
         rollout_spec(c)
+    assert err.value.errors[0][0] == "tracking.reference"
 
 
 def _stage(tmp_path: Path, name: str, window: float, seed: int) -> Path:

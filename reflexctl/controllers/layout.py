@@ -44,11 +44,13 @@ LENGTH_OFFSETS = ("none", "free", "rectified")
 
 
 class ParameterFileError(ValueError):
-    """A parameter file is unreadable or malformed: names the file, the field, the reason."""
+    """A parameter or state file is unreadable or malformed: names the file, and for each
+    problem the field and the reason (every problem found, one a line)."""
 
-    def __init__(self, file: str, field: str, reason: str):
-        super().__init__(f"{file}: {field}: {reason}")
+    def __init__(self, file: str, field: str, reason: str, *more: tuple[str, str]):
         self.file, self.field, self.reason = str(file), field, reason
+        self.problems = [(field, reason), *more]
+        super().__init__("\n".join(f"{file}: {f}: {r}" for f, r in self.problems))
 
 
 @dataclass(frozen=True)
@@ -326,14 +328,24 @@ class ReflexLayout:
                 vec[self._index[n]] = float(v)
         return vec, missing, unused
 
-    def check_bounds(self, values: dict, file: str | Path) -> None:
-        """Raise ParameterFileError for the first value outside its parameter's bounds."""
+    def check_bounds(self, values: dict, file: str | Path, *, unknown_ok: bool = True) -> None:
+        """Raise ParameterFileError listing every value outside its parameter's bounds and, unless
+        ``unknown_ok``, every name this layout does not have (a misspelling, or another layout's)."""
+        problems = []
         for name, v in values.items():
             if name in self._index:
                 p = self.params[self._index[name]]
                 if not p.lower <= v <= p.upper:
-                    raise ParameterFileError(file, f"parameters.{name}",
-                                             f"{v!r} outside its bounds [{p.lower}, {p.upper}]")
+                    problems.append((f"parameters.{name}", f"{v!r} outside its bounds [{p.lower}, {p.upper}]"))
+            elif not unknown_ok:
+                import difflib  # noqa: PLC0415
+
+                close = difflib.get_close_matches(name, self.names, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                problems.append((f"parameters.{name}", f"not a parameter of this controller layout{hint} "
+                                                       "(--ignore-unknown-parameters ignores such names)"))
+        if problems:
+            raise ParameterFileError(file, problems[0][0], problems[0][1], *problems[1:])
 
     def write_file(self, path: str | Path, vector: np.ndarray, extra: dict | None = None) -> Path:
         """YAML parameter file (name -> value, under 'parameters'), written atomically."""
@@ -363,13 +375,19 @@ class ReflexLayout:
 
 
 def _load_yaml(path: Path):
-    """The YAML document of path; ParameterFileError if missing or not YAML."""
+    """The YAML document of path, numbers read as in campaign files (``2e0`` is a float, a repeated
+    key is an error); ParameterFileError if missing or not YAML."""
+    from ..config import ConfigError  # noqa: PLC0415  (the campaign files' YAML reader)
+    from ..config.yaml_loader import parse_yaml  # noqa: PLC0415
+
     try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
+        return parse_yaml(path.read_text(encoding="utf-8"), str(path))
     except FileNotFoundError:
         raise ParameterFileError(path, "<file>", "file not found") from None
-    except yaml.YAMLError as err:
-        raise ParameterFileError(path, "<yaml>", str(err).replace("\n", " ")) from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise ParameterFileError(path, "<file>", f"cannot read: {err}") from None
+    except ConfigError as err:
+        raise ParameterFileError(path, err.errors[0][0], err.errors[0][1], *err.errors[1:]) from None
 
 
 def read_state_file(path: str | Path, model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
@@ -424,15 +442,19 @@ def read_parameter_file(path: str | Path, column: str = "value") -> dict:
         doc = doc["parameters"]
     if not isinstance(doc, dict) or not doc:
         raise ParameterFileError(path, "parameters", "expected a non-empty mapping of name -> value")
-    out = {}
+    out, problems = {}, []
     for name, v in doc.items():
         if isinstance(v, dict):
             if column not in v:
-                raise ParameterFileError(path, f"parameters.{name}", f"has no {column!r} entry")
+                problems.append((f"parameters.{name}", f"has no {column!r} entry"))
+                continue
             v = v[column]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-            raise ParameterFileError(path, f"parameters.{name}", f"expected a finite number, got {v!r}")
+            problems.append((f"parameters.{name}", f"expected a finite number, got {v!r}"))
+            continue
         out[str(name)] = float(v)
+    if problems:
+        raise ParameterFileError(path, problems[0][0], problems[0][1], *problems[1:])
     return out
 
 

@@ -36,7 +36,7 @@ import horse_mjcf
 
 from .. import results
 from ..controllers import layout_from_campaign
-from ..engine import make_evaluator
+from ..engine import campaign_start, make_evaluator
 from .curriculum import curriculum_for
 from .starts import evaluate_robust, start_perturbations, start_point
 from .tracking import rollout_spec
@@ -130,6 +130,10 @@ class Optimization:
         self.progress = progress
         self.curriculum = curriculum_for(campaign)
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
+        # bad starts (a state file, a tracking reference) stop here, before the run folder is written
+        spec = rollout_spec(campaign)
+        if spec.starts is None and campaign.simulation.initial_state.state_file is not None:
+            campaign_start(campaign, horse_mjcf.load(campaign.model.variant))
 
     # -------------------------------------------------------------- folder
     def _write_metadata(self) -> None:

@@ -43,7 +43,13 @@ def rollout_spec(campaign) -> RolloutSpec:
     key = (str(t.reference), str(t.reference_campaign), tuple(t.start_times), t.hoof_scale, t.alive_cap, t.speed_band,
            campaign.simulation.duration, campaign.simulation.dt, campaign.simulation.control_dt)
     if key not in _CACHE:
-        _CACHE[key] = _build(campaign, t)
+        try:
+            _CACHE[key] = _build(campaign, t)
+        except ValueError as err:  # the reference cannot give these starts: bad input, named
+            from ..config import ConfigError  # noqa: PLC0415
+
+            field, _, reason = str(err).partition(": ")
+            raise ConfigError(campaign.context.file or f"campaign {campaign.name!r}", field, reason) from None
     starts, reference = _CACHE[key]
     return RolloutSpec(campaign, starts, reference)
 
