@@ -6,6 +6,8 @@ from __future__ import annotations
 from types import MappingProxyType
 from typing import Mapping
 
+from ..costs import DEFAULT_WEIGHTS as _COST_DEFAULTS
+
 __all__ = [
     "ANTIPHASE_SIGNALS",
     "DEFAULT_VARIANTS",
@@ -27,11 +29,9 @@ INIT_USE_MODES = ("mean", "best")  # controller.init_use
 HEIGHT_REFERENCES = ("initial", "stand")  # simulation.termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
 ANTIPHASE_SIGNALS = ("velocity", "position")  # measures.antiphase_signal
-# measures.weights: every cost term and its default weight (given keys replace these one by one).
-DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(
-    {"gait": 100.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.0, "stepping": 0.0, "alternation": 0.0,
-     "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0, "tracking": 0.0}
-)
+# measures.weights: every registered cost term (reflexctl.costs) and its default weight, in the
+# registry's order (given keys replace these one by one).
+DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(dict(_COST_DEFAULTS))
 MAX_DT = 0.01  # s; coarser physics steps cannot resolve the reflex delays
 MAX_DELAY = 0.2  # s; the longest one-way neural delay a muscle may be given
 MAX_DURATION = 3600.0  # s; the longest rollout (and the latest start of a scoring window)

@@ -12,15 +12,22 @@ from typing import Mapping
 
 import numpy as np
 
-from . import alternation, antiphase, clearance, effort, feedforward, gait, joint_limit, mcot, stepping, tracking  # noqa: F401  (registers)
+import importlib
+import pkgutil
+
 from .base import TERMS, CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register, row_sum
 
-__all__ = ["CORE_TERMS", "SHAPING_TERMS", "TERMS", "CostTerm", "Meter", "RolloutEnd", "RolloutInfo", "Sample",
+for _module in pkgutil.iter_modules(__path__):  # every term file registers itself
+    if _module.name not in ("base", "swings"):
+        importlib.import_module(f"{__name__}.{_module.name}")
+
+__all__ = ["CORE_TERMS", "DEFAULT_WEIGHTS", "SHAPING_TERMS", "TERMS", "CostTerm", "Meter", "RolloutEnd", "RolloutInfo", "Sample",
            "build_meters", "combine", "register", "row_sum"]
 
-CORE_TERMS = ("gait", "mcot", "joint_limit", "effort")
-SHAPING_TERMS = tuple(sorted(n for n, t in TERMS.items() if not t.core))
-assert set(CORE_TERMS) == {n for n, t in TERMS.items() if t.core}
+_ORDER = sorted(TERMS, key=lambda n: (TERMS[n].rank, n))
+CORE_TERMS = tuple(n for n in _ORDER if TERMS[n].core)
+SHAPING_TERMS = tuple(n for n in _ORDER if not TERMS[n].core)
+DEFAULT_WEIGHTS = {n: TERMS[n].default_weight for n in _ORDER}
 
 
 def build_meters(info: RolloutInfo) -> dict[str, Meter]:

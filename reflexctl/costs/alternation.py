@@ -73,6 +73,7 @@ class _AloneMeter(Meter):
 class Alternation(CostTerm):
     __doc__ = __doc__
     name, core = "alternation", False
+    rank, default_weight = 11, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return _AloneMeter(info)

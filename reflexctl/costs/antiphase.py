@@ -131,6 +131,7 @@ class AntiphaseMeter(Meter):
 class Antiphase(CostTerm):
     __doc__ = __doc__
     name, core = "antiphase", False
+    rank, default_weight = 12, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return AntiphaseMeter(info)

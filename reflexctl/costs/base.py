@@ -9,8 +9,10 @@ The campaign's ``measures.weights`` say how much each term counts; a term at wei
 measured and reported.
 
 Adding a term: write ``reflexctl/costs/<name>.py`` with a ``@register``-ed ``CostTerm`` and its
-meter, import it in ``reflexctl/costs/__init__.py``, and give it a test. Its settings are
-read from the campaign's ``measures`` section (``RolloutInfo.measures``).
+meter, and give it a test. The package imports every module in its folder, so the term is
+registered, becomes a ``measures.weights`` key (at its ``default_weight``) and is measured in
+every rollout. Its settings are read from the campaign's ``measures`` section
+(``RolloutInfo.measures``).
 
 Shapes: N = rows of the batch, J = limited joints, M = muscles; limbs in LIMB_ORDER
 (LH, LF, RF, RH).
@@ -125,10 +127,14 @@ class Meter:
 
 
 class CostTerm:
-    """A registered term: name, core (one of the study's terms) and its meter."""
+    """A registered term: name, core (one of the study's terms), rank (where it stands in the
+    weights and reports: the study's terms first), default_weight (its weight when a campaign
+    gives none) and its meter."""
 
     name: ClassVar[str] = ""
     core: ClassVar[bool] = False
+    rank: ClassVar[int] = 100
+    default_weight: ClassVar[float] = 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         raise NotImplementedError

@@ -47,6 +47,7 @@ class ClearanceMeter(Meter):
 class Clearance(CostTerm):
     __doc__ = __doc__
     name, core = "clearance", False
+    rank, default_weight = 14, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return ClearanceMeter(info)

@@ -29,6 +29,7 @@ class EffortMeter(Meter):
 class Effort(CostTerm):
     __doc__ = __doc__
     name, core = "effort", True
+    rank, default_weight = 3, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return EffortMeter(info)

@@ -31,6 +31,7 @@ class PatternMeter(Meter):
 class Feedforward(CostTerm):
     __doc__ = __doc__
     name, core = "feedforward", False
+    rank, default_weight = 13, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return PatternMeter(info)

@@ -74,6 +74,7 @@ class GaitMeter(Meter):
 class Gait(CostTerm):
     __doc__ = __doc__
     name, core = "gait", True
+    rank, default_weight = 0, 100.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return GaitMeter(info)

@@ -41,6 +41,7 @@ class LimitMeter(Meter):
 class JointLimit(CostTerm):
     __doc__ = __doc__
     name, core = "joint_limit", True
+    rank, default_weight = 2, 0.01
 
     def meter(self, info: RolloutInfo) -> Meter:
         return LimitMeter(info)

@@ -37,6 +37,7 @@ class EnergyMeter(Meter):
 class Mcot(CostTerm):
     __doc__ = __doc__
     name, core = "mcot", True
+    rank, default_weight = 1, 0.1
 
     def meter(self, info: RolloutInfo) -> Meter:
         return EnergyMeter(info)

@@ -51,6 +51,7 @@ class SteppingMeter(Meter):
 class Stepping(CostTerm):
     __doc__ = __doc__
     name, core = "stepping", False
+    rank, default_weight = 10, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return SteppingMeter(info)

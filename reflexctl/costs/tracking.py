@@ -108,6 +108,7 @@ class TrackingMeter(Meter):
 class Tracking(CostTerm):
     __doc__ = __doc__
     name, core = "tracking", False
+    rank, default_weight = 15, 0.0
 
     def meter(self, info: RolloutInfo) -> Meter:
         return TrackingMeter(info)

@@ -112,7 +112,7 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
         try:
             campaigns.append(load(file))
         except ConfigError as err:
-            problems.extend((f"stages[{i}] ({e[0]}: {e[1]})", e[2]) for e in err.errors)
+            problems.extend((f"stages[{i}].campaign ({err.file}) {key}", why) for key, why in err.errors)
     if problems:
         raise ConfigError(str(path), problems[0][0], problems[0][1], *problems[1:])
     return name, campaigns
