@@ -18,17 +18,12 @@ from pathlib import Path
 from typing import Any, Callable
 
 from . import results
-from .runfolder import campaign_for_output, model_names  # noqa: F401  (old home of these names)
 from .runfolder import InputError, evaluate_file, load_campaign_file, load_target, params_of
 
 EXIT_INPUT = 2
 EXIT_ENVIRONMENT = 1  # the machine lacks something (OpenGL for filmstrip); the input is fine
 EXIT_INTERRUPTED = 130  # ctrl-C (128 + SIGINT)
 
-# Old names of reflexctl.runfolder's helpers, kept only until no caller uses them: import
-# load_campaign_file, params_of, evaluate_file, model_names, campaign_for_output from there.
-_campaign = load_campaign_file
-_params_of = params_of
 
 
 class _Parser(argparse.ArgumentParser):

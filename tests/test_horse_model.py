@@ -267,8 +267,7 @@ def test_forelimb_biarticular_pair_can_extend_shoulder_and_elbow_together():
     """Lombard pairing: the biceps (shoulder extensor, elbow flexor) and the triceps long head
     (shoulder flexor, elbow extensor) can only extend both joints together if the biceps's
     shoulder/elbow moment-arm ratio exceeds the long head's. Without it one forelimb held at
-    most 0.49 BW (session 4); with it, and the infraspinatus in the supraspinatus group
-    (session 5), the coupled capacity covers a walk's peak forelimb load (~0.6 BW) with a
+    most 0.49 BW; with it, and the infraspinatus in the supraspinatus group, the coupled capacity covers a walk's peak forelimb load (~0.6 BW) with a
     reserve (0.92 BW)."""
     from horse_mjcf.info import coupled_support_capacity
 

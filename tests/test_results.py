@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from reflexctl.cli import evaluate_file
+from reflexctl.runfolder import evaluate_file
 
 RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
 

@@ -34,7 +34,7 @@ from ..costs.joint_limit import joint_limit_torque
 from ..energetics import BatchMetabolicPower, EnergeticsParams
 from .model import LIMBS, build_model, hoof_spheres, muscle_passive_force, stand_on_floor
 from .recorder import Recorder
-from .starts import StartBuilder, StartState, campaign_start
+from .starts import StartBuilder, campaign_start
 
 BLOWUP_VELOCITY = 1e3  # m/s or rad/s: any generalised velocity beyond this is a numerical blow-up
 MEASURE_DT = 0.005  # s between measure samples (a whole number of control steps)
