@@ -26,7 +26,7 @@ optimizer:
   population: 24
   sigma0: 1.0
   diagonal: true
-  max_generations: 150
+  max_generations: 120
   progress_window: 100
   seed: 7901
 output: ../../runs
