@@ -37,6 +37,7 @@ import horse_mjcf
 from .. import results
 from ..controllers import layout_from_campaign
 from ..engine import campaign_start, make_evaluator
+from ..engine.memory import memory_problem
 from .curriculum import curriculum_for
 from .starts import evaluate_robust, start_perturbations, start_point
 from .tracking import rollout_spec
@@ -130,7 +131,15 @@ class Optimization:
         self.progress = progress
         self.curriculum = curriculum_for(campaign)
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
-        # bad starts (a state file, a tracking reference) stop here, before the run folder is written
+        # bad starts (a state file, a tracking reference) and a generation that cannot fit in memory
+        # stop here, before the run folder is written
+        rows = campaign.optimizer.population_size(int(self.start.free.sum())) * len(self.offsets)
+        problem = memory_problem(horse_mjcf.load(campaign.model.variant), rows)
+        if problem:
+            from ..config import ConfigError  # noqa: PLC0415
+
+            raise ConfigError(campaign.context.file or f"campaign {campaign.name!r}", "optimizer.population",
+                              f"population x optimizer.robust_starts: {problem}")
         spec = rollout_spec(campaign)
         if spec.starts is None and campaign.simulation.initial_state.state_file is not None:
             campaign_start(campaign, horse_mjcf.load(campaign.model.variant))
