@@ -126,6 +126,23 @@ class Meter:
         raise NotImplementedError
 
 
+class TimeMeanMeter(Meter):
+    """A term that is the integral over the time alive of a per-sample rate (N,), divided by the
+    duration (the time after a fall counts 0); subclasses give ``rate``."""
+
+    def __init__(self, info: RolloutInfo) -> None:
+        self.integral = np.zeros(info.n)
+
+    def rate(self, s: Sample) -> np.ndarray:
+        raise NotImplementedError
+
+    def sample(self, s: Sample) -> None:
+        self.integral += np.where(s.alive, self.rate(s) * s.dt, 0.0)
+
+    def finish(self, end: RolloutEnd) -> np.ndarray:
+        return self.integral / end.duration
+
+
 class CostTerm:
     """A registered term: name, core (one of the study's terms), rank (where it stands in the
     weights and reports: the study's terms first), default_weight (its weight when a campaign

@@ -7,22 +7,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register, row_sum
+from .base import CostTerm, Meter, RolloutInfo, Sample, TimeMeanMeter, register, row_sum
 
 
-class EffortMeter(Meter):
+class EffortMeter(TimeMeanMeter):
     def __init__(self, info: RolloutInfo) -> None:
+        super().__init__(info)
         self.p = int(info.measures.effort_exponent)
         if self.p not in (2, 3):
             raise ValueError(f"effort_exponent must be 2 or 3, got {self.p}")
-        self.integral = np.zeros(info.n)  # s
 
-    def sample(self, s: Sample) -> None:
-        u = np.clip(s.u, 0.0, 1.0)
-        self.integral += np.where(s.alive, row_sum(u**self.p) * s.dt, 0.0)
-
-    def finish(self, end: RolloutEnd) -> np.ndarray:
-        return self.integral / end.duration
+    def rate(self, s: Sample) -> np.ndarray:
+        return row_sum(np.clip(s.u, 0.0, 1.0) ** self.p)
 
 
 @register

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register, row_sum
+from .base import CostTerm, Meter, RolloutInfo, Sample, TimeMeanMeter, register, row_sum
 
 
 def joint_limit_torque(q: ArrayLike, lower: ArrayLike, upper: ArrayLike, stiffness: float = 500.0) -> np.ndarray:
@@ -24,17 +24,13 @@ def joint_limit_torque(q: ArrayLike, lower: ArrayLike, upper: ArrayLike, stiffne
     return -stiffness * (q - np.clip(q, lower, upper))
 
 
-class LimitMeter(Meter):
+class LimitMeter(TimeMeanMeter):
     def __init__(self, info: RolloutInfo, threshold: float = 0.0) -> None:
+        super().__init__(info)
         self.threshold = threshold  # N m below which limit torque is free
-        self.integral = np.zeros(info.n)  # N m s
 
-    def sample(self, s: Sample) -> None:
-        excess = row_sum(np.maximum(0.0, np.abs(s.limit_torque) - self.threshold))
-        self.integral += np.where(s.alive, excess * s.dt, 0.0)
-
-    def finish(self, end: RolloutEnd) -> np.ndarray:
-        return self.integral / end.duration
+    def rate(self, s: Sample) -> np.ndarray:
+        return row_sum(np.maximum(0.0, np.abs(s.limit_torque) - self.threshold))
 
 
 @register
