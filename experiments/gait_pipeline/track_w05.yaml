@@ -1,6 +1,6 @@
 # Stage of gait_pipeline.yaml: the study's controller taught to track the hybrid teacher over
 # 0.5 s windows from 6 of its mid-walk states (multiple shooting). Run by the pipeline, which
-# starts it from the previous stage's best.
+# starts each later stage from the previous stage's best.
 name: track_w05
 simulation:
   duration: 0.5
@@ -11,6 +11,10 @@ controller:
   init_file: ../results/walk_stand20_cfade17_s042/best.yaml   # the teacher's reflex gains (its pattern is dropped)
   init_use: best
   init_spread: layout   # the teacher's own spreads are those of a converged search (~1e-4)
+  clone_from:           # start from the gains that best reproduce the teacher's excitations
+    reference: ../results/walk_stand20_cfade17_s042
+    start: 4.5
+    end: 15.0
   optimize_initial_state: false
 tracking:
   reference: ../results/walk_stand20_cfade17_s042
@@ -24,7 +28,7 @@ measures:
   weights: {tracking: 1.0, gait: 0.0, mcot: 0.0, joint_limit: 0.0, effort: 0.0}
 optimizer:
   population: 24
-  sigma0: 1.0
+  sigma0: 0.5
   diagonal: true
   max_generations: 120
   progress_window: 100

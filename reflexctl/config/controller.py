@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Optional
 
 from pydantic import Field, ValidationInfo, field_validator
 
@@ -17,6 +17,25 @@ _LengthOffset = choice(LENGTH_OFFSET_MODES)
 _InitUse = choice(INIT_USE_MODES)
 _InitSpread = choice(("file", "layout"))
 _InitFile = path_type(must_exist=True, nullable=True)
+
+
+class CloneConfig(Section):
+    """Start the gains from a fit to another controller's excitations (behavioural cloning; an
+    add-on of the curriculum, NOT the study's method): the reference is replayed to ``end``, and
+    the constant gains that best reproduce its excitations from the delayed forces and lengths
+    it read over [start, end] (bounded least squares with a ridge towards the reference's own
+    values of the same names; a sample at the clip costs nothing while the fit lies beyond it)
+    become the initial mean."""
+
+    reference: path_type(must_exist=False, nullable=False) = Field(
+        description="Run folder of the controller to clone (its best.yaml under its campaign.yaml).",
+        json_schema_extra={"sweep": False})
+    start: Annotated[Number, Range(0.0, 3600.0)] = Field(
+        0.0, description="Start of the fitted window in the reference's rollout, s (skip its start-up).")
+    end: Annotated[Number, Range(0.0, 3600.0, lo_open=True)] = Field(
+        description="End of the fitted window, s; the reference must not fall before it.")
+    ridge: Annotated[Number, Range(0.0, 1.0)] = Field(
+        1e-6, description="Weight of the pull towards the reference's own gains (0: none).")
 
 
 class ControllerConfig(Section):
@@ -74,6 +93,9 @@ class ControllerConfig(Section):
         description="Add-on, NOT the study's controller: K > 0 adds a periodic pattern of K harmonics per muscle "
                     "(parameters <muscle>.ff.a<k> / .ff.b<k> and ff.frequency in Hz; the right side half a stride "
                     "behind) to the reflex sum. 0: off.")
+    clone_from: Optional[CloneConfig] = Field(
+        None, description="Start the gains from a fit to another controller's excitations (null: off); "
+                          "see its keys.", json_schema_extra={"sweep": False})
     feedforward_scale: Annotated[Number, Range(0.0, 10.0)] = Field(
         1.0,
         description="Multiplies the feedforward pattern (0 gives exactly the pure reflex controller): a sweep "

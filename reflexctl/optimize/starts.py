@@ -63,6 +63,11 @@ def start_point(c, layout: ReflexLayout) -> StartPoint:
                          + ", ".join(missing[:8]) + (" ..." if len(missing) > 8 else ""))
         if unused:
             notes.append(f"{path}: {len(unused)} names not in this layout were ignored: " + ", ".join(unused[:8]))
+    if c.controller.clone_from is not None:
+        from .clone import clone_start  # noqa: PLC0415
+
+        x0, note = clone_start(c, layout, x0)
+        notes.append(note)
     return StartPoint(layout.clip(x0), np.maximum(s0, 1e-6), layout.select(c.controller.free), notes)
 
 
