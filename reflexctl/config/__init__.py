@@ -17,9 +17,9 @@ cross-field rules), which this project needs more than speed: a campaign is vali
 
 Layout: errors.py (ConfigError, format_errors), yaml_loader.py (YAML with duplicate keys
 refused and 1e-5 read as a float), constants.py, fields.py (field types and the frozen
-`Section` base), one module per section (model, simulation, controller, measures, optimizer),
-validation.py (error wording, cross-section rules), campaign.py (Campaign, sweeps, seeds,
-loading), reference.py (the generated reference).
+`Section` base), one module per section (model, simulation, controller, measures, optimizer,
+tracking, execution), validation.py (error wording, cross-section rules), campaign.py (Campaign,
+sweeps, seeds, loading), reference.py (the generated reference).
 
 Conventions (documented because the schema leaves them open):
 
@@ -47,6 +47,7 @@ from .constants import (ANTIPHASE_SIGNALS, DEFAULT_VARIANTS, DEFAULT_WEIGHTS, HE
                         LENGTH_OFFSET_MODES, MAX_DELAY, MAX_DT, MAX_DURATION, MAX_SEED, SPEED_SOURCES)
 from .controller import ControllerConfig
 from .errors import FILE_KEY, ROOT_KEY, YAML_KEY, ConfigError, format_errors
+from .execution import ExecutionConfig
 from .fields import Range, ValidationContext, resolve_path
 from .measures import MeasuresConfig
 from .model import ModelConfig
@@ -71,6 +72,7 @@ __all__ = [
     "Campaign",
     "ConfigError",
     "ControllerConfig",
+    "ExecutionConfig",
     "InitialState",
     "MeasuresConfig",
     "ModelConfig",

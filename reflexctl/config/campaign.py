@@ -22,6 +22,7 @@ from pydantic import BaseModel, Field, PrivateAttr, ValidationError, ValidationI
 from .constants import DEFAULT_VARIANTS, MAX_SEED
 from .controller import ControllerConfig
 from .errors import FILE_KEY, ROOT_KEY, ConfigError, describe, hint
+from .execution import ExecutionConfig
 from .fields import (CONTEXT_KEY, PROBLEMS, Flag, Integer, OptInteger, Range, RunName, Scalar, Section,
                      ValidationContext, context_of, path_type, problems, reason, section, unique_list)
 from .introspect import name_map_of, section_class, static_paths, sweepable
@@ -69,6 +70,7 @@ _Seeds = unique_list(Annotated[Integer, Range(0, MAX_SEED)], what=f"seeds (integ
                      nullable=True)
 _Model, _Simulation, _Controller = section(ModelConfig), section(SimulationConfig), section(ControllerConfig)
 _Measures, _Optimizer = section(MeasuresConfig), section(OptimizerConfig)
+_Execution = section(ExecutionConfig)
 _Output = path_type(must_exist=False, nullable=False)
 
 
@@ -90,6 +92,9 @@ class Campaign(Section):
     optimizer: _Optimizer = Field(None, description="CMA-ES and its curricula.")
     workers: Annotated[OptInteger, Range(1, 1024)] = Field(
         None, description="Worker processes for the rollouts; null: the number of CPUs.")
+    execution: _Execution = Field(
+        None, description="Where the rollouts run: local worker processes or a Ray cluster (no effect on results).",
+        json_schema_extra=_NOT_SWEPT)
     output: _Output = Field(
         "runs", description="Folder the runs are written to, relative to the campaign file's folder.")
     tracking: Optional[TrackingConfig] = Field(
