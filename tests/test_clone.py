@@ -42,7 +42,7 @@ def test_a_campaign_cloned_from_the_teacher_starts_from_the_fit_and_says_so():
 
 def test_a_reference_that_falls_before_the_window_ends_is_refused():
     c = load_campaign(RESULTS.parent / "gait_pipeline" / "track_w05.yaml")
-    c = c.with_value("controller.clone_from.end", 600.0)
+    c = c.with_value("controller.clone_from", {"reference": str(GAIT), "start": 1.0, "end": 45.0})  # falls at 42.7 s
     with pytest.raises(ConfigError) as err:
         start_point(c, layout_from_campaign(c))
     assert err.value.errors[0][0] == "controller.clone_from.end" and "falls at" in str(err.value)
