@@ -27,7 +27,13 @@ Entity paths
 - ``world/com_path``: static ``LineStrips3D`` of the whole COM path (m);
   ``world/com``: ``Points3D`` per frame, the current COM.
 - ``plots/forward_speed``: COM x velocity, m/s (finite differences of ``recording.com``).
-- ``plots/grf_bw/<limb>``: vertical GRF, BW.
+- ``plots/grf_bw/<limb>``: vertical GRF, BW (the four limbs in one view).
+- ``plots/contact/<limb>/grf_bw`` and ``plots/contact/<limb>/stance``: the whole ground-contact
+  trace of one limb, one view per limb (zoom in on the timeline): its vertical GRF (BW) and its
+  stance as the gait analysis counts it (1 = stance, 0 = swing; ``reflexctl.gait.stance_mask``,
+  ``CONTACT_THRESHOLD_BW``).
+- ``plots/footfalls/<limb>``: a footfall diagram over the whole rollout, one line per limb at
+  its own level (LH 3, LF 2, RF 1, RH 0) that steps up by ``FOOTFALL_HEIGHT`` during stance.
 - ``plots/excitation/<muscle>``, ``plots/activation/<muscle>``: in [0, 1].
 - ``plots/metabolic_power``: whole-body metabolic power, W.
 """
@@ -42,6 +48,7 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from .gait import stance_mask
 from .recording import LIMBS, Recording
 
 TIMELINE = "sim_time"
@@ -50,6 +57,9 @@ LIMB_COLORS = {"LH": (31, 119, 180), "LF": (255, 127, 14), "RF": (44, 160, 44), 
 COM_COLOR = (255, 215, 0)
 MUSCLE_RADIUS = 0.006  # m, line-strip radius of a tendon path
 ARROW_RADIUS = 0.01  # m
+CONTACT_THRESHOLD_BW = 0.02  # vertical GRF above which a hoof is in contact, BW (the gait analysis')
+FOOTFALL_HEIGHT = 0.8  # step of a limb's footfall line during stance
+STANCE_COLOR = (90, 90, 90)
 VIEWER_TIMEOUT_S = 30.0  # s, longest wait for a spawned viewer to take the data
 _CAPSULE, _SPHERE, _CYLINDER = (int(t) for t in (
     mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_CYLINDER))
@@ -403,19 +413,49 @@ def log_plots(rec: rr.RecordingStream, recording: Recording, idx: np.ndarray,
         _scalars(rec, f"plots/excitation/{name}", t, recording.excitation[idx, k], name)
         _scalars(rec, f"plots/activation/{name}", t, recording.activation[idx, k], name)
     _scalars(rec, "plots/metabolic_power", t, recording.metabolic_power[idx], "metabolic power (W)")
+    log_contact(rec, recording, idx, weight)
+
+
+def stance(recording: Recording, weight: float) -> np.ndarray:
+    """Stance of each hoof as the gait analysis counts it, bool, shape (T, 4): vertical GRF above
+    CONTACT_THRESHOLD_BW body weights (weight, N), debounced (``reflexctl.gait.stance_mask``)."""
+    t = np.asarray(recording.time, dtype=float)
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
+    return stance_mask(recording.grf[:, :, 2], weight, dt, CONTACT_THRESHOLD_BW)
+
+
+def log_contact(rec: rr.RecordingStream, recording: Recording, idx: np.ndarray, weight: float) -> None:
+    """The whole ground-contact trace at the samples ``idx`` (shape (S,)): per limb its vertical
+    GRF (BW) and stance (0/1) under ``plots/contact/<limb>/``, and the footfall lines under
+    ``plots/footfalls/<limb>``."""
+    t = recording.time[idx]
+    on = stance(recording, weight)[idx].astype(float)
+    for j, limb in enumerate(LIMBS):
+        base = f"plots/contact/{limb}"
+        _scalars(rec, f"{base}/grf_bw", t, recording.grf[idx, j, 2] / weight, f"{limb} vertical GRF (BW)",
+                 LIMB_COLORS[limb])
+        _scalars(rec, f"{base}/stance", t, on[:, j], f"{limb} stance (1) / swing (0)", STANCE_COLOR)
+        level = len(LIMBS) - 1 - j
+        _scalars(rec, f"plots/footfalls/{limb}", t, level + FOOTFALL_HEIGHT * on[:, j], limb, LIMB_COLORS[limb])
 
 
 # ------------------------------------------------------------------ stream and entry point
 
 
 def blueprint() -> rrb.Blueprint:
-    """Default layout: the 3D horse beside speed, GRF, muscle and power plots."""
+    """Default layout: the 3D horse beside speed, ground-contact (all limbs, footfalls, one view
+    per limb), muscle and power plots."""
+    per_limb = [rrb.TimeSeriesView(origin=f"plots/contact/{limb}", name=f"{limb} contact") for limb in LIMBS]
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(origin="world", name="horse"),
             rrb.Vertical(
                 rrb.TimeSeriesView(origin="plots/forward_speed", name="forward speed (m/s)"),
-                rrb.TimeSeriesView(origin="plots/grf_bw", name="vertical GRF (BW)"),
+                rrb.Tabs(
+                    rrb.TimeSeriesView(origin="plots/grf_bw", name="vertical GRF (BW)"),
+                    rrb.TimeSeriesView(origin="plots/footfalls", name="footfalls (LH top; up = stance)"),
+                    rrb.Vertical(*per_limb, name="contact per limb"),
+                ),
                 rrb.Tabs(
                     rrb.TimeSeriesView(origin="plots/activation", name="activation"),
                     rrb.TimeSeriesView(origin="plots/excitation", name="excitation"),

@@ -165,6 +165,31 @@ def test_grf_com_and_plots(logged):
     assert timelines == {"sim_time"}
 
 
+def test_contact_trace_per_limb(model, tmp_path):
+    """The whole ground-contact trace, an entity per limb so left and right never share a line: its
+    vertical GRF (BW) and its stance as the gait analysis counts it (LH lifts for 100 ms, with a
+    2 ms toe tap in the swing that is no stance), and the footfall lines at their own levels."""
+    rec = standing_recording(model)
+    rec.grf[100:200, 0, 2] = 0.0
+    rec.grf[150:152, 0, 2] = 200.0
+    chunks = read_chunks(log_recording(rec, model, rrd_path=tmp_path / "contact.rrd", fps=FPS))
+    n = len(rec.time)
+    for limb in LIMBS:
+        for entity in (f"plots/contact/{limb}/grf_bw", f"plots/contact/{limb}/stance", f"plots/footfalls/{limb}"):
+            assert temporal_rows(chunks[entity]) == n, entity
+    weight = rec.body_mass * np.linalg.norm(model.opt.gravity)
+    grf = column(chunks["plots/contact/LH/grf_bw"], "Scalars:scalars").ravel()
+    np.testing.assert_allclose(grf, rec.grf[:, 0, 2] / weight, rtol=1e-6)
+    expected = np.ones(n)
+    expected[100:200] = 0.0  # the tap is debounced away, as in the gait analysis
+    np.testing.assert_array_equal(column(chunks["plots/contact/LH/stance"], "Scalars:scalars").ravel(), expected)
+    np.testing.assert_array_equal(column(chunks["plots/contact/RH/stance"], "Scalars:scalars").ravel(), np.ones(n))
+    for j, limb in enumerate(LIMBS):
+        levels = column(chunks[f"plots/footfalls/{limb}"], "Scalars:scalars").ravel()
+        top = len(LIMBS) - 1 - j
+        assert set(np.round(levels, 6)) == ({top, top + 0.8} if limb == "LH" else {top + 0.8}), limb
+
+
 def test_two_calls_do_not_mix(model, tmp_path):
     rec = standing_recording(model)
     short = Recording(**{**rec.__dict__, **{k: getattr(rec, k)[:100] for k in (
