@@ -21,6 +21,10 @@ end. Reported per configuration (sim-s = simulated seconds summed over simulatio
 - ``limit_x_realtime`` / ``closed_loop_x_realtime``: sim-s per wall-s of the whole
   machine (all W workers), i.e. how many times faster than real time the batch runs.
 
+Backends (``reflexctl bench --backend local,ray`` / :func:`backend_throughput`): evaluations
+per second of the execution backends at one worker count, and the fraction of the workers'
+wall time spent simulating.
+
 Accuracy (``reflexctl bench --accuracy`` / :func:`accuracy_study`): 8 fixed controllers for
 2 s at dt in {0.00025 (reference), 0.0005, 0.001, 0.002} s and control_dt in {dt, 0.002,
 0.005, 0.01} s (a control_dt is rounded to a whole number of steps, and skipped when
@@ -162,6 +166,74 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(out)
 
 
+# ---------------------------------------------------------------------------- backends
+def backend_throughput(backends=("local", "ray"), workers: int = 2, population: int = 8, duration: float = 20.0,
+                       generations: int = 2, rounds: int = 1, seed: int = 0, target: str | None = None,
+                       address: str | None = None) -> list[dict]:
+    """Evaluations per second of the execution backends at the same worker (actor) count.
+
+    The batch is ``population`` rows: copies of ``target``'s parameters (a run folder or a
+    parameter file, scored under its campaign: a gait that lives the whole ``duration``), or
+    the default population, every row stepped the full duration. Each backend's evaluator is
+    started and warmed up by one evaluation (pool forked, actors started, rollouts built), then
+    times ``generations`` evaluations; ``rounds`` repeats the backends in turn. The reference is
+    the same rows rolled out in this process, one shard at a time, as the workers would: the
+    simulation time the work needs. Per row: ``evals_per_s``; ``sim_fraction`` = reference /
+    (workers x wall), the fraction of the workers' wall time spent simulating (1: no overhead
+    and no idle worker); for ray, ``actor_busy_fraction`` = the time the actors report in their
+    rollouts / (actors x wall)."""
+    from .engine import make_evaluator  # noqa: PLC0415
+    from .engine.local import deal  # noqa: PLC0415
+    from .optimize import rollout_spec  # noqa: PLC0415
+
+    if target is not None:
+        from .runfolder import load_target  # noqa: PLC0415
+
+        path, c = load_target(target, duration=duration)
+        layout = layout_from_campaign(c)
+        x, _, _ = layout.from_dict(read_parameter_file(path))
+        params = np.tile(x, (population, 1))
+    else:
+        c = bench_campaign(duration=duration)
+        layout = layout_from_campaign(c)
+        params = default_population(layout, population, seed)
+    if address is not None:
+        c = c.with_value("execution.address", address)
+    spec = rollout_spec(c)
+    local = BatchRollout(spec, layout)
+    t0 = time.perf_counter()
+    for rows in deal(population, min(workers, population)):
+        local.run(params[rows], step_dead=True)
+    reference = time.perf_counter() - t0
+    out = []
+    for _ in range(rounds):
+        for backend in backends:
+            with make_evaluator(spec, layout, workers, backend) as ev:
+                ev.evaluate(params, step_dead=True)
+                busy, t0 = 0.0, time.perf_counter()
+                for _ in range(generations):
+                    ev.evaluate(params, step_dead=True)
+                    busy += getattr(ev, "last_busy_s", float("nan"))
+                wall = (time.perf_counter() - t0) / generations
+            row = {"backend": backend, "workers": workers, "population": population, "duration": duration,
+                   "wall_s_per_generation": wall, "evals_per_s": population / wall,
+                   "sim_fraction": reference / (workers * wall), "reference_s": reference}
+            if backend == "ray":
+                row["actor_busy_fraction"] = busy / generations / (workers * wall)
+            out.append(row)
+    return out
+
+
+def format_backends(rows: list[dict]) -> str:
+    out = [f"{'backend':>7s} {'workers':>7s} {'eval/s':>7s} {'s/generation':>12s} {'sim fraction':>12s} "
+           f"{'actor busy':>10s}"]
+    for r in rows:
+        busy = f"{r['actor_busy_fraction']:10.3f}" if "actor_busy_fraction" in r else f"{'-':>10s}"
+        out.append(f"{r['backend']:>7s} {r['workers']:7d} {r['evals_per_s']:7.3f} {r['wall_s_per_generation']:12.2f} "
+                   f"{r['sim_fraction']:12.3f} {busy}")
+    return "\n".join(out)
+
+
 # ---------------------------------------------------------------------------- accuracy
 def _ranks(x: np.ndarray) -> np.ndarray:
     """Ranks 1..n, ties sharing their mean rank."""
@@ -267,7 +339,40 @@ def main(argv: list[str] | None = None) -> int:
                    help="run the dt / control_dt accuracy study (2 s, 8 controllers) instead")
     p.add_argument("--params", help="with --accuracy: perturb this parameter file instead of the defaults")
     p.add_argument("--accuracy-duration", type=float, default=2.0, help="with --accuracy: simulated s (default 2)")
+    p.add_argument("--backend", help="compare execution backends instead (comma-separated, e.g. local,ray): "
+                                     "evaluations per second at the first --workers count, --duration s rollouts")
+    p.add_argument("--target", help="with --backend: population copies of this run folder's or parameter file's "
+                                    "parameters, under its campaign (default: the default population)")
+    p.add_argument("--generations", type=int, default=2, help="with --backend: timed evaluations (default 2)")
+    p.add_argument("--rounds", type=int, default=1, help="with --backend: times the backends are run in turn")
+    p.add_argument("--address", help="with --backend ray: the cluster (default: a private Ray on this machine)")
     a = p.parse_args(sys.argv[1:] if argv is None else argv)
+    if a.backend is not None:
+        backends = [b.strip() for b in a.backend.split(",") if b.strip()]
+        from .engine import BACKENDS  # noqa: PLC0415
+        from .engine.ray_backend import RayUnavailable  # noqa: PLC0415
+
+        if not backends or set(backends) - set(BACKENDS):
+            p.error(f"--backend: expected a comma-separated list of {', '.join(BACKENDS)}, got {a.backend!r}")
+        try:
+            w = int(a.workers.split(",")[0])
+        except ValueError:
+            p.error(f"--workers: expected an integer, got {a.workers!r}")
+        if w < 1 or a.population < 1 or a.duration <= 0 or a.generations < 1 or a.rounds < 1:
+            p.error("--workers, --population, --duration, --generations and --rounds must be positive")
+        try:
+            rows = backend_throughput(backends, w, a.population, a.duration, a.generations, a.rounds, a.seed,
+                                      a.target, a.address)
+        except RayUnavailable as err:  # the cluster extra is missing
+            print(f"reflexctl bench: {err}", file=sys.stderr)
+            return 2
+        if a.json:
+            print(json.dumps({"backends": rows}))
+        else:
+            print(f"{a.population} rollouts of {a.duration:g} s"
+                  f"{' of ' + a.target if a.target else ''}, every row the full duration")
+            print(format_backends(rows))
+        return 0
     if a.accuracy:
         rows = accuracy_study(duration=a.accuracy_duration, params_file=a.params)
         print(json.dumps({"accuracy": rows}) if a.json else format_accuracy(rows))

@@ -74,14 +74,23 @@ def cmd_optimize(a: argparse.Namespace) -> int:
         ckpt = Path(a.resume) / "checkpoint.pkl"
         if not ckpt.is_file():
             raise InputError(f"--resume {a.resume}: no checkpoint.pkl there (a typo? start a new run without --resume)")
+    if a.address is not None and a.backend == "local":
+        a.parser.error("--address: names a Ray cluster; it needs --backend ray (or none)")
+
+    def execution(c):  # --backend and --address override the campaign's execution section
+        if a.backend is not None or a.address is not None:
+            c = c.with_value("execution.backend", a.backend or "ray")
+        return c if a.address is None else c.with_value("execution.address", a.address)
+
     if is_pipeline(a.campaign):
         if a.resume or a.seed is not None or a.generations is not None:
             a.parser.error("--resume, --seed and --generations are for a campaign; rerun a pipeline to continue it")
         name, stages = load_pipeline(a.campaign, load_campaign_file)
+        stages = [execution(c) for c in stages]
         out = Path(a.out) if a.out else stages[0].output
-        dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet, backend=a.backend)
+        dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet)
     else:
-        c = load_campaign_file(a.campaign)
+        c = execution(load_campaign_file(a.campaign))
         seed = a.seed
         if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
             meta = Path(a.resume) / "run.yaml"
@@ -90,7 +99,7 @@ def cmd_optimize(a: argparse.Namespace) -> int:
         if seed is not None:  # one run with this seed instead of the campaign's seed(s)
             c = c.with_value("seeds", None).with_value("optimizer.seed", int(seed))
         dirs = run_campaign(c, workers=a.workers, out=Path(a.out) if a.out else None, generations=a.generations,
-                            resume=Path(a.resume) if a.resume else None, progress=not a.quiet, backend=a.backend)
+                            resume=Path(a.resume) if a.resume else None, progress=not a.quiet)
     for d in dirs:
         print(d)
     if stop_requested():
@@ -288,11 +297,15 @@ def parser() -> argparse.ArgumentParser:
                 description="Run a campaign (every seed x sweep value) or a pipeline file (its stages in order, "
                             "each from the previous stage's best). Rerunning the same command continues it.")
     o.add_argument("campaign", help="campaign or pipeline YAML")
-    o.add_argument("--backend", choices=("local",), default="local",
-                   help="execution backend (default local: worker processes on this machine)")
+    o.add_argument("--backend", choices=("local", "ray"),
+                   help="execution backend (overrides the campaign's execution.backend, default local: worker "
+                        "processes on this machine; ray: actors of a Ray cluster, see docs/cluster.md)")
+    o.add_argument("--address", help="with --backend ray: the cluster, 'auto' or host:port (overrides "
+                                     "execution.address; default: a private Ray instance on this machine)")
     o.add_argument("--report", action="store_true", help="when done, score the (last) run and write its report")
     o.add_argument("--resume", metavar="RUN_DIR", help="continue a single run from its checkpoint")
-    o.add_argument("--workers", type=int)
+    o.add_argument("--workers", type=int, help="worker processes, or with --backend ray actors (overrides the "
+                                                "campaign's workers or execution.actors)")
     o.add_argument("--out", help="output directory (overrides the campaign's)")
     o.add_argument("--generations", type=int, help="max generations (overrides the campaign's)")
     o.add_argument("--seed", type=int, help="run once with this CMA-ES seed (overrides optimizer.seed and seeds)")
@@ -373,6 +386,7 @@ def main(argv: list[str] | None = None) -> int:
     from .config import ConfigError, format_errors
     from .optimize import ResumeError
     from .controllers import ParameterFileError
+    from .engine.ray_backend import RayUnavailable
 
     a = parser().parse_args(argv)
     try:
@@ -383,7 +397,7 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as err:
         print(format_errors(err), file=sys.stderr)
         return EXIT_INPUT
-    except (InputError, ParameterFileError, FileNotFoundError, ResumeError) as err:
+    except (InputError, ParameterFileError, FileNotFoundError, ResumeError, RayUnavailable) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:  # output piped into head & co.

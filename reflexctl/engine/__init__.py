@@ -1,7 +1,8 @@
 """Batched rollouts behind the ``Evaluator`` protocol.
 
 ``BatchRollout`` runs N simulations in one process; ``LocalEvaluator`` shards them over local
-worker processes (the default backend); ``make_evaluator`` picks a backend by name.
+worker processes (the default backend), ``ray_backend.RayEvaluator`` over the actors of a Ray
+cluster (the optional ``cluster`` extra); ``make_evaluator`` picks a backend by name.
 """
 
 from __future__ import annotations
@@ -16,11 +17,17 @@ __all__ = ["BLOWUP_VELOCITY", "BatchRollout", "CONTACT_THRESHOLD_BW", "Evaluatio
            "LocalEvaluator", "MEASURE_DT", "RolloutSpec", "StartState", "build_model", "campaign_start",
            "hoof_spheres", "make_evaluator", "muscle_passive_force", "set_down", "stand_on_floor"]
 
-BACKENDS = ("local",)
+BACKENDS = ("local", "ray")
 
 
 def make_evaluator(spec, layout=None, workers: int | None = None, backend: str = "local") -> Evaluator:
-    """An evaluator of the named backend ("local": worker processes on this machine)."""
+    """An evaluator of the named backend: "local" (``workers`` processes on this machine) or
+    "ray" (``workers`` actors of the Ray cluster of the campaign's ``execution`` section; None:
+    ``execution.actors``, else one per cluster CPU). ray_backend.RayUnavailable without Ray."""
     if backend == "local":
         return LocalEvaluator(spec, layout, workers)
+    if backend == "ray":
+        from .ray_backend import RayEvaluator  # noqa: PLC0415  (imports ray only when used)
+
+        return RayEvaluator(spec, layout, workers)
     raise ValueError(f"unknown execution backend {backend!r}; known: {', '.join(BACKENDS)}")

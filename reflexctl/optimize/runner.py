@@ -1,20 +1,24 @@
 """Running campaigns: single runs, sweeps and seeds, and pipelines of stages.
 
-``run_campaign`` runs every (seed x sweep value) run of a campaign in order, each sweep stage
-from the previous stage's best. ``run_pipeline`` runs a pipeline file's stages (each a campaign
-file) in order, each from the previous stage's best: a staged curriculum such as tracking a
-teacher over growing windows and then walking alone. Running the same command again continues
+``run_campaign`` runs every (seed x sweep value) run of a campaign, each sweep stage from the
+previous stage's best: one after the other, or on the ray backend each seed's runs at the same
+time as the other seeds', sharing the actors (a pool of optimisations: while one run is between
+generations, or waits for its slowest shard, the others keep the actors busy).
+``run_pipeline`` runs a pipeline file's stages (each a campaign file) in order, each from the
+previous stage's best: a staged curriculum such as tracking a teacher over growing windows and
+then walking alone. Running the same command again continues
 where it stopped: finished runs return at once, an interrupted one resumes from its checkpoint.
 """
 
 from __future__ import annotations
 
 import sys
+import threading
 from pathlib import Path
 
 import yaml
 
-from .search import Optimization, SearchState, stop_requested
+from .search import Optimization, SearchState, ctrl_c_stops_after_generation, stop_requested
 
 
 def run_to(opt: Optimization, generations: int | None = None) -> SearchState:
@@ -35,29 +39,78 @@ def _announce(opt: Optimization, name: str) -> None:
 
 
 def run_campaign(campaign, *, workers: int | None = None, out: Path | None = None, generations: int | None = None,
-                 resume: Path | None = None, progress: bool = True, backend: str = "local") -> list[Path]:
+                 resume: Path | None = None, progress: bool = True, backend: str | None = None,
+                 concurrent: bool | None = None) -> list[Path]:
     """Run every (sweep value x seed) run of a campaign; a sweep continues from the previous best.
-    Returns the run folders."""
+    Returns the run folders, in the campaign's run order.
+
+    backend: None for the campaign's ``execution.backend``. concurrent: run each seed's sequence
+    of runs (its sweep) in a thread of its own, all sharing the backend's workers, so that the
+    seeds' generations interleave; None: when the backend is ray and there are several seeds.
+    Each run gives the same run folder as on its own."""
     base = Path(out) if out is not None else campaign.output
     if generations is not None:
         campaign = campaign.with_value("optimizer.max_generations", generations)
     runs = campaign.expand_runs()
-    dirs = []
-    previous_best: dict[int, Path] = {}
-    missed: set[int] = set()  # seeds whose sequence stopped at a stage short of the target
+    chains: dict[int, list] = {}  # seed -> its runs in order (seeds are expand_runs' outer loop)
     for name, c in runs:
-        run_dir = Path(resume) if resume is not None and len(runs) == 1 else base / name
+        chains.setdefault(c.optimizer.seed, []).append((name, c))
+    backend = backend or campaign.execution.backend
+    if concurrent is None:
+        concurrent = backend == "ray" and len(chains) > 1
+    if concurrent and backend != "ray":
+        raise ValueError("concurrent runs share the actors of the ray backend; with the local backend each run "
+                         "has the worker processes to itself (use backend ray, or concurrent=False)")
+    one = resume is not None and len(runs) == 1
+
+    def chain(seq: list) -> list[Path]:
+        return _run_chain(campaign, seq, base, Path(resume) if one else None, workers, generations, progress,
+                          backend)
+
+    if not concurrent or len(chains) == 1:
+        dirs = []
+        for seq in chains.values():
+            dirs += chain(seq)
+            if stop_requested():
+                break
+        return dirs
+    found: dict[int, list[Path]] = {}
+    errors: list[BaseException] = []
+
+    def work(seed: int, seq: list) -> None:
+        try:
+            found[seed] = chain(seq)
+        except BaseException as err:  # noqa: BLE001  (re-raised in the calling thread)
+            errors.append(err)
+
+    with ctrl_c_stops_after_generation():
+        threads = [threading.Thread(target=work, args=item, name=f"runs-seed-{item[0]}", daemon=True)
+                   for item in chains.items()]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    if errors:
+        raise errors[0]
+    return [d for seed in chains for d in found.get(seed, [])]
+
+
+def _run_chain(campaign, seq: list, base: Path, resume: Path | None, workers: int | None, generations: int | None,
+               progress: bool, backend: str) -> list[Path]:
+    """One seed's runs in order, each sweep stage from the previous stage's best; the run folders."""
+    dirs: list[Path] = []
+    previous_best: Path | None = None
+    for name, c in seq:
+        run_dir = resume if resume is not None else base / name
         seed = c.optimizer.seed
-        if seed in missed:
-            continue
-        if campaign.sweep is not None and seed in previous_best:
-            c = c.with_value("controller.init_file", str(previous_best[seed]))
+        if campaign.sweep is not None and previous_best is not None:
+            c = c.with_value("controller.init_file", str(previous_best))
             c = c.with_value("controller.init_use", "best")
         opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
         _announce(opt, name)
         st = run_to(opt, generations)
         if (run_dir / "best.yaml").exists():
-            previous_best[seed] = run_dir / "best.yaml"
+            previous_best = run_dir / "best.yaml"
         dirs.append(run_dir)
         if stop_requested():
             break
@@ -65,10 +118,10 @@ def run_campaign(campaign, *, workers: int | None = None, out: Path | None = Non
               file=sys.stderr)
         target = c.optimizer.target_fitness
         if campaign.sweep is not None and campaign.sweep.stop_unless_target and not st.best_cost <= target:
-            missed.add(seed)
             print(f"{name}: best {st.best_cost:.4g} did not reach optimizer.target_fitness {target:g}; "
                   f"the sweep stops here for seed {seed} (sweep.stop_unless_target; rerun with a larger "
                   f"--generations to continue this stage)", file=sys.stderr)
+            break
     return dirs
 
 
@@ -119,7 +172,7 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
 
 
 def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None = None, progress: bool = True,
-                 backend: str = "local") -> list[Path]:
+                 backend: str | None = None) -> list[Path]:
     """Run the stages in order under out/name/, each from the previous stage's best; returns the
     stage folders run so far."""
     dirs, previous = [], None

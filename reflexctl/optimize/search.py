@@ -19,6 +19,7 @@ checkpoint.pkl. Resume: 3 generations + resume + 3 equals 6 in one go, bit for b
 
 from __future__ import annotations
 
+import contextlib
 import math
 import pickle
 import signal
@@ -99,6 +100,22 @@ def stop_requested() -> bool:
     return _Stop.requested
 
 
+@contextlib.contextmanager
+def ctrl_c_stops_after_generation():
+    """In the main thread: from here on the first ctrl-C stops every running search after its
+    generation (``stop_requested``) and a second one aborts; elsewhere nothing. Runs in other
+    threads (concurrent runs) see the same request."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    _Stop.requested = False
+    old = signal.signal(signal.SIGINT, _Stop())
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 def progress_stalled(bests: list, window: int, min_progress: float) -> bool:
     """Whether the last ``window`` generation-best costs fall by less than ``min_progress`` (relative)."""
     if len(bests) < window:
@@ -122,12 +139,18 @@ class Optimization:
     """One run: campaign + run folder. ``run()`` continues from a checkpoint if present."""
 
     def __init__(self, campaign, run_dir: Path, workers: int | None = None, progress: bool = True,
-                 backend: str = "local") -> None:
+                 backend: str | None = None) -> None:
         self.c, self.dir = campaign, Path(run_dir)
         self.layout = layout_from_campaign(campaign)
         self.start = start_point(campaign, self.layout)
-        self.workers = workers or campaign.worker_count()
-        self.backend = backend
+        ex = campaign.execution
+        self.backend = backend or ex.backend  # None: the campaign's execution.backend
+        if self.backend == "ray":  # the actor count; joins the cluster (RayUnavailable without Ray)
+            from ..engine.ray_backend import actor_count  # noqa: PLC0415
+
+            self.workers = actor_count(ex.address, workers or ex.actors)
+        else:
+            self.workers = workers or campaign.worker_count()
         self.progress = progress
         self.curriculum = curriculum_for(campaign)
         self.offsets = start_perturbations(campaign, self.layout)  # (K, P), K = optimizer.robust_starts
@@ -153,6 +176,7 @@ class Optimization:
             "model_sha256": results.model_hash(horse_mjcf.model_path(self.c.model.variant)),
             "seed": self.c.optimizer.seed, "parameters": self.layout.size,
             "free_parameters": int(self.start.free.sum()), "backend": self.backend, "workers": self.workers,
+            **({"address": self.c.execution.address} if self.backend == "ray" else {}),
             "versions": results.package_versions(), "notes": self.start.notes})
 
     def mean_x(self, st: SearchState) -> np.ndarray:
@@ -224,6 +248,7 @@ class Optimization:
                     pass  # compared as written, so it differs
             d.get("optimizer", {}).pop("max_generations", None)  # may be raised to continue a run
             d.pop("workers", None)  # the worker count changes no result
+            d.pop("execution", None)  # nor the backend
             return d
 
         saved = self.dir / "campaign.yaml"
@@ -267,10 +292,10 @@ class Optimization:
             st.progress_from = st.generation
         st.stop = None
         es = st.es
-        _Stop.requested = False
-        old = signal.signal(signal.SIGINT, _Stop()) if threading.current_thread() is threading.main_thread() else None
         ev, spec = self._evaluator(st)
-        try:
+        with contextlib.ExitStack() as stack:
+            stack.enter_context(ctrl_c_stops_after_generation())
+            stack.callback(lambda: ev.close())
             while st.generation < limit and not _Stop.requested:
                 t0 = time.perf_counter()
                 if o.robust_redraw:
@@ -317,10 +342,6 @@ class Optimization:
                 if changed:
                     ev.close()
                     ev, spec = self._evaluator(st)
-        finally:
-            ev.close()
-            if old is not None:
-                signal.signal(signal.SIGINT, old)
         if self.progress:
             print(file=sys.stderr)
         return st
