@@ -23,6 +23,7 @@ def _tracking_campaign(duration=0.5, start_times=(1.0, 2.5), **tracking):
     d["tracking"].update(reference=str(GAIT), start_times=list(start_times), **tracking)
     d["simulation"]["duration"] = duration
     d["controller"]["init_file"] = str(GAIT / "best.yaml")
+    d["controller"]["clone_from"] = None
     return campaign_from_dict(d)
 
 
@@ -78,7 +79,7 @@ def _stage(tmp_path: Path, name: str, window: float, seed: int) -> Path:
     d.update(name=name, output=str(tmp_path / "runs"))
     d["simulation"]["duration"] = window
     d["tracking"].update(reference=str(GAIT), start_times=[1.0, 2.0])
-    d["controller"].update(init_file=str(GAIT / "best.yaml"), init_spread="file", free=["*.C0"])
+    d["controller"].update(init_file=str(GAIT / "best.yaml"), init_spread="file", free=["*.C0"], clone_from=None)
     d["optimizer"].update(population=4, max_generations=2, seed=seed)
     path = tmp_path / f"{name}.yaml"
     path.write_text(yaml.safe_dump(d))
