@@ -40,6 +40,9 @@ def atomic_write(path: str | Path, data: str | bytes) -> Path:
             fh.flush()
             os.fsync(fh.fileno())
         tmp.replace(path)
+    except OSError as err:
+        tmp.unlink(missing_ok=True)
+        raise OSError(err.errno, err.strerror or str(err), str(path)) from err  # name the file being written
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise

@@ -83,6 +83,7 @@ def test_a_full_disk_during_a_checkpoint_is_one_line_exit_1_no_temporary_file_an
     assert main(["optimize", str(path), "--quiet", "--generations", "2"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2 and "No space left on device" in err[-1]  # the resume line, then the one error line
+    assert str(run) in err[-1]  # names the file it was writing
     assert (run / "checkpoint.pkl").read_bytes() == before
     assert not [p for p in run.iterdir() if ".tmp" in p.name]
 
