@@ -349,14 +349,12 @@ class ReflexLayout:
 
     def write_file(self, path: str | Path, vector: np.ndarray, extra: dict | None = None) -> Path:
         """YAML parameter file (name -> value, under 'parameters'), written atomically."""
-        path = Path(path)
+        from ..results import atomic_write  # noqa: PLC0415
+
         doc = {"parameters": self.to_dict(vector)}
         if extra:
             doc.update(extra)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(yaml.safe_dump(doc, sort_keys=False), encoding="utf-8")
-        tmp.replace(path)
-        return path
+        return atomic_write(path, yaml.safe_dump(doc, sort_keys=False))
 
     def read_file(self, path: str | Path, *, base: np.ndarray | None = None) -> tuple[np.ndarray, list, list]:
         return self.from_dict(read_parameter_file(path), base=base)
