@@ -1,8 +1,8 @@
-# The README's main job, a few minutes on 2 cores: stand for 3 s with little effort, starting
+# A first standing job, a few minutes on 2 cores: stand for 3 s with little effort, starting
 # from the static-optimisation activations (results/stand_static/params.yaml, made by
 # `reflexctl static`); the cost falls as CMA-ES tunes the reflex gains so that the horse stays up
-# longer (the trunk is set down so the hooves touch the floor). 60 generations of 20: it stands
-# the whole 3 s from about generation 30.
+# longer (the trunk is set down so the hooves touch the floor). 60 generations of 20: with seed
+# 123 it stands the whole 3 s from generation 50 (best 4.66 at generation 60).
 name: quickstart
 simulation:
   duration: 3.0
