@@ -562,3 +562,14 @@ def test_ctrl_c_to_the_process_group_stops_after_the_generation(tmp_path):
     assert len(read_history(history)) == done + 1
 
 
+
+
+def test_a_finished_run_goes_on_when_its_campaign_allows_more_generations(tmp_path):
+    """A run that stopped at max_generations continues, on a plain rerun, to a larger
+    optimizer.max_generations in its campaign (how a pipeline stage is extended), and equals the
+    run made in one go."""
+    Optimization(_campaign(tmp_path, max_generations=2), tmp_path / "run", progress=False).run()
+    more = Optimization(_campaign(tmp_path, max_generations=4), tmp_path / "run", progress=False).run()
+    assert more.generation == 4 and more.stop == "max generations"
+    ref = Optimization(_campaign(tmp_path, max_generations=4), tmp_path / "ref", progress=False).run()
+    assert (ref.best_x == more.best_x).all() and ref.best_cost == more.best_cost

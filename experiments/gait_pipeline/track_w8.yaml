@@ -25,7 +25,7 @@ optimizer:
   population: 16
   sigma0: 0.7
   diagonal: true
-  max_generations: 40
+  max_generations: 200
   progress_window: 100
   seed: 8501
 output: ../../runs

@@ -24,7 +24,7 @@ optimizer:
   sigma0: 1.0
   diagonal: true
   evaluate_mean: true
-  max_generations: 30
+  max_generations: 60
   progress_window: 400
   seed: 8601
 output: ../../runs

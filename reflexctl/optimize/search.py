@@ -282,9 +282,10 @@ class Optimization:
             self._write_metadata()
             st = self._new_state()
         self.curriculum.start(st)
-        if st.stop and max_generations is None:
-            return st
         o = self.c.optimizer
+        raised = st.stop == "max generations" and st.generation < o.max_generations  # the campaign's limit grew
+        if st.stop and max_generations is None and not raised:
+            return st
         limit = max_generations if max_generations is not None else o.max_generations
         # an explicit limit extends a run that had stopped: the progress test then looks only at
         # the generations from here on
