@@ -3,8 +3,11 @@
 # Seven stages, each a campaign in gait_pipeline/, each starting from the previous stage's best:
 # five tracking stages over growing windows (0.5, 1, 2, 4, 8 s) from 6 of the teacher's
 # mid-walk states, then the usual 20 s walking objective from one start and from 4 perturbed
-# starts. Every stage optimises the study's controller (constant gains, no pattern).
-#   reflexctl optimize experiments/gait_pipeline.yaml      (rerun the same command to resume)
+# starts. Every stage optimises the study's controller (constant gains, no pattern); the first
+# starts from a clone of the teacher's reflexes (controller.clone_from). The generation budgets are
+# those of the chain that found the published gait: about 5 hours on 2 cores in all.
+#   reflexctl optimize experiments/gait_pipeline.yaml      (rerun the same command to resume;
+#   raise a stage's optimizer.max_generations in its file to let it go on)
 name: gait_pipeline
 stages:
   - campaign: gait_pipeline/track_w05.yaml

@@ -30,7 +30,7 @@ optimizer:
   population: 24
   sigma0: 0.5
   diagonal: true
-  max_generations: 120
+  max_generations: 200
   progress_window: 100
   seed: 7901
 output: ../../runs

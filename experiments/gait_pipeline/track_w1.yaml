@@ -22,10 +22,10 @@ measures:
   speed_tolerance: 0.125
   weights: {tracking: 1.0, gait: 0.0, mcot: 0.0, joint_limit: 0.0, effort: 0.0}
 optimizer:
-  population: 16
+  population: 24
   sigma0: 0.7
   diagonal: true
-  max_generations: 80
+  max_generations: 250
   progress_window: 100
   seed: 8001
 output: ../../runs
