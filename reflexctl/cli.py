@@ -86,10 +86,18 @@ def cmd_optimize(a: argparse.Namespace) -> int:
         if a.resume or a.seed is not None or a.generations is not None:
             a.parser.error("--resume, --seed and --generations are for a campaign; rerun a pipeline to continue it")
         name, stages = load_pipeline(a.campaign, load_campaign_file)
+        _check(a, {"--from-stage": (1 <= a.from_stage <= len(stages), f"a stage number in [1, {len(stages)}]")})
+        if (a.from_stage > 1) != (a.init is not None):
+            a.parser.error("--from-stage K > 1 and --init PARAMS go together (stage K starts from PARAMS)")
+        if a.init is not None and not Path(a.init).is_file():
+            raise InputError(f"--init {a.init}: no such parameter file")
         stages = [execution(c) for c in stages]
         out = Path(a.out) if a.out else stages[0].output
-        dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet)
+        dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet,
+                            first_stage=a.from_stage, init=Path(a.init).resolve() if a.init else None)
     else:
+        if a.from_stage != 1 or a.init is not None:
+            a.parser.error("--from-stage and --init are for a pipeline file (a mapping with stages)")
         c = execution(load_campaign_file(a.campaign))
         seed = a.seed
         if seed is None and a.resume:  # a resumed run keeps its own seed (it may have come from --seed)
@@ -303,6 +311,9 @@ def parser() -> argparse.ArgumentParser:
     o.add_argument("--address", help="with --backend ray: the cluster, 'auto' or host:port (overrides "
                                      "execution.address; default: a private Ray instance on this machine)")
     o.add_argument("--report", action="store_true", help="when done, score the (last) run and write its report")
+    o.add_argument("--from-stage", type=int, default=1, metavar="K",
+                   help="pipeline: start at stage K (1-based), from --init (e.g. a committed best of stage K-1)")
+    o.add_argument("--init", metavar="PARAMS", help="pipeline: the parameter file stage --from-stage starts from")
     o.add_argument("--resume", metavar="RUN_DIR", help="continue a single run from its checkpoint")
     o.add_argument("--workers", type=int, help="worker processes, or with --backend ray actors (overrides the "
                                                 "campaign's workers or execution.actors)")

@@ -2,7 +2,8 @@
 
 ``publish_run(RUN_DIR, NAME, INTO)`` makes INTO/NAME with the run's best.yaml, history.csv and
 run.yaml, and its campaign as campaign.yaml with the paths in it (controller.init_file,
-simulation.initial_state.state_file, output) made relative to the new folder, so that
+simulation.initial_state.state_file, tracking.reference, controller.clone_from.reference, output)
+made relative to the new folder, so that
 ``reflexctl evaluate / replay / report INTO/NAME`` work from any checkout. An init or state file
 that lies outside the folder holding INTO (``experiments/`` for ``experiments/results``: a
 sweep stage that starts from the previous stage's run folder in ``runs/``, which is not
@@ -118,6 +119,12 @@ def publish_run(run_dir: str | os.PathLike[str], name: str, into: str | os.PathL
             shutil.copyfile(outside, dst / copy_as)
             section[key] = copy_as
         else:
+            section[key] = _relative(section[key], src, dst)
+    # folders a campaign reads (a tracking reference, a cloned controller) stay where they are
+    tracking = doc.get("tracking") or {}
+    clone = ctrl.get("clone_from") or {}
+    for section, key in ((tracking, "reference"), (tracking, "reference_campaign"), (clone, "reference")):
+        if section.get(key) is not None:
             section[key] = _relative(section[key], src, dst)
     if "output" in doc:
         doc["output"] = _relative(doc.get("output"), src, dst)

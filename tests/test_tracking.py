@@ -100,6 +100,13 @@ def test_a_pipeline_runs_its_stages_in_order_each_from_the_previous_best(tmp_pat
     history = (dirs[1] / "history.csv").read_text()
     again = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)  # finished: returns at once
     assert again == dirs and (dirs[1] / "history.csv").read_text() == history
+    # a published stage keeps its tracking reference, as a path relative to the new folder
+    from reflexctl.publish import publish_run
+
+    dst = publish_run(dirs[1], "stage2", tmp_path / "results")
+    published = yaml.safe_load((dst / "campaign.yaml").read_text())
+    assert not Path(published["tracking"]["reference"]).is_absolute()
+    assert load_campaign_file(dst / "campaign.yaml").tracking.reference == GAIT
 
 
 def test_a_bad_pipeline_names_the_file_and_every_bad_stage(tmp_path):
@@ -111,3 +118,23 @@ def test_a_bad_pipeline_names_the_file_and_every_bad_stage(tmp_path):
         load_pipeline(pipe, load_campaign_file)
     text = str(err.value)
     assert str(pipe) in text and "stages[1].campaign" in text and "stages[2]" in text and "extra" in text
+
+
+def test_a_pipeline_can_start_at_a_later_stage_from_a_committed_best(tmp_path, capsys):
+    from reflexctl.cli import main
+
+    _stage(tmp_path, "short", 0.1, 1)
+    _stage(tmp_path, "long", 0.2, 2)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml"}, {"campaign": "long.yaml"}]}))
+    name, stages = load_pipeline(pipe, load_campaign_file)
+    dirs = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False, first_stage=2,
+                        init=GAIT / "best.yaml")
+    assert [d.name for d in dirs] == ["02_long"] and not (tmp_path / "out" / "pipe" / "01_short").exists()
+    second = yaml.safe_load((dirs[0] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(GAIT / "best.yaml")
+    with pytest.raises(SystemExit):
+        main(["optimize", str(pipe), "--from-stage", "2"])  # needs --init
+    with pytest.raises(SystemExit):
+        main(["optimize", str(tmp_path / "short.yaml"), "--from-stage", "2", "--init", str(GAIT / "best.yaml")])
+    assert "--from-stage and --init are for a pipeline" in capsys.readouterr().err

@@ -172,11 +172,19 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
 
 
 def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None = None, progress: bool = True,
-                 backend: str | None = None) -> list[Path]:
+                 backend: str | None = None, first_stage: int = 1, init: Path | None = None) -> list[Path]:
     """Run the stages in order under out/name/, each from the previous stage's best; returns the
-    stage folders run so far."""
-    dirs, previous = [], None
+    stage folders run so far. ``first_stage`` K > 1 starts at stage K (1-based) from ``init``, a
+    parameter file such as a committed best of stage K - 1: a pipeline longer than one sitting is
+    carried across machines or sessions by its stage bests, which are small text files."""
+    if not 1 <= first_stage <= len(campaigns):
+        raise ValueError(f"first_stage must be in [1, {len(campaigns)}], got {first_stage}")
+    if (first_stage > 1) != (init is not None):
+        raise ValueError("a pipeline started after its first stage needs the parameter file to start from, and only then")
+    dirs, previous = [], None if init is None else Path(init)
     for i, c in enumerate(campaigns):
+        if i + 1 < first_stage:
+            continue
         if previous is not None:
             c = c.with_value("controller.init_file", str(previous)).with_value("controller.init_use", "best")
         run_dir = Path(out) / name / f"{i + 1:02d}_{c.name}"
