@@ -7,6 +7,7 @@ from types import MappingProxyType
 from typing import Mapping
 
 from ..costs import DEFAULT_WEIGHTS as _COST_DEFAULTS
+from ..costs.antiphase import ANTIPHASE_SIGNALS  # measures.antiphase_signal, owned by its term
 
 __all__ = [
     "ANTIPHASE_SIGNALS",
@@ -28,7 +29,6 @@ LENGTH_OFFSET_MODES = ("none", "free", "rectified")  # controller.length_offset
 INIT_USE_MODES = ("mean", "best")  # controller.init_use
 HEIGHT_REFERENCES = ("initial", "stand")  # simulation.termination.height_reference
 SPEED_SOURCES = ("com", "support")  # measures.speed_from
-ANTIPHASE_SIGNALS = ("velocity", "position")  # measures.antiphase_signal
 # measures.weights: every registered cost term (reflexctl.costs) and its default weight, in the
 # registry's order (given keys replace these one by one).
 DEFAULT_WEIGHTS: Mapping[str, float] = MappingProxyType(dict(_COST_DEFAULTS))

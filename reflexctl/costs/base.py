@@ -20,7 +20,7 @@ Shapes: N = rows of the batch, J = limited joints, M = muscles; limbs in LIMB_OR
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
@@ -44,7 +44,8 @@ class RolloutInfo:
     weight, N; contact_threshold, N (vertical GRF above it is ground contact); measures: the
     campaign's measures section; reference: the tracking reference (None without tracking);
     start_ids: (N,) the start each row runs from (index into the rollout's starts); dt, s, the
-    physics step and control_steps, physics steps per control step.
+    physics step and control_steps, physics steps per control step; shared: state that several
+    meters of this rollout read (``costs.swings.rollout_swings``).
     """
 
     n: int
@@ -59,6 +60,7 @@ class RolloutInfo:
     start_ids: Any = None
     dt: float = 0.001
     control_steps: int = 1
+    shared: dict = field(default_factory=dict, compare=False)  # per-rollout state terms share (swings)
 
 
 @dataclass(frozen=True)

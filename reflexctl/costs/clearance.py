@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register
-from .swings import StepCounter
+from .swings import rollout_swings
 
 
 def clearance_term(shortfall: ArrayLike, swings: ArrayLike) -> np.ndarray:
@@ -32,15 +32,14 @@ def clearance_term(shortfall: ArrayLike, swings: ArrayLike) -> np.ndarray:
 
 class ClearanceMeter(Meter):
     def __init__(self, info: RolloutInfo) -> None:
-        m = info.measures
-        self.counter = StepCounter(info.n, 4, info.contact_threshold, m.min_swing, m.min_advance,
-                                   clearance_target=m.clearance_target)
+        self.swings = rollout_swings(info)
 
     def sample(self, s: Sample) -> None:
-        self.counter.update(s.alive, s.t, s.grf_z, s.hoof_x, s.hoof_clearance)
+        self.swings.update(s)
 
     def finish(self, end: RolloutEnd) -> np.ndarray:
-        return clearance_term(self.counter.shortfall, self.counter.swings)
+        counter = self.swings.counter
+        return clearance_term(counter.shortfall, counter.swings)
 
 
 @register

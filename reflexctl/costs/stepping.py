@@ -12,9 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register
-from .swings import StepCounter
-
-PARTNER = (3, 2, 1, 0)  # LH-RH, LF-RF in LIMB_ORDER
+from .swings import rollout_swings
 
 
 def stepping_term(steps: ArrayLike, target_steps: float) -> np.ndarray:
@@ -35,16 +33,14 @@ def stepping_term(steps: ArrayLike, target_steps: float) -> np.ndarray:
 
 class SteppingMeter(Meter):
     def __init__(self, info: RolloutInfo) -> None:
-        m = info.measures
-        self.target = m.step_rate * info.duration
-        self.counter = StepCounter(info.n, 4, info.contact_threshold, m.min_swing, m.min_advance,
-                                   partner=PARTNER if m.step_needs_support else None)
+        self.target = info.measures.step_rate * info.duration
+        self.swings = rollout_swings(info)
 
     def sample(self, s: Sample) -> None:
-        self.counter.update(s.alive, s.t, s.grf_z, s.hoof_x)
+        self.swings.update(s)
 
     def finish(self, end: RolloutEnd) -> np.ndarray:
-        return stepping_term(self.counter.steps, self.target)
+        return stepping_term(self.swings.counter.steps, self.target)
 
 
 @register

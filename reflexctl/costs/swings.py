@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+PARTNER = (3, 2, 1, 0)  # each limb's contralateral partner in LIMB_ORDER (LH-RH, LF-RF)
+
 
 class StepCounter:
     """Counts steps per limb during a rollout, vectorised over N simulations x L limbs.
@@ -73,3 +75,30 @@ class StepCounter:
         self.in_swing = (self.in_swing | lift) & ~land
         self.swing_start = np.where(lift, t, self.swing_start)
         self.lift_x = np.where(lift, x, self.lift_x)
+
+
+class RolloutSwings:
+    """The one StepCounter of a rollout, shared by every term that reads swings (stepping counts
+    its steps, clearance grades its swings): built on first use from the campaign's measures and
+    updated once per sample, however many terms ask."""
+
+    def __init__(self, info) -> None:
+        m = info.measures
+        self.counter = StepCounter(info.n, 4, info.contact_threshold, m.min_swing, m.min_advance,
+                                   partner=PARTNER if m.step_needs_support else None,
+                                   clearance_target=m.clearance_target)
+        self._last = None
+
+    def update(self, s) -> StepCounter:
+        """Take sample ``s`` (a costs.Sample) unless it was already taken; returns the counter."""
+        if s is not self._last:
+            self._last = s
+            self.counter.update(s.alive, s.t, s.grf_z, s.hoof_x, s.hoof_clearance)
+        return self.counter
+
+
+def rollout_swings(info) -> RolloutSwings:
+    """The rollout's shared swing counter (kept in ``info.shared``)."""
+    if "swings" not in info.shared:
+        info.shared["swings"] = RolloutSwings(info)
+    return info.shared["swings"]

@@ -29,7 +29,7 @@ import horse_mjcf
 from horse_mjcf.muscle_params import model_l0_f0, muscle_mass_from
 
 from ..controllers import ControlInput, ReflexLayout, SensorMap, build_controller, layout_from_campaign
-from ..costs import RolloutEnd, RolloutInfo, Sample, build_meters, combine
+from ..costs import Meter, RolloutEnd, RolloutInfo, Sample, build_meters, combine
 from ..costs.joint_limit import joint_limit_torque
 from ..energetics import BatchMetabolicPower, EnergeticsParams
 from .model import LIMBS, build_model, hoof_spheres, muscle_passive_force, stand_on_floor
@@ -162,6 +162,7 @@ class BatchRollout:
         info = RolloutInfo(n, sim.duration, sample_dt, control_dt, self.energetics.body_mass, self.weight,
                            contact_n, c.measures, self.spec.reference, ids, sim.dt, self.control_steps)
         meters = build_meters(info)
+        controlled = [m for m in meters.values() if type(m).control is not Meter.control]  # per control step
         speed_start = c.measures.speed_start
         com_x_window, hoof_window = com0[:, 0].copy(), hoof0.copy()  # where the speed window opens
         window_open = speed_start <= 0
@@ -176,9 +177,10 @@ class BatchRollout:
             stance = f["sensordata"][:, grf_z_adr] > contact_n  # (N, 4), undelayed contact
             u = self.controller.step(ControlInput(t_now, F, L, stance))
             u[~alive] = 0.0
-            outputs = self.controller.outputs()
-            for meter in meters.values():
-                meter.control(alive, control_dt, outputs)
+            if controlled:
+                outputs = self.controller.outputs()
+                for meter in controlled:
+                    meter.control(alive, control_dt, outputs)
             f["ctrl"][:] = u
             if ctrl_hist is not None:
                 ctrl_hist[:, step] = u
