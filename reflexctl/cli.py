@@ -198,6 +198,8 @@ def cmd_robustness(a: argparse.Namespace) -> int:
                "--duration": _duration_ok(a),
                "--workers": (a.workers is None or a.workers >= 1, ">= 1")})
     params, c = load_target(a.target, a.campaign, a.duration)
+    if a.table:
+        return _robustness_table(a, params, c)
     if a.starts > 1 and not c.controller.optimize_initial_state and c.optimizer.robust_parameter_sd == 0:
         a.parser.error("--starts: the campaign perturbs nothing at its starts (controller.optimize_initial_state "
                        "is false and optimizer.robust_parameter_sd is 0); use --starts 1")
@@ -214,6 +216,32 @@ def cmd_robustness(a: argparse.Namespace) -> int:
     print(f"{params}: {T:g} s; parameters moved by N(0, {a.eps:g}); starts perturbed as optimizer.robust_* x "
           f"{a.spread_scale:g}{at}")
     print("\n".join(summary_lines(out, T)))
+    return 0
+
+
+def _robustness_table(a: argparse.Namespace, params: Path, c) -> int:
+    from .robustness_table import default_scenarios, markdown_table, robustness_table
+
+    _check(a, {"--seeds": (a.seeds >= 0, ">= 0"), "--long": (a.long >= 0, ">= 0 s")})
+    if a.write and not Path(a.target).is_dir():
+        a.parser.error(f"--write: {a.target} is not a run folder (robustness.md and .json go into one)")
+    rows = robustness_table(c, params, default_scenarios(c, seeds=a.seeds, long_duration=a.long),
+                            workers=a.workers, unknown_ok=a.ignore_unknown_parameters)
+    table = markdown_table(rows)
+    doc = {"parameter_file": str(params), "duration": c.simulation.duration, "dt": c.simulation.dt,
+           "mujoco": results.package_versions().get("mujoco"), "scenarios": [r.to_dict() for r in rows]}
+    if a.write:
+        run = Path(a.target)
+        head = (f"# Robustness of {run.name}\n\nReplays of best.yaml under its campaign "
+                f"({c.simulation.duration:g} s, dt {c.simulation.dt * 1e3:g} ms, MuJoCo {doc['mujoco']}) with one "
+                "change each (reflexctl robustness --table). Measures are means over the rollouts that lived.\n\n")
+        results.atomic_write(run / "robustness.json", json.dumps(doc, indent=1, default=lambda v: None) + "\n")
+        results.atomic_write(run / "robustness.md", head + table + "\n")
+    if a.json:
+        print(json.dumps(doc, default=lambda v: None))
+    else:
+        print(f"{params}: {c.simulation.duration:g} s")
+        print(table)
     return 0
 
 
@@ -359,6 +387,13 @@ def parser() -> argparse.ArgumentParser:
                     help="replay a hybrid controller (feedforward pattern, not the study's) at this pattern scale")
     rb.add_argument("--workers", type=int, default=1, help="rollout processes (default 1)")
     rb.add_argument("--json", action="store_true", help="one JSON object instead of the table")
+    rb.add_argument("--table", action="store_true",
+                    help="the published-gait checks instead: start speed x0.95/x1.05, pitch +-0.02 rad, 1 %% motor "
+                         "noise on --seeds seeds, dt 0.5 and 2 ms, --long s; one row per check")
+    rb.add_argument("--seeds", type=int, default=10, help="with --table: motor-noise seeds (default 10)")
+    rb.add_argument("--long", type=float, default=60.0, help="with --table: the long replay, s (default 60; 0: none)")
+    rb.add_argument("--write", action="store_true",
+                    help="with --table: also write robustness.md and robustness.json into the run folder TARGET")
     ss = command("save-state", help="write a replay's state at time T as a state file",
                  description="Replay TARGET for T s and write qpos, qvel (joint name -> value, root_x 0) and act "
                              "(muscle name -> activation) at the last control step at or before T, for "

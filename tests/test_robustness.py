@@ -150,3 +150,50 @@ def test_the_library_refuses_out_of_range_arguments():
     for kw in ({"draws": -1}, {"eps": -1.0}, {"starts": 0}, {"spread_scale": -1.0}, {"feedforward_scale": 0.5}):
         with pytest.raises(ValueError):
             perturbed_replays(c, params, **kw)
+
+
+def test_table_has_one_row_per_check_and_writes_its_files_into_the_run(tmp_path, capsys):
+    """--table replays the published walk under each default check (short durations here); the
+    speed and pitch rows differ from the nominal one, the noise row runs once per seed, and
+    --write puts the same rows into robustness.md / robustness.json of the run folder."""
+    import shutil
+
+    for ref in ("walk_track86", "walk_track86_start"):  # the campaign's relative references
+        shutil.copytree(os.path.join(RESULTS, ref), tmp_path / ref)
+    run = tmp_path / "walk_track87"
+    shutil.copytree(WALK, run)
+    for f in ("robustness.md", "robustness.json"):
+        (run / f).unlink(missing_ok=True)
+    out = _json(capsys, str(run), "--table", "--duration", "0.6", "--long", "0.8", "--seeds", "2",
+                "--workers", "2", "--write")
+    names = [r["scenario"] for r in out["scenarios"]]
+    assert names == ["nominal", "speed x0.95", "speed x1.05", "pitch +0.02", "pitch -0.02", "motor noise 1 %",
+                     "dt 0.5 ms", "dt 2 ms", "0.8 s"]
+    rows = {r["scenario"]: r for r in out["scenarios"]}
+    assert rows["motor noise 1 %"]["runs"] == 2 and rows["nominal"]["runs"] == 1
+    assert rows["nominal"]["lived"] == 1 and rows["nominal"]["time_alive"] == [pytest.approx(0.6)]
+    assert rows["0.8 s"]["time_alive"][0] == pytest.approx(0.8)
+    nominal = rows["nominal"]["mean_speed"]
+    assert rows["speed x0.95"]["mean_speed"] < nominal < rows["speed x1.05"]["mean_speed"]
+    assert rows["pitch +0.02"]["mean_speed"] != nominal
+    assert "control step 6 ms" in rows["dt 2 ms"]["note"]
+    assert out["mujoco"] and out["duration"] == 0.6
+    written = json.loads((run / "robustness.json").read_text())
+    assert [r["scenario"] for r in written["scenarios"]] == names
+    md = (run / "robustness.md").read_text()
+    assert md.startswith("# Robustness of walk_track87") and md.count("\n| ") == len(names) + 1
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--seeds", "-1"], "--seeds: must be >= 0"),
+    (["--long", "-2"], "--long: must be >= 0"),
+    (["--write"], "--write: .* is not a run folder"),
+])
+def test_bad_table_flags_exit_2_before_any_rollout(argv, message, capsys):
+    target = os.path.join(WALK, "best.yaml") if "--write" in argv else WALK
+    extra = ["--campaign", os.path.join(WALK, "campaign.yaml")] if "--write" in argv else []
+    with pytest.raises(SystemExit) as e:
+        main(["robustness", target, *extra, "--table", *argv])
+    assert e.value.code == 2
+    import re
+    assert re.search(message, capsys.readouterr().err)

@@ -169,6 +169,14 @@ class Campaign(Section):
         _set_path(data, dotted, value, self.context.file)
         return build_campaign(data, self.context)
 
+    def with_values(self, changes: dict[str, Any]) -> Campaign:
+        """A copy with several fields (dotted key -> value) replaced together, then validated once,
+        so that changes that depend on each other (dt and control_dt) can be made at once."""
+        data = self.to_dict()
+        for dotted, value in changes.items():
+            _set_path(data, dotted, value, self.context.file)
+        return build_campaign(data, self.context)
+
     def worker_count(self) -> int:
         """Worker processes to use: ``workers``, else the number of CPUs."""
         return self.workers if self.workers is not None else (os.cpu_count() or 1)

@@ -8,7 +8,7 @@ from typing import Annotated
 from pydantic import Field, ValidationInfo, field_validator
 
 from .constants import HEIGHT_REFERENCES, MAX_DT, MAX_DURATION
-from .fields import Flag, Number, Range, Section, choice, name_map, path_type, rule, section
+from .fields import Flag, Integer, Number, Range, Section, choice, name_map, path_type, rule, section
 
 __all__ = ["InitialState", "SimulationConfig", "Termination"]
 
@@ -28,6 +28,14 @@ class InitialState(Section):
         0.0, description="Forward speed of the whole horse at the start (a horse's top speed is about 20 m/s).")
     pitch: Annotated[Number, Range(-1.5, 1.5, unit="rad")] = Field(
         0.0, description="Trunk pitch added at the start (about +-86 degrees at most).")
+    perturb_speed_scale: Annotated[Number, Range(0.0, 10.0)] = Field(
+        1.0, description="A perturbation of the start, applied after everything else sets it (state file, "
+                         "forward_speed, the init.* parameters): the trunk's forward speed times this, before "
+                         "stance_at_rest. 'reflexctl robustness --table' checks results at x0.95 and x1.05.")
+    perturb_pitch: Annotated[Number, Range(-0.5, 0.5, unit="rad")] = Field(
+        0.0, description="A perturbation of the start, applied after everything else sets it: trunk pitch added "
+                         "(unlike pitch, which an optimised init.pitch replaces). 'reflexctl robustness --table' "
+                         "checks results at +-0.02 rad.")
     joint_offsets: _JointOffsets = Field(
         default_factory=dict,
         description="Joint name -> angle added to the keyframe's (rad, within +-pi). Names are checked "
@@ -85,6 +93,14 @@ class SimulationConfig(Section):
         0.005,
         description="Controller update interval: a whole multiple of dt (at least dt), at most 0.1 s (half the "
                     "longest allowed reflex delay).")
+    motor_noise: Annotated[Number, Range(0.0, 1.0)] = Field(
+        0.0, description="Proportional motor noise: every control step each muscle's excitation u becomes "
+                         "clip(u (1 + motor_noise e), 0, 1), e ~ N(0, 1), fresh per muscle and step (as SCONE's "
+                         "gait examples optimise with about 1 %). The draws are seeded by motor_noise_seed and the "
+                         "row's start, so a rollout is reproducible and every candidate of a generation meets the "
+                         "same noise at the same start. 0: none.")
+    motor_noise_seed: Annotated[Integer, Range(0, 2**31 - 1)] = Field(
+        0, description="Seed of the motor noise draws (with the start index).")
     initial_state: _InitialStateSection = Field(None, description="Start of every rollout.")
     termination: _TerminationSection = Field(None, description="When a rollout counts as a fall and stops.")
 

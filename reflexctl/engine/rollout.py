@@ -13,7 +13,8 @@ after an instability is disabled, so the NaN stays visible). A fallen row keeps 
 to its fall and is not stepped on (unless its trajectory after the fall is asked for).
 
 Determinism: every row's arithmetic is independent of the others (row-wise numpy, one MjData
-each), so results are bit-identical whatever the batch size, mix or worker count.
+each), so results are bit-identical whatever the batch size, mix or worker count. Motor noise
+(``simulation.motor_noise``, ``engine.noise``) keeps this: its draws are keyed by the row's start.
 Shapes: N = rows, P = parameters, M = muscles.
 """
 
@@ -32,6 +33,7 @@ from ..controllers import ControlInput, ReflexLayout, SensorMap, build_controlle
 from ..costs import Meter, RolloutEnd, RolloutInfo, Sample, build_meters, combine
 from ..costs.joint_limit import joint_limit_torque
 from ..energetics import BatchMetabolicPower, EnergeticsParams
+from .noise import MotorNoise
 from .model import LIMBS, build_model, hoof_spheres, muscle_passive_force, stand_on_floor
 from .recorder import Recorder
 from .starts import StartBuilder, campaign_start
@@ -172,10 +174,11 @@ class BatchRollout:
         died_at = np.full(n, sim.duration)
         rec = Recorder() if record else None
         t_now = 0.0
+        noise = MotorNoise(sim.motor_noise, sim.motor_noise_seed, ids, m.nu)
         for step in range(self.n_control):
             F, L = self.sensors.signals(f["sensordata"])
             stance = f["sensordata"][:, grf_z_adr] > contact_n  # (N, 4), undelayed contact
-            u = self.controller.step(ControlInput(t_now, F, L, stance))
+            u = noise.apply(self.controller.step(ControlInput(t_now, F, L, stance)))
             u[~alive] = 0.0
             if controlled:
                 outputs = self.controller.outputs()

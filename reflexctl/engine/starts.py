@@ -131,6 +131,8 @@ class StartBuilder:
             d.qvel[self.root_x_dof] += offsets.forward_speed[0]
         else:
             d.qvel[self.root_x_dof] = offsets.forward_speed[0]
+        d.qvel[self.root_x_dof] *= init.perturb_speed_scale
+        d.qpos[self.pitch_adr] += init.perturb_pitch
         if init.ground_contact:
             set_down(m, d)
         if init.stance_at_rest:
