@@ -308,6 +308,29 @@ def cmd_filmstrip(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_profile(a: argparse.Namespace) -> int:
+    from .profiling import format_profile, profile
+
+    workers = _int_list(a, "--workers", a.workers)
+    _check(a, {"--duration": (0 < a.duration <= 600, "in (0, 600] s"),
+               "--population": (1 <= a.population <= 4096, "in 1..4096")})
+    if a.target is not None and not Path(a.target).exists():
+        a.parser.error(f"TARGET: {a.target} does not exist (a run folder or parameter file)")
+    p = profile(a.target, a.duration, a.population, workers)
+    print(json.dumps(p, default=float) if a.json else format_profile(p))
+    return 0
+
+
+def _int_list(a: argparse.Namespace, flag: str, text: str) -> list[int]:
+    try:
+        values = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        values = []
+    if not values or min(values) < 1:
+        a.parser.error(f"{flag}: must be comma-separated counts >= 1, got {text!r}")
+    return values
+
+
 def cmd_bench(rest: list[str]) -> int:
     from . import bench
 
@@ -317,7 +340,7 @@ def cmd_bench(rest: list[str]) -> int:
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay, "report": cmd_report,
     "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "publish": cmd_publish,
-    "filmstrip": cmd_filmstrip}
+    "filmstrip": cmd_filmstrip, "profile": cmd_profile}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -418,6 +441,16 @@ def parser() -> argparse.ArgumentParser:
     fs.add_argument("--out", required=True, help="PNG to write")
     fs.add_argument("--every", type=float, default=0.25, help="s between frames (default 0.25)")
     fs.add_argument("--columns", type=int, default=4, help="frames a row (default 4)")
+    pr = command("profile", help="where a rollout's wall time goes: MuJoCo stages, controller, measures, fixed costs",
+                 description="Profile one workload: MuJoCo's stage timers and the position functions one by one, "
+                             "the closed loop against bare physics and the split of its Python part, per-process "
+                             "fixed costs, and sim-s/s per core at each worker count (see reflexctl.profiling).")
+    pr.add_argument("target", metavar="TARGET", nargs="?",
+                    help="run folder or parameter file to profile (default: the bench's default population)")
+    pr.add_argument("--duration", type=float, default=2.0, help="simulated s per rollout (default 2)")
+    pr.add_argument("--population", type=int, default=8, help="rows in the batch (default 8)")
+    pr.add_argument("--workers", default="1,2", help="worker counts of the throughput view (default 1,2)")
+    pr.add_argument("--json", action="store_true", help="one JSON object instead of the tables")
     sub.add_parser("bench", help="throughput benchmark (see reflexctl bench --help)", add_help=False)
     return p
 
