@@ -1,7 +1,9 @@
-"""``execution``: where the rollouts run (local worker processes, or actors on a Ray cluster).
+"""``execution``: where the rollouts run (local worker processes, actors on a Ray cluster, or
+one batch of worlds on MuJoCo Warp).
 
-Nothing here changes a result: a campaign gives the same run folder bit for bit on either
-backend and for any worker or actor count, so these keys are not compared when a run resumes.
+The local and Ray backends give the same run folder bit for bit for any worker or actor count.
+The warp backend simulates in single precision (``engine.warp_backend``): its costs are close
+to, not equal to, the CPU engine's. None of these keys is compared when a run resumes.
 """
 
 from __future__ import annotations
@@ -16,8 +18,9 @@ from .fields import Integer, OptInteger, OptNumber, Range, Section, choice, reas
 
 __all__ = ["BACKENDS", "ExecutionConfig"]
 
-BACKENDS = ("local", "ray")
+BACKENDS = ("local", "ray", "warp")
 _ADDRESS = re.compile(r"(ray://)?[A-Za-z0-9_.\-\[\]:]+:[0-9]{1,5}")
+_DEVICE = re.compile(r"cpu|cuda(:[0-9]{1,2})?")
 _NOT_SWEPT = {"sweep": False}
 
 
@@ -29,14 +32,23 @@ def _address(value: Any) -> Optional[str]:
     return value
 
 
+def _device(value: Any) -> str:
+    if not isinstance(value, str) or not _DEVICE.fullmatch(value):
+        raise reason(f"must be 'cpu', 'cuda' or 'cuda:N' (a Warp device), got {describe(value)}")
+    return value
+
+
 class ExecutionConfig(Section):
-    """The execution backend: worker processes on this machine (``local``, the default) or
-    persistent actors on a Ray cluster (``ray``, the optional ``cluster`` extra). Results are
-    the same on both, bit for bit."""
+    """The execution backend: worker processes on this machine (``local``, the default),
+    persistent actors on a Ray cluster (``ray``, the optional ``cluster`` extra; results the same
+    as local, bit for bit) or one MuJoCo Warp batch per generation on a GPU (``warp``, the
+    optional ``gpu`` extra; single precision, docs/gpu.md)."""
 
     backend: choice(BACKENDS) = Field(
         "local", description="local: worker processes on this machine (top-level workers of them); ray: actors on "
-                             "a Ray cluster (pip install -e '.[cluster]'); reflexctl optimize --backend overrides it.",
+                             "a Ray cluster (pip install -e '.[cluster]'); warp: the whole generation as one batch "
+                             "of MuJoCo Warp worlds on device (pip install -e '.[gpu]'; single precision, costs "
+                             "close to but not equal to local's); reflexctl optimize --backend overrides it.",
         json_schema_extra=_NOT_SWEPT)
     address: Annotated[Optional[str], BeforeValidator(_address)] = Field(
         None, description="With backend ray: the cluster. null: a private Ray instance on this machine, started "
@@ -54,3 +66,7 @@ class ExecutionConfig(Section):
         2, description="With backend ray: how many times a failed task (its actor lost, timed out or the rollout "
                        "raised) is run again, each on another actor; after that its rows score as fallen "
                        "(cost 1e9, as a non-finite cost), and the run goes on.", json_schema_extra=_NOT_SWEPT)
+    device: Annotated[str, BeforeValidator(_device)] = Field(
+        "cuda:0", description="With backend warp: the Warp device the worlds run on: cuda:N (a GPU), cuda (the "
+                              "default GPU) or cpu (Warp's CPU device: for checks, far slower than backend local).",
+        json_schema_extra=_NOT_SWEPT)

@@ -1,0 +1,178 @@
+"""The warp execution backend (``engine.warp_backend``) against the CPU engine, on Warp's CPU device.
+
+Without MuJoCo Warp installed only the configuration and refusal tests run. The equivalence
+tests are ``slow`` (REFLEXCTL_SLOW=1): Warp's CPU device runs the horse ~15x slower than the CPU
+engine at small nworld, and a first run compiles MuJoCo Warp's kernels (~40 s on 2 cores; Warp
+caches them in ~/.cache/warp). Tolerances, from the float32 arithmetic of MuJoCo Warp (the CPU
+engine computes in float64), measured on the published gait:
+
+- trajectory of one controller over 0.2 s: |qpos| within 1e-4 (m or rad) at every sample
+  (measured 1e-5); the COM within 1e-5 m;
+- delayed signals F, L: equal to 1e-5 (normalised units) at every control step over 0.2 s
+  (measured ~5e-6); during the first 20 ms, which MuJoCo's delay buffers answer from the start's
+  history alone, to 2e-6;
+- costs of 8 perturbed controllers over 1 s: Spearman rank correlation >= 0.95 with the CPU
+  engine's (measured 1.0), the same fall times (to one 5 ms sample), and at least 6 of the 8
+  costs within 1e-4 relative (measured: 7 within 2e-5; one row's trajectory parts from the CPU
+  engine.s and its discrete stepping term counts one step more, +14 % cost).
+"""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from reflexctl.bench import spearman
+from reflexctl.config import ConfigError, ExecutionConfig
+from reflexctl.controllers import layout_from_campaign, read_parameter_file
+from reflexctl.engine import BatchRollout, make_evaluator
+from reflexctl.engine import warp_backend as wb
+from reflexctl.optimize import rollout_spec
+from reflexctl.runfolder import load_target
+
+ROOT = Path(__file__).resolve().parents[1]
+GAIT = ROOT / "experiments" / "results" / "walk_track87"
+
+
+def _gait(duration: float):
+    """(campaign, (P,) parameters) of the published gait, rolled out for duration s (its antiphase
+    term opening at 0.5 s, or at half the duration when that is shorter)."""
+    path, c = load_target(GAIT)
+    c = c.with_values({"measures.antiphase_start": min(0.5, duration / 2), "simulation.duration": duration})
+    x, _, _ = layout_from_campaign(c).from_dict(read_parameter_file(path))
+    return c, x
+
+
+def _population(c, x, n: int, spread: float, seed: int = 5) -> np.ndarray:
+    """(n, P): x and n - 1 perturbations of it by spread x the layout's std."""
+    layout = layout_from_campaign(c)
+    noise = np.random.default_rng(seed).standard_normal((n, layout.size)) * layout.std() * spread
+    noise[0] = 0.0
+    return layout.clip(x + noise)
+
+
+# ------------------------------------------------------------------------ without warp
+def test_device_field_is_validated():
+    assert ExecutionConfig().device == "cuda:0"
+    for good in ("cpu", "cuda", "cuda:1"):
+        assert ExecutionConfig(backend="warp", device=good).device == good
+    for bad in ("gpu", "cuda:x", "CPU", 0):
+        with pytest.raises(Exception, match=r"must be 'cpu', 'cuda' or 'cuda:N'"):
+            ExecutionConfig(backend="warp", device=bad)
+
+
+def test_campaign_file_with_bad_device_names_the_field(tmp_path):
+    from reflexctl.config import load_campaign
+
+    path = tmp_path / "c.yaml"
+    path.write_text("name: t\nexecution: {backend: warp, device: gpu0}\n")
+    with pytest.raises(ConfigError) as err:
+        load_campaign(path)
+    assert err.value.key == "execution.device" and "cuda:N" in err.value.reason
+
+
+def test_missing_warp_is_a_config_error_before_any_work(monkeypatch):
+    monkeypatch.setitem(sys.modules, "mujoco_warp", None)  # import fails as if not installed
+    c, _ = _gait(0.1)
+    with pytest.raises(wb.WarpUnavailable) as err:
+        make_evaluator(c.with_value("execution.backend", "warp"), None, 1, "warp")
+    assert err.value.key == "execution.backend" and "pip install -e '.[gpu]'" in err.value.reason
+    assert isinstance(err.value, ConfigError)
+
+
+def test_gpu_walk_campaign_loads():
+    from reflexctl.config import load_campaign
+
+    c = load_campaign(ROOT / "experiments" / "gpu_walk.yaml")
+    assert c.execution.backend == "warp" and c.execution.device == "cuda:0"
+    assert c.optimizer.population * c.optimizer.robust_starts == 4096  # worlds per generation
+    wb.check_supported(c, layout_from_campaign(c))  # the study's controller: runs on the device
+
+
+def test_add_on_controller_and_motor_noise_are_refused():
+    from conftest import make_campaign
+
+    ff = make_campaign(controller={"feedforward_harmonics": 2})
+    with pytest.raises(ConfigError, match="reflex law only"):
+        wb.check_supported(ff, layout_from_campaign(ff))
+    noisy = make_campaign(simulation={"motor_noise": 0.01})
+    with pytest.raises(ConfigError, match="motor_noise"):
+        wb.check_supported(noisy, layout_from_campaign(noisy))
+    plain = make_campaign()
+    wb.check_supported(plain, layout_from_campaign(plain))  # the study's controller: accepted
+
+
+# ------------------------------------------------------------------------ on Warp's CPU device
+@pytest.fixture(scope="module")
+def warp_cpu():
+    pytest.importorskip("mujoco_warp")
+    return "cpu"
+
+
+def test_cuda_device_without_gpu_names_the_device(warp_cpu):
+    import warp as wp
+
+    wp.init()
+    if wp.get_cuda_device_count() > 0:
+        pytest.skip("this machine has a CUDA GPU")
+    with pytest.raises(wb.WarpUnavailable) as err:
+        wb.require_warp("cuda:0", "t")
+    assert err.value.key == "execution.device" and "no CUDA GPU" in err.value.reason
+
+
+@pytest.mark.slow
+def test_trajectory_and_delayed_signals_match_the_cpu_engine(warp_cpu):
+    c, x = _gait(0.2)
+    spec = rollout_spec(c)
+    warp = wb.WarpRollout(spec, device=warp_cpu)
+    params = x[None, :]
+    out = warp.run(params, return_signals=True, return_qpos=True)
+    ref = BatchRollout(spec).run(params, record=True, return_signals=True)
+    rec = ref["recordings"][0]
+    assert not out["fell"][0] and not ref["fell"][0]
+    assert out["qpos"].shape[1] == len(rec.time) == 40  # 0.2 s of 5 ms samples
+    np.testing.assert_allclose(out["t"], rec.time, atol=1e-9)
+    assert np.abs(out["qpos"][0] - rec.qpos).max() < 1e-4
+    # the delayed signals the controller read, every control step
+    for key in ("F", "L"):
+        diff = np.abs(out[key] - ref[key])
+        assert diff.max() < 1e-5, (key, diff.max())
+        assert diff[:, :4].max() < 2e-6, (key, diff[:, :4].max())  # from the start's history alone
+    assert np.abs(out["ctrl"] - ref["ctrl"]).max() < 1e-5
+    # the float32 backend is not the CPU engine: the trajectories are close, not equal
+    assert np.abs(out["qpos"][0] - rec.qpos).max() > 0.0
+
+
+@pytest.mark.slow
+def test_population_costs_rank_as_on_the_cpu_engine(warp_cpu):
+    c, x = _gait(1.0)
+    params = _population(c, x, 8, spread=0.3)
+    spec = rollout_spec(c)
+    ref = BatchRollout(spec).run(params)
+    with make_evaluator(spec.campaign.with_value("execution.device", warp_cpu), None, 1, "warp") as ev:
+        res = ev.evaluate(params)
+    assert np.ptp(ref["cost"]) > 0.01 * np.abs(ref["cost"]).max()  # a population worth ranking
+    assert spearman(res.cost, ref["cost"]) >= 0.95
+    np.testing.assert_allclose(res.time_simulated, ref["time_simulated"], atol=0.005 + 1e-9)  # one sample
+    # most rows within 1e-4 of their cost; a chaotic row may part (a step counted or not: 14 % here)
+    rel = np.abs(res.cost / ref["cost"] - 1.0)
+    assert (rel < 1e-4).sum() >= 6, rel
+    assert set(res.terms) == set(ref["terms"])
+
+
+@pytest.mark.slow
+def test_fallen_worlds_are_masked_and_the_run_stops(warp_cpu):
+    c, x = _gait(1.0)
+    bad = x.copy()
+    layout = layout_from_campaign(c)
+    c0 = [i for i, name in enumerate(layout.names) if name.endswith(".C0")]
+    bad[c0] = 0.0  # no tonic drive: the horse collapses
+    params = layout.clip(np.stack([bad, bad]))
+    spec = rollout_spec(c)
+    warp = wb.WarpRollout(spec, device=warp_cpu)
+    out = warp.run(params)
+    ref = BatchRollout(spec).run(params)
+    assert out["fell"].all() and ref["fell"].all()
+    assert out["steps"] < round(1.0 / c.simulation.dt)  # stopped when both had fallen
+    np.testing.assert_allclose(out["time_simulated"], ref["time_simulated"], atol=2 * 0.005)
