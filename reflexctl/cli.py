@@ -316,6 +316,12 @@ def cmd_profile(a: argparse.Namespace) -> int:
                "--population": (1 <= a.population <= 4096, "in 1..4096")})
     if a.target is not None and not Path(a.target).exists():
         a.parser.error(f"TARGET: {a.target} does not exist (a run folder or parameter file)")
+    if a.wraps:
+        from .profiling import format_wraps, wraps_view
+
+        w = wraps_view(a.target, a.duration)
+        print(json.dumps(w, default=float) if a.json else format_wraps(w))
+        return 0
     p = profile(a.target, a.duration, a.population, workers)
     print(json.dumps(p, default=float) if a.json else format_profile(p))
     return 0
@@ -450,6 +456,9 @@ def parser() -> argparse.ArgumentParser:
     pr.add_argument("--duration", type=float, default=2.0, help="simulated s per rollout (default 2)")
     pr.add_argument("--population", type=int, default=8, help="rows in the batch (default 8)")
     pr.add_argument("--workers", default="1,2", help="worker counts of the throughput view (default 1,2)")
+    pr.add_argument("--wraps", action="store_true",
+                    help="instead: per tendon and wrapping cylinder, how often the path wraps on it over TARGET's "
+                         "replay (--duration s) and over random configurations within the joint ranges")
     pr.add_argument("--json", action="store_true", help="one JSON object instead of the tables")
     sub.add_parser("bench", help="throughput benchmark (see reflexctl bench --help)", add_help=False)
     return p

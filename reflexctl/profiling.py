@@ -21,6 +21,10 @@ core; a run folder's or parameter file's controller, or the bench's default popu
 - ``fixed_costs``: per-process costs paid once: importing the engine in a fresh interpreter,
   building the model, building a ``BatchRollout``, and a ``LocalEvaluator`` with 1 and 2
   workers started, given one 10 ms evaluation (the bench campaign) and closed.
+- ``wrap_engagement`` (``reflexctl profile --wraps``): per tendon and wrapping cylinder, the
+  fraction of states in which the tendon's path actually wraps on it, over the workload's replay
+  (every control step of row 0) and over random joint configurations within the joint ranges
+  widened by 10 % each side. A wrap that never engages costs tendon time and changes nothing.
 - ``workers``: closed-loop and bare-physics sim-s per wall-s per core at 1 and 2 workers
   (``bench.throughput``: the bench's default population at the workload's control step).
 """
@@ -42,7 +46,7 @@ from .bench import bench_campaign, default_population, replay, throughput
 from .controllers import layout_from_campaign, read_parameter_file
 from .engine import BatchRollout, LocalEvaluator, build_model
 
-__all__ = ["fixed_costs", "format_profile", "loop_shares", "physics_stages", "position_functions", "profile",
+__all__ = ["format_wraps", "wrap_engagement", "wraps_view", "fixed_costs", "format_profile", "loop_shares", "physics_stages", "position_functions", "profile",
            "workload"]
 
 _T = mujoco.mjtTimer
@@ -155,6 +159,68 @@ def position_functions(rollout: BatchRollout, out: dict, repeats: int = 20) -> l
             total[name] += time.perf_counter() - t0
         calls += repeats
     return [{"function": name, "us_per_call": total[name] / max(1, calls) * 1e6} for name, _ in POSITION_FUNCTIONS]
+
+
+def _engaged_counts(m: mujoco.MjModel, qpos: np.ndarray) -> dict[tuple[int, int], int]:
+    """(tendon id, cylinder geom id) -> number of the (K, nq) states in which the path wraps on it."""
+    d = mujoco.MjData(m)
+    counts = {}
+    for t in range(m.ntendon):
+        for j in range(m.tendon_adr[t], m.tendon_adr[t] + m.tendon_num[t]):
+            if m.wrap_type[j] == mujoco.mjtWrap.mjWRAP_CYLINDER:
+                counts[(t, int(m.wrap_objid[j]))] = 0
+    for q in qpos:
+        d.qpos[:] = q
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_tendon(m, d)
+        obj = d.wrap_obj.reshape(-1)
+        for t in range(m.ntendon):
+            a = d.ten_wrapadr[t]
+            for g in set(obj[a: a + d.ten_wrapnum[t]].tolist()):
+                if g >= 0 and (t, g) in counts:
+                    counts[(t, g)] += 1
+    return counts
+
+
+def wrap_engagement(m: mujoco.MjModel, replay_qpos: np.ndarray, samples: int = 2000,
+                    seed: int = 0) -> list[dict[str, Any]]:
+    """Per (tendon, cylinder): ``replay`` and ``ranges``, the fractions of the replay's (K, nq)
+    states and of ``samples`` random configurations (every limited joint uniform in its range
+    widened by 10 % each side, the rest as in the replay's first state) in which it engages."""
+    rng = np.random.default_rng(seed)
+    qs = np.repeat(replay_qpos[:1], samples, axis=0)
+    for j in range(m.njnt):
+        if m.jnt_limited[j]:
+            lo, hi = m.jnt_range[j]
+            pad = 0.1 * (hi - lo)
+            qs[:, m.jnt_qposadr[j]] = rng.uniform(lo - pad, hi + pad, samples)
+    walk, wide = _engaged_counts(m, replay_qpos), _engaged_counts(m, qs)
+    rows = [{"tendon": m.tendon(t).name, "wrap": m.geom(g).name, "replay": walk[(t, g)] / len(replay_qpos),
+             "ranges": wide[(t, g)] / samples} for (t, g) in walk]
+    return sorted(rows, key=lambda r: (r["ranges"], r["replay"], r["tendon"]))
+
+
+def wraps_view(target: str | None, duration: float = 20.0, samples: int = 2000) -> dict[str, Any]:
+    """wrap_engagement over ``target``'s replay (its first row, ``duration`` s, recorded), with
+    mj_tendon's time per call on the replayed states."""
+    c, layout, params = workload(target, duration, 1)
+    rollout = BatchRollout(c, layout)
+    rec = rollout.run(params[:1], record=True)["recordings"][0]
+    rows = wrap_engagement(rollout.model, rec.qpos, samples)
+    return {"target": target, "duration": float(rec.time[-1]) if len(rec.time) else 0.0, "states": len(rec.qpos),
+            "samples": samples, "wraps": rows,
+            "never_in_replay": sum(r["replay"] == 0 for r in rows), "never_in_ranges": sum(r["ranges"] == 0 for r in rows)}
+
+
+def format_wraps(w: dict[str, Any]) -> str:
+    out = [f"wrap engagement: {w['target'] or 'bench default population'} ({w['states']} states over "
+           f"{w['duration']:.2f} s) and {w['samples']} configurations within the joint ranges (+-10 %)",
+           f"{len(w['wraps'])} wrapping cylinders; never engaged: {w['never_in_replay']} in the replay, "
+           f"{w['never_in_ranges']} anywhere in the ranges",
+           f"{'tendon':24s} {'wrap':36s} {'replay':>7s} {'ranges':>7s}"]
+    out += [f"{r['tendon']:24s} {r['wrap']:36s} {r['replay']:7.3f} {r['ranges']:7.3f}" for r in w["wraps"]]
+    return "\n".join(out)
 
 
 def _category(func: tuple[str, int, str]) -> str:

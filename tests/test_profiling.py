@@ -53,3 +53,20 @@ def test_bad_profile_flags_exit_2(argv, message, capsys):
     with pytest.raises(SystemExit) as e:
         main(["profile", *argv])
     assert e.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_wrap_engagement_finds_the_knee_extensors_always_wrapped_and_counts_every_cylinder():
+    """Over the published walk, the vasti always wrap on their knee cylinder (the patella's
+    path); every cylinder of the model is listed once; fractions are in [0, 1]."""
+    import os
+
+    from reflexctl.profiling import wraps_view
+
+    walk = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "experiments", "results",
+                        "walk_track87")
+    w = wraps_view(walk, duration=0.6, samples=200)
+    rows = {(r["tendon"], r["wrap"]): r for r in w["wraps"]}
+    assert len(rows) == len(w["wraps"]) == 80
+    assert rows[("l_vasti", "l_vasti_knee_wrap")]["replay"] == 1.0
+    assert all(0.0 <= r["replay"] <= 1.0 and 0.0 <= r["ranges"] <= 1.0 for r in w["wraps"])
+    assert 0 < w["never_in_ranges"] < len(rows)
