@@ -308,6 +308,16 @@ def cmd_filmstrip(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_energy(a: argparse.Namespace) -> int:
+    from .energy_audit import energy_audit, format_audit
+
+    _check(a, {"--duration": _duration_ok(a), "--top": (a.top >= 1, ">= 1")})
+    params, c = load_target(a.target, a.campaign, a.duration)
+    audit = energy_audit(c, str(params), unknown_ok=a.ignore_unknown_parameters)
+    print(json.dumps(audit) if a.json else format_audit(audit, a.top))
+    return 0
+
+
 def cmd_profile(a: argparse.Namespace) -> int:
     from .profiling import format_profile, profile
 
@@ -346,7 +356,7 @@ def cmd_bench(rest: list[str]) -> int:
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay, "report": cmd_report,
     "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "publish": cmd_publish,
-    "filmstrip": cmd_filmstrip, "profile": cmd_profile}
+    "filmstrip": cmd_filmstrip, "profile": cmd_profile, "energy": cmd_energy}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -447,6 +457,15 @@ def parser() -> argparse.ArgumentParser:
     fs.add_argument("--out", required=True, help="PNG to write")
     fs.add_argument("--every", type=float, default=0.25, help="s between frames (default 0.25)")
     fs.add_argument("--columns", type=int, default=4, help="frames a row (default 4)")
+    en = command("energy", help="where a gait's energy goes: metabolic terms, muscle and limit-spring work, "
+                                "co-contraction per joint",
+                 description="Replay TARGET and split its metabolic cost of transport into basal, activation, "
+                             "maintenance and shortening heat and fibre work; muscle work per muscle and limb; "
+                             "limit-spring work, time beyond the range and at the rigid stop, and co-contraction "
+                             "per joint, all in J/(kg m) (see reflexctl.energy_audit).")
+    _replay_args(en)
+    en.add_argument("--top", type=int, default=12, help="muscles listed, costliest first (default 12)")
+    en.add_argument("--json", action="store_true", help="one JSON object instead of the tables")
     pr = command("profile", help="where a rollout's wall time goes: MuJoCo stages, controller, measures, fixed costs",
                  description="Profile one workload: MuJoCo's stage timers and the position functions one by one, "
                              "the closed loop against bare physics and the split of its Python part, per-process "
