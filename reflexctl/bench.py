@@ -25,6 +25,15 @@ Backends (``reflexctl bench --backend local,ray`` / :func:`backend_throughput`):
 per second of the execution backends at one worker count, and the fraction of the workers'
 wall time spent simulating.
 
+Warp (``reflexctl bench --backend warp`` / :func:`warp_throughput`): for each nworld (default
+256, 1024, 4096, 8192), one generation of nworld rows rolled out as one MuJoCo Warp batch on
+``--device``, every world the full duration; aggregate x real time (nworld x duration / wall)
+and the wall time per generation, split into start (initial states on the host), device
+(physics and reflex law) and host (copies, fall test and cost terms). The baseline in the same
+run is the CPU engine at W workers (closed loop, full duration, as above) on ``cpu_rows`` rows:
+its x real time does not depend on the batch size (rows are independent), so its wall time per
+generation of nworld rows is nworld x duration / its x real time.
+
 Accuracy (``reflexctl bench --accuracy`` / :func:`accuracy_study`): 8 fixed controllers for
 2 s at dt in {0.00025 (reference), 0.0005, 0.001, 0.002} s and control_dt in {dt, 0.002,
 0.005, 0.01} s (a control_dt is rounded to a whole number of steps, and skipped when
@@ -234,6 +243,72 @@ def format_backends(rows: list[dict]) -> str:
     return "\n".join(out)
 
 
+# ---------------------------------------------------------------------------- warp
+WARP_NWORLDS = (256, 1024, 4096, 8192)
+
+
+def warp_throughput(nworlds=WARP_NWORLDS, duration: float = 2.0, device: str = "cuda:0", workers: int = 2,
+                    cpu_rows: int | None = None, target: str | None = None, seed: int = 0) -> list[dict]:
+    """Rows (see the module doc): the CPU engine's, then one per nworld on the warp backend.
+
+    The rows are copies of ``target``'s parameters (a run folder or parameter file, under its
+    campaign) or the default population; cpu_rows (default 8 x workers) of them for the CPU
+    engine. warp_backend.WarpUnavailable without MuJoCo Warp or the device.
+    """
+    from .engine.warp_backend import WarpRollout, require_warp  # noqa: PLC0415  (imports warp)
+    from .optimize import rollout_spec  # noqa: PLC0415
+
+    require_warp(device)  # the package and the device, before any work
+
+    if target is not None:
+        from .runfolder import load_target  # noqa: PLC0415
+
+        path, c = load_target(target, duration=duration)
+        layout = layout_from_campaign(c)
+        x, _, _ = layout.from_dict(read_parameter_file(path))
+        rows_of = lambda n: np.tile(x, (n, 1))  # noqa: E731
+    else:
+        c = bench_campaign(duration=duration)
+        layout = layout_from_campaign(c)
+        rows_of = lambda n: default_population(layout, n, seed)  # noqa: E731
+    cpu_rows = cpu_rows or 8 * workers
+    base = _measure(c, layout, rows_of(cpu_rows), min(workers, cpu_rows))
+    x_cpu = base["closed_loop_x_realtime"]
+    out = [{"backend": "local", "device": f"{base['workers']} workers", "nworld": cpu_rows, "duration": duration,
+            "wall_s_per_generation": base["_wall_s"]["closed"], "x_realtime": x_cpu,
+            "limit_x_realtime": base["limit_x_realtime"]}]
+    warp = WarpRollout(rollout_spec(c), layout, device)
+    warp.run(rows_of(min(8, min(nworlds))), stop_when_all_dead=False)  # compiles (or loads) the kernels
+    for n in nworlds:
+        params = rows_of(n)
+        t0 = time.perf_counter()
+        res = warp.run(params, stop_when_all_dead=False)
+        wall = time.perf_counter() - t0
+        t = warp.last_timing
+        out.append({"backend": "warp", "device": device, "nworld": n, "duration": duration,
+                    "wall_s_per_generation": wall, "x_realtime": n * duration / wall,
+                    "cpu_engine_wall_s_per_generation": n * duration / x_cpu, "speedup": n * duration / wall / x_cpu,
+                    "start_s": t["start"], "device_s": t["device"], "host_s": t["host"],
+                    "fell": int(res["fell"].sum())})
+        warp.release()
+    return out
+
+
+def format_warp(rows: list[dict]) -> str:
+    out = [f"{'backend':>7s} {'device':>10s} {'nworld':>6s} {'x RT':>8s} {'s/gen':>8s} {'CPU s/gen':>9s} "
+           f"{'speedup':>7s} {'start s':>7s} {'device s':>8s} {'host s':>7s} {'fell':>5s}"]
+    for r in rows:
+        if r["backend"] == "local":
+            out.append(f"{'local':>7s} {r['device']:>10s} {r['nworld']:6d} {r['x_realtime']:8.2f} "
+                       f"{r['wall_s_per_generation']:8.2f} {r['wall_s_per_generation']:9.2f} {'1':>7s} "
+                       f"{'-':>7s} {'-':>8s} {'-':>7s} {'-':>5s}")
+            continue
+        out.append(f"{'warp':>7s} {r['device']:>10s} {r['nworld']:6d} {r['x_realtime']:8.2f} "
+                   f"{r['wall_s_per_generation']:8.2f} {r['cpu_engine_wall_s_per_generation']:9.2f} "
+                   f"{r['speedup']:7.3f} {r['start_s']:7.2f} {r['device_s']:8.2f} {r['host_s']:7.2f} {r['fell']:5d}")
+    return "\n".join(out)
+
+
 # ---------------------------------------------------------------------------- accuracy
 def _ranks(x: np.ndarray) -> np.ndarray:
     """Ranks 1..n, ties sharing their mean rank."""
@@ -328,6 +403,37 @@ def format_accuracy(rows: list[dict]) -> str:
 
 
 # ---------------------------------------------------------------------------- command
+def _bench_warp(p: argparse.ArgumentParser, a: argparse.Namespace, backends: list[str], workers: int) -> int:
+    """``--backend warp``: the warp table (the CPU engine in it as the baseline)."""
+    import re  # noqa: PLC0415
+
+    from .config import ConfigError  # noqa: PLC0415
+
+    if set(backends) - {"local", "warp"}:
+        p.error("--backend warp: compare it with local only (the CPU engine is its baseline in the same run)")
+    try:
+        nworlds = [int(n) for n in a.nworld.split(",") if n.strip()]
+    except ValueError:
+        p.error(f"--nworld: expected comma-separated integers, got {a.nworld!r}")
+    if not nworlds or min(nworlds) < 1 or workers < 1 or a.duration <= 0 or (a.cpu_rows is not None and a.cpu_rows < 1):
+        p.error("--nworld, --workers, --cpu-rows and --duration must be positive")
+    if not re.fullmatch(r"cpu|cuda(:[0-9]{1,2})?", a.device):
+        p.error(f"--device: expected cpu, cuda or cuda:N, got {a.device!r}")
+    try:
+        rows = warp_throughput(nworlds, a.duration, a.device, workers, a.cpu_rows, a.target, a.seed)
+    except ConfigError as err:  # MuJoCo Warp missing, or no such device
+        print(f"reflexctl bench: {err.key}: {err.reason}", file=sys.stderr)
+        return 2
+    if a.json:
+        print(json.dumps({"warp": rows}))
+    else:
+        print(f"{a.duration:g} s rollouts{' of ' + a.target if a.target else ''}, every world the full duration; "
+              "x RT = simulated s per wall s of the whole batch; CPU s/gen: the CPU engine's time for the same "
+              "nworld at its measured x RT")
+        print(format_warp(rows))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="reflexctl bench", description=__doc__.split("\n\n")[0])
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
@@ -346,6 +452,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--generations", type=int, default=2, help="with --backend: timed evaluations (default 2)")
     p.add_argument("--rounds", type=int, default=1, help="with --backend: times the backends are run in turn")
     p.add_argument("--address", help="with --backend ray: the cluster (default: a private Ray on this machine)")
+    p.add_argument("--nworld", default=",".join(map(str, WARP_NWORLDS)),
+                   help="with --backend warp: comma-separated batch sizes (default 256,1024,4096,8192; smaller "
+                        "ones on Warp's cpu device, e.g. 16,64,256)")
+    p.add_argument("--device", default="cuda:0", help="with --backend warp: the Warp device (default cuda:0; cpu)")
+    p.add_argument("--cpu-rows", type=int, help="with --backend warp: rows the CPU engine baseline rolls out "
+                                                "(default 8 per worker)")
     a = p.parse_args(sys.argv[1:] if argv is None else argv)
     if a.backend is not None:
         backends = [b.strip() for b in a.backend.split(",") if b.strip()]
@@ -358,6 +470,8 @@ def main(argv: list[str] | None = None) -> int:
             w = int(a.workers.split(",")[0])
         except ValueError:
             p.error(f"--workers: expected an integer, got {a.workers!r}")
+        if "warp" in backends:
+            return _bench_warp(p, a, backends, w)
         if w < 1 or a.population < 1 or a.duration <= 0 or a.generations < 1 or a.rounds < 1:
             p.error("--workers, --population, --duration, --generations and --rounds must be positive")
         try:

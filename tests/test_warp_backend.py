@@ -14,7 +14,7 @@ engine computes in float64), measured on the published gait:
 - costs of 8 perturbed controllers over 1 s: Spearman rank correlation >= 0.95 with the CPU
   engine's (measured 1.0), the same fall times (to one 5 ms sample), and at least 6 of the 8
   costs within 1e-4 relative (measured: 7 within 2e-5; one row's trajectory parts from the CPU
-  engine.s and its discrete stepping term counts one step more, +14 % cost).
+  engine's and its discrete stepping term counts one step more, +14 % cost).
 """
 
 import sys
@@ -176,3 +176,35 @@ def test_fallen_worlds_are_masked_and_the_run_stops(warp_cpu):
     assert out["fell"].all() and ref["fell"].all()
     assert out["steps"] < round(1.0 / c.simulation.dt)  # stopped when both had fallen
     np.testing.assert_allclose(out["time_simulated"], ref["time_simulated"], atol=2 * 0.005)
+
+
+def test_bench_warp_without_warp_is_one_line_and_exit_2(monkeypatch, capsys):
+    from reflexctl import bench
+
+    monkeypatch.setitem(sys.modules, "mujoco_warp", None)
+    assert bench.main(["--backend", "warp", "--device", "cpu", "--nworld", "4", "--duration", "0.05"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert err.startswith("reflexctl bench: execution.backend: warp needs MuJoCo Warp")
+
+
+def test_bench_warp_bad_device_and_sizes_are_usage_errors():
+    from reflexctl import bench
+
+    for argv in (["--device", "gpu"], ["--nworld", "0"], ["--nworld", "a,b"], ["--backend", "warp,ray"]):
+        full = ["--backend", "warp", *argv] if argv[0] != "--backend" else argv
+        with pytest.raises(SystemExit) as err:
+            bench.main(full)
+        assert err.value.code == 2
+
+
+@pytest.mark.slow
+def test_bench_warp_table_has_the_cpu_engine_baseline(warp_cpu):
+    from reflexctl import bench
+
+    rows = bench.warp_throughput((2, 4), duration=0.05, device=warp_cpu, workers=1, cpu_rows=2)
+    assert [r["backend"] for r in rows] == ["local", "warp", "warp"]
+    assert [r["nworld"] for r in rows[1:]] == [2, 4]
+    for r in rows[1:]:
+        assert r["x_realtime"] == pytest.approx(r["nworld"] * 0.05 / r["wall_s_per_generation"])
+        assert r["speedup"] == pytest.approx(r["x_realtime"] / rows[0]["x_realtime"])
+        assert 0 < r["start_s"] + r["device_s"] + r["host_s"] <= r["wall_s_per_generation"]

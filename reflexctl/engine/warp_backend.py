@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import copy
 import importlib.util
+import time
 from dataclasses import dataclass
 
 import mujoco
@@ -50,7 +51,7 @@ from .evaluator import EvaluationResult
 from .model import muscle_passive_force
 from .rollout import BLOWUP_VELOCITY, CONTACT_THRESHOLD_BW, BatchRollout, RolloutSpec
 
-WARP_MISSING = ("execution.backend: warp needs MuJoCo Warp, an optional extra: pip install -e '.[gpu]' "
+WARP_MISSING = ("warp needs MuJoCo Warp, an optional extra: pip install -e '.[gpu]' "
                 "(mujoco-warp and warp-lang)")
 CONTACTS_PER_WORLD = 24  # contact slots per world: the horse's 21 floor-touching geoms (a capsule gives 2)
 ROWS_PER_CONTACT = 4  # constraint rows of a condim-3 contact with pyramidal friction cones
@@ -78,10 +79,11 @@ def require_warp(device: str, campaign_name: str = "<campaign>"):
     """
     if not warp_installed():
         raise WarpUnavailable(campaign_name, "execution.backend", WARP_MISSING)
-    import mujoco_warp  # noqa: PLC0415  (imported only when this backend is used)
-    import warp  # noqa: PLC0415
+    import warp  # noqa: PLC0415  (imported only when this backend is used)
 
-    warp.config.quiet = True
+    warp.config.log_level = warp.LOG_WARNING  # no banner and no line per kernel module loaded
+    import mujoco_warp  # noqa: PLC0415
+
     warp.init()
     if device.startswith("cuda"):
         count = warp.get_cuda_device_count()
@@ -132,7 +134,9 @@ class WarpRollout:
     spec: a RolloutSpec or a Campaign; layout: the controller layout (default: the campaign's);
     device: a Warp device string ('cuda:0', 'cpu'). The CPU engine of the same spec
     (``self.host``, a BatchRollout) supplies the initial states, the meters' set-up and
-    recordings.
+    recordings. After each run, ``last_timing`` splits its wall time (s): "start" (initial
+    states on the host, upload, forward), "device" (control steps, to the end of the device's
+    work), "host" (copies to the host, fall test and meters).
     """
 
     def __init__(self, spec: "RolloutSpec | object", layout: ReflexLayout | None = None, device: str = "cuda:0") -> None:
@@ -156,6 +160,7 @@ class WarpRollout:
                           f32(s.range0))
         self._worlds: _Worlds | None = None
         self._source = self._starts = None
+        self.last_timing: dict[str, float] = {}
 
     # ------------------------------------------------------------------ device arrays
     def release(self) -> None:
@@ -210,6 +215,7 @@ class WarpRollout:
         (samples,) s, the state at each measure sample.
         """
         wp, host, c, m = self.wp, self.host, self.campaign, self.model
+        t_start = time.perf_counter()
         sim, term = c.simulation, c.simulation.termination
         params = np.atleast_2d(np.asarray(params, dtype=float))
         n = params.shape[0]
@@ -243,6 +249,8 @@ class WarpRollout:
             d.time.zero_()
             d.ctrl.zero_()
             self.mjw.forward(self.mw, d)
+            wp.synchronize_device(self.device)
+            self.last_timing = {"start": time.perf_counter() - t_start, "device": 0.0, "host": 0.0}
             return self._loop(w, ids, offset, bool(gains.rectified), stop_when_all_dead, return_signals,
                               return_qpos, sim, term, m)
 
@@ -284,9 +292,15 @@ class WarpRollout:
         sig = ([], [], []) if return_signals else None
         traj, times = ([], []) if return_qpos else (None, None)
         t_now, steps_done = 0.0, 0
+        timing = self.last_timing
         for step in range(b.n_control):
+            t0 = time.perf_counter()
             self._control_step(w, int(offset), int(rectified), b.control_steps)
             steps_done = step + 1
+            if (step + 1) % every == 0 or step + 1 == b.n_control:
+                wp.synchronize_device(self.device)  # the device's work ends here, not in the copies below
+            t1 = time.perf_counter()
+            timing["device"] += t1 - t0
             if sig is not None:
                 for store, arr in zip(sig, (w.F, w.L, d.ctrl)):
                     store.append(arr.numpy().astype(float))
@@ -331,6 +345,7 @@ class WarpRollout:
                 with wp.ScopedDevice(self.device):
                     w.alive.assign(alive.astype(np.int32))
                     wp.launch(_kernels().park_fallen, dim=n, inputs=[w.alive, w.qpos0], outputs=[d.qpos, d.qvel])
+            timing["host"] += time.perf_counter() - t1
             if stop_when_all_dead and not alive.any():
                 break
         overflow = d.overflow.numpy()
