@@ -110,6 +110,35 @@ def check_supported(campaign, layout: ReflexLayout) -> None:
                           "warp does not apply simulation.motor_noise; use backend local or ray, or motor_noise: 0")
 
 
+@dataclass(frozen=True)
+class SampleLayout:
+    """Column blocks of one measure sample row (``warp_kernels.gather_sample``): name -> (start,
+    stop). qpos (nq), qvel (nv), act (na), ctrl (M), grf_z (4), actuator_length, _velocity,
+    _force (M each), com (3), hoof_pos (4 x 3), sphere_z (4 x S hoof spheres)."""
+
+    blocks: dict
+    width: int
+    spheres: tuple  # (4, S)
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, hoof_sphere_grid: np.ndarray) -> "SampleLayout":
+        sizes = [("qpos", model.nq), ("qvel", model.nv), ("act", model.na), ("ctrl", model.nu), ("grf_z", 4),
+                 ("actuator_length", model.nu), ("actuator_velocity", model.nu), ("actuator_force", model.nu),
+                 ("com", 3), ("hoof_pos", 12), ("sphere_z", hoof_sphere_grid.size)]
+        blocks, c = {}, 0
+        for name, size in sizes:
+            blocks[name] = (c, c + size)
+            c += size
+        return cls(blocks, c, hoof_sphere_grid.shape)
+
+    def split(self, rows: np.ndarray) -> dict:
+        """(N, width) float32 rows -> name -> float64 (N, ...) arrays (hoof_pos (N, 4, 3), sphere_z (N, 4, S))."""
+        out = {name: rows[:, a:b].astype(float) for name, (a, b) in self.blocks.items()}
+        out["hoof_pos"] = out["hoof_pos"].reshape(-1, 4, 3)
+        out["sphere_z"] = out["sphere_z"].reshape(-1, *self.spheres)
+        return out
+
+
 @dataclass
 class _Worlds:
     """Device arrays of one batch size n: the MuJoCo Warp data and the controller's arrays."""
@@ -124,6 +153,8 @@ class _Worlds:
     l0ref: object  # (n, K), or (1, 1) unused without a length offset
     alive: object  # (n,) int32, 1 = alive
     qpos0: object  # (n, nq) start pose a fallen world is parked at
+    stage: object  # (n, S) the last measure sample, on the device
+    landing: tuple  # two (n, S) host arrays (pinned on CUDA) the samples are copied into in turn
     graph: object = None  # the CUDA graph of one control step (CUDA only)
     graph_key: tuple = ()
 
@@ -158,6 +189,8 @@ class WarpRollout:
             f32 = lambda a: wp.array(np.asarray(a, dtype=np.float32), dtype=wp.float32)  # noqa: E731
             self._sens = (i32(s.frc_adr), i32(s.len_adr), f32(-1.0 / s.f0), f32(1.0 / s.l0), f32(s.lr0),
                           f32(s.range0))
+            self._gather_idx = (i32(host.grf_adr + 2), i32(host.hoof_body), i32(host.hoof_sphere_grid.reshape(-1)))
+        self.samples = SampleLayout.of(host.model, host.hoof_sphere_grid)
         self._worlds: _Worlds | None = None
         self._source = self._starts = None
         self.last_timing: dict[str, float] = {}
@@ -175,8 +208,11 @@ class WarpRollout:
             data = self.mjw.make_data(m, nworld=n, nconmax=CONTACTS_PER_WORLD,
                                       njmax=ROWS_PER_CONTACT * CONTACTS_PER_WORLD + m.njnt + m.ntendon)
             z = lambda *shape: wp.zeros(shape, dtype=wp.float32)  # noqa: E731
+            width = self.samples.width
+            landing = tuple(wp.zeros((n, width), dtype=wp.float32, device="cpu", pinned=self.device.is_cuda)
+                            for _ in range(2))
             self._worlds = _Worlds(n, data, z(n, m.nu), z(n, m.nu), z(n, m.nu), z(n, K), z(n, K), z(n, K),
-                                   wp.ones(n, dtype=wp.int32), z(n, m.nq))
+                                   wp.ones(n, dtype=wp.int32), z(n, m.nq), z(n, width), landing)
         return self._worlds
 
     def _control_step(self, w: _Worlds, length_offset: int, rectified: int, control_steps: int) -> None:
@@ -254,21 +290,36 @@ class WarpRollout:
             return self._loop(w, ids, offset, bool(gains.rectified), stop_when_all_dead, return_signals,
                               return_qpos, sim, term, m)
 
-    def _fields(self, d) -> dict:
-        """The fields the measures read, copied to the host as float64."""
-        b = self.host
-        out = {k: getattr(d, k).numpy().astype(float) for k in
-               ("qpos", "qvel", "act", "ctrl", "sensordata", "actuator_length", "actuator_velocity",
-                "actuator_force")}
-        out["com"] = d.subtree_com.numpy()[:, 0, :].astype(float)
-        out["hoof_pos"] = d.xpos.numpy()[:, b.hoof_body, :].astype(float)
-        out["sphere_z"] = d.geom_xpos.numpy()[:, b.hoof_sphere_grid, 2].astype(float)
-        return out
+    def _sample_to_host(self, w: _Worlds, slot: int):
+        """Gather the sample on the device and start its copy into landing[slot]; the event to
+        wait for before reading it (None on the CPU device, where the copy is done on return)."""
+        wp, d = self.wp, w.data
+        wp.launch(_kernels().gather_sample, dim=w.n,
+                  inputs=[d.qpos, d.qvel, d.act, d.ctrl, d.sensordata, d.actuator_length, d.actuator_velocity,
+                          d.actuator_force, d.subtree_com, d.xpos, d.geom_xpos, *self._gather_idx],
+                  outputs=[w.stage])
+        wp.copy(w.landing[slot], w.stage)
+        return wp.record_event() if self.device.is_cuda else None
+
+    def _read(self, w: _Worlds, slot: int, event) -> dict:
+        """The sample in landing[slot] (waiting for its copy) as float64 host arrays."""
+        if event is not None:
+            self.wp.synchronize_event(event)
+        return self.samples.split(w.landing[slot].numpy())
 
     def _loop(self, w: _Worlds, ids, offset, rectified, stop_when_all_dead, return_signals, return_qpos, sim,
               term, m) -> dict:
+        """The control steps and samples of one run (``run``).
+
+        The host works on sample j while the device runs the control steps up to sample j + 1:
+        sample j is gathered on the device and copied into a host buffer, the next control steps
+        are launched, and only then is sample j read and scored. The fall mask it yields reaches the
+        device one sample later than on the CPU engine; that only delays when a fallen world gets
+        ctrl 0 and is parked, and nothing of a world after its fall enters a measure.
+        """
         wp, b, c, d, n = self.wp, self.host, self.campaign, w.data, w.n
-        f = self._fields(d)
+        with wp.ScopedDevice(self.device):
+            f = self._read(w, 0, self._sample_to_host(w, 0))
         com0 = f["com"].copy()
         fall_z = term.min_com_height * (com0[:, 2] if term.height_reference == "initial" else b.stand_com_z)
         last_com = com0.copy()
@@ -282,80 +333,48 @@ class WarpRollout:
                            c.measures, self.spec.reference, ids, sim.dt, b.control_steps)
         meters = build_meters(info)
         controlled = [mt for mt in meters.values() if type(mt).control is not Meter.control]
-        speed_start = c.measures.speed_start
-        com_x_window, hoof_window = com0[:, 0].copy(), hoof0.copy()
-        window_open = speed_start <= 0
-        grf_z_adr = b.grf_adr + 2
-        time_alive, elapsed = np.zeros(n), 0.0
-        alive = np.ones(n, dtype=bool)
-        died_at = np.full(n, sim.duration)
+        state = {"window_open": c.measures.speed_start <= 0, "com_x_window": com0[:, 0].copy(),
+                 "hoof_window": hoof0.copy(), "last_com": last_com, "last_hoof": last_hoof, "elapsed": 0.0,
+                 "time_alive": np.zeros(n), "alive": np.ones(n, dtype=bool), "died_at": np.full(n, sim.duration)}
         sig = ([], [], []) if return_signals else None
         traj, times = ([], []) if return_qpos else (None, None)
-        t_now, steps_done = 0.0, 0
         timing = self.last_timing
-        for step in range(b.n_control):
-            t0 = time.perf_counter()
-            self._control_step(w, int(offset), int(rectified), b.control_steps)
-            steps_done = step + 1
-            if (step + 1) % every == 0 or step + 1 == b.n_control:
-                wp.synchronize_device(self.device)  # the device's work ends here, not in the copies below
-            t1 = time.perf_counter()
-            timing["device"] += t1 - t0
-            if sig is not None:
-                for store, arr in zip(sig, (w.F, w.L, d.ctrl)):
-                    store.append(arr.numpy().astype(float))
-            for meter in controlled:
-                meter.control(alive, control_dt, {})
-            t_now += b.control_steps * sim.dt
-            if (step + 1) % every and step + 1 < b.n_control:
-                continue
-            f = self._fields(d)
-            qpos, qvel, u = f["qpos"], f["qvel"], f["ctrl"]
-            force = -f["actuator_force"]
-            Ln = b.sensors.fibre_length(f["actuator_length"])
-            passive = muscle_passive_force(Ln, b.f0)
-            power = b.power(u, f["act"], Ln, f["actuator_velocity"], force, np.maximum(force - passive, 0.0))
-            tau = joint_limit_torque(qpos[:, b.limit_qadr], b.limit_lo, b.limit_hi)
-            com = f["com"]
-            ok = (np.isfinite(qpos).all(1) & (np.abs(qvel) < BLOWUP_VELOCITY).all(1)
-                  & (com[:, 2] >= fall_z) & (np.abs(qpos[:, b.pitch_adr]) <= term.max_pitch))
-            died_at[alive & ~ok] = t_now
-            newly_fallen = (alive & ~ok).any()
-            alive &= ok
-            hoof_pos = f["hoof_pos"]
-            hoof_x = hoof_pos[:, :, 0]
-            clearance = (f["sphere_z"] - b.hoof_sphere_radius).min(axis=2)
-            sample = Sample(t=t_now, dt=sample_dt, alive=alive, qpos=qpos, qvel=qvel, com=com, u=u,
-                            power=np.where(alive, power, 0.0), com_vx=np.where(alive, qvel[:, 0], 0.0),
-                            limit_torque=np.where(alive[:, None], tau, 0.0), grf_z=f["sensordata"][:, grf_z_adr],
-                            hoof_x=hoof_x, hoof_rel_x=hoof_x - com[:, :1], hoof_clearance=clearance,
-                            hoof_pos=hoof_pos)
-            for meter in meters.values():
-                meter.sample(sample)
-            if traj is not None:
-                traj.append(qpos.copy())
-                times.append(t_now)
-            time_alive += np.where(alive, sample_dt, 0.0)
-            elapsed += sample_dt
-            last_com = np.where(alive[:, None], com, last_com)
-            last_hoof = np.where(alive[:, None], hoof_x, last_hoof)
-            if not window_open and elapsed >= speed_start - 1e-9 * sample_dt:
-                com_x_window, hoof_window, window_open = last_com[:, 0].copy(), last_hoof.copy(), True
-            if newly_fallen:
-                with wp.ScopedDevice(self.device):
-                    w.alive.assign(alive.astype(np.int32))
-                    wp.launch(_kernels().park_fallen, dim=n, inputs=[w.alive, w.qpos0], outputs=[d.qpos, d.qvel])
-            timing["host"] += time.perf_counter() - t1
-            if stop_when_all_dead and not alive.any():
-                break
+        pending = None  # (slot, event, t) of the sample copied to the host and not yet scored
+        slot, steps_done, t_now = 0, 0, 0.0
+        t_loop = time.perf_counter()
+        with wp.ScopedDevice(self.device):
+            for step in range(b.n_control):
+                self._control_step(w, int(offset), int(rectified), b.control_steps)
+                steps_done = step + 1
+                if sig is not None:
+                    for store, arr in zip(sig, (w.F, w.L, d.ctrl)):
+                        store.append(arr.numpy().astype(float))
+                for meter in controlled:
+                    meter.control(state["alive"], control_dt, {})
+                t_now = (step + 1) * b.control_steps * sim.dt
+                if (step + 1) % every and step + 1 < b.n_control:
+                    continue
+                slot ^= 1
+                event = self._sample_to_host(w, slot)
+                if pending is not None:
+                    self._score(w, pending, meters, state, fall_z, sample_dt, term, traj, times, timing)
+                    if stop_when_all_dead and not state["alive"].any():
+                        pending = None  # every world fell by the sample before: this one is not needed
+                        break
+                pending = (slot, event, t_now)
+            if pending is not None:
+                self._score(w, pending, meters, state, fall_z, sample_dt, term, traj, times, timing)
+            wp.synchronize_device(self.device)
+        timing["device"] = time.perf_counter() - t_loop - timing["host"]
         overflow = d.overflow.numpy()
         if overflow.any():
             raise RuntimeError(f"MuJoCo Warp overflow (bitmask {int(np.bitwise_or.reduce(overflow))}) in "
                                f"{int((overflow != 0).sum())} of {n} worlds: more contacts or constraints than the "
                                f"{CONTACTS_PER_WORLD} contacts per world allocated")
-        time_simulated = np.where(alive, sim.duration, died_at)
-        end = RolloutEnd(sim.duration, time_alive, time_simulated, com0[:, 0], last_com[:, 0], com_x_window,
-                         hoof_window, last_hoof)
+        alive, time_alive = state["alive"], state["time_alive"]
+        time_simulated = np.where(alive, sim.duration, state["died_at"])
+        end = RolloutEnd(sim.duration, time_alive, time_simulated, com0[:, 0], state["last_com"][:, 0],
+                         state["com_x_window"], state["hoof_window"], state["last_hoof"])
         terms = {name: meter.finish(end) for name, meter in meters.items()}
         cost = combine(terms, c.measures.weights, n)
         terms["distance"] = end.distance
@@ -364,10 +383,56 @@ class WarpRollout:
         out = {"terms": terms, "cost": cost, "fell": ~alive, "time_simulated": time_simulated,
                "steps": steps_done * b.control_steps}
         if sig is not None:
-            out["F"], out["L"], out["ctrl"] = (np.stack(s, axis=1) for s in sig)
+            out["F"], out["L"], out["ctrl"] = (np.stack(x, axis=1) for x in sig)
         if traj is not None:
             out["qpos"], out["t"] = np.stack(traj, axis=1), np.array(times)
         return out
+
+    def _score(self, w: _Worlds, pending, meters, state, fall_z, sample_dt, term, traj, times, timing) -> None:
+        """Read one sample, apply the fall test and feed the meters (as ``BatchRollout.run``);
+        the new fall mask goes to the device and parks the worlds that fell."""
+        slot, event, t_now = pending
+        if event is not None:
+            self.wp.synchronize_event(event)  # the copy has landed (the device has gone on)
+        t0 = time.perf_counter()
+        f = self.samples.split(w.landing[slot].numpy())
+        b, alive = self.host, state["alive"]
+        qpos, qvel, u = f["qpos"], f["qvel"], f["ctrl"]
+        force = -f["actuator_force"]
+        Ln = b.sensors.fibre_length(f["actuator_length"])
+        passive = muscle_passive_force(Ln, b.f0)
+        power = b.power(u, f["act"], Ln, f["actuator_velocity"], force, np.maximum(force - passive, 0.0))
+        tau = joint_limit_torque(qpos[:, b.limit_qadr], b.limit_lo, b.limit_hi)
+        com = f["com"]
+        ok = (np.isfinite(qpos).all(1) & (np.abs(qvel) < BLOWUP_VELOCITY).all(1)
+              & (com[:, 2] >= fall_z) & (np.abs(qpos[:, b.pitch_adr]) <= term.max_pitch))
+        newly_fallen = alive & ~ok
+        state["died_at"][newly_fallen] = t_now
+        alive &= ok
+        hoof_pos = f["hoof_pos"]
+        hoof_x = hoof_pos[:, :, 0]
+        clearance = (f["sphere_z"] - b.hoof_sphere_radius).min(axis=2)
+        sample = Sample(t=t_now, dt=sample_dt, alive=alive, qpos=qpos, qvel=qvel, com=com, u=u,
+                        power=np.where(alive, power, 0.0), com_vx=np.where(alive, qvel[:, 0], 0.0),
+                        limit_torque=np.where(alive[:, None], tau, 0.0), grf_z=f["grf_z"],
+                        hoof_x=hoof_x, hoof_rel_x=hoof_x - com[:, :1], hoof_clearance=clearance, hoof_pos=hoof_pos)
+        for meter in meters.values():
+            meter.sample(sample)
+        if traj is not None:
+            traj.append(qpos.copy())
+            times.append(t_now)
+        state["time_alive"] += np.where(alive, sample_dt, 0.0)
+        state["elapsed"] += sample_dt
+        state["last_com"] = np.where(alive[:, None], com, state["last_com"])
+        state["last_hoof"] = np.where(alive[:, None], hoof_x, state["last_hoof"])
+        if not state["window_open"] and state["elapsed"] >= self.campaign.measures.speed_start - 1e-9 * sample_dt:
+            # the gait meter scores the samples after this one: measure distances from here
+            state["com_x_window"], state["hoof_window"] = state["last_com"][:, 0].copy(), state["last_hoof"].copy()
+            state["window_open"] = True
+        if newly_fallen.any():
+            w.alive.assign(alive.astype(np.int32))
+            self.wp.launch(_kernels().park_fallen, dim=w.n, inputs=[w.alive, w.qpos0], outputs=[w.data.qpos, w.data.qvel])
+        timing["host"] += time.perf_counter() - t0
 
 
 def _kernels():

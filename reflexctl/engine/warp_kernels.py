@@ -70,3 +70,55 @@ def park_fallen(alive: wp.array(dtype=wp.int32), qpos0: wp.array2d(dtype=wp.floa
         qpos[w, j] = qpos0[w, j]
     for j in range(qvel.shape[1]):
         qvel[w, j] = 0.0
+
+
+@wp.kernel
+def gather_sample(qpos: wp.array2d(dtype=wp.float32), qvel: wp.array2d(dtype=wp.float32),
+                  act: wp.array2d(dtype=wp.float32), ctrl: wp.array2d(dtype=wp.float32),
+                  sensordata: wp.array2d(dtype=wp.float32), actuator_length: wp.array2d(dtype=wp.float32),
+                  actuator_velocity: wp.array2d(dtype=wp.float32), actuator_force: wp.array2d(dtype=wp.float32),
+                  subtree_com: wp.array2d(dtype=wp.vec3), xpos: wp.array2d(dtype=wp.vec3),
+                  geom_xpos: wp.array2d(dtype=wp.vec3), grf_z_adr: wp.array(dtype=wp.int32),
+                  hoof_body: wp.array(dtype=wp.int32), hoof_sphere: wp.array(dtype=wp.int32),
+                  out: wp.array2d(dtype=wp.float32)):
+    """One world's measure sample as one row of out (N, S), in the column order of
+    ``warp_backend.SampleLayout``: qpos, qvel, act, ctrl, vertical GRF per limb, actuator length,
+    velocity and force, COM (3), hoof body positions (4 x 3), hoof sphere heights. Launch over (N,)."""
+    w = wp.tid()
+    c = int(0)
+    for j in range(qpos.shape[1]):
+        out[w, c] = qpos[w, j]
+        c += 1
+    for j in range(qvel.shape[1]):
+        out[w, c] = qvel[w, j]
+        c += 1
+    for j in range(act.shape[1]):
+        out[w, c] = act[w, j]
+        c += 1
+    for j in range(ctrl.shape[1]):
+        out[w, c] = ctrl[w, j]
+        c += 1
+    for j in range(grf_z_adr.shape[0]):
+        out[w, c] = sensordata[w, grf_z_adr[j]]
+        c += 1
+    for j in range(actuator_length.shape[1]):
+        out[w, c] = actuator_length[w, j]
+        c += 1
+    for j in range(actuator_velocity.shape[1]):
+        out[w, c] = actuator_velocity[w, j]
+        c += 1
+    for j in range(actuator_force.shape[1]):
+        out[w, c] = actuator_force[w, j]
+        c += 1
+    com = subtree_com[w, 0]
+    for k in range(3):
+        out[w, c] = com[k]
+        c += 1
+    for j in range(hoof_body.shape[0]):
+        p = xpos[w, hoof_body[j]]
+        for k in range(3):
+            out[w, c] = p[k]
+            c += 1
+    for j in range(hoof_sphere.shape[0]):
+        out[w, c] = geom_xpos[w, hoof_sphere[j]][2]
+        c += 1
