@@ -208,3 +208,14 @@ def test_bench_warp_table_has_the_cpu_engine_baseline(warp_cpu):
         assert r["x_realtime"] == pytest.approx(r["nworld"] * 0.05 / r["wall_s_per_generation"])
         assert r["speedup"] == pytest.approx(r["x_realtime"] / rows[0]["x_realtime"])
         assert 0 < r["start_s"] + r["device_s"] + r["host_s"] <= r["wall_s_per_generation"]
+
+
+@pytest.mark.slow
+def test_a_row_does_not_depend_on_its_batch_on_the_cpu_device(warp_cpu):
+    c, x = _gait(0.3)
+    params = _population(c, x, 4, spread=0.3)
+    warp = wb.WarpRollout(rollout_spec(c), device=warp_cpu)
+    a = warp.run(params)
+    assert np.array_equal(warp.run(params)["cost"], a["cost"])  # repeatable
+    assert np.array_equal(warp.run(params[::-1])["cost"][::-1], a["cost"])  # whatever the order
+    assert warp.run(params[2:3])["cost"][0] == a["cost"][2]  # and alone
