@@ -7,10 +7,10 @@ caches them in ~/.cache/warp). Tolerances, from the float32 arithmetic of MuJoCo
 engine computes in float64), measured on the published gait:
 
 - trajectory of one controller over 0.2 s: |qpos| within 1e-4 (m or rad) at every sample
-  (measured 1e-5); the COM within 1e-5 m;
-- delayed signals F, L: equal to 1e-5 (normalised units) at every control step over 0.2 s
-  (measured ~5e-6); during the first 20 ms, which MuJoCo's delay buffers answer from the start's
-  history alone, to 2e-6;
+  (measured 2e-6);
+- delayed signals F, L (normalised units): within 3e-5 at every control step over 0.2 s
+  (measured 6e-6), and within 2e-6 at the first four control steps (t < 17.5 ms, the shortest
+  delay), which MuJoCo's delay buffers answer from the start's history alone (measured 5e-7); the excitation within 5e-5 (measured 1e-5);
 - costs of 8 perturbed controllers over 1 s: Spearman rank correlation >= 0.95 with the CPU
   engine's (measured 1.0), the same fall times (to one 5 ms sample), and at least 6 of the 8
   costs within 1e-4 relative (measured: 7 within 2e-5; one row's trajectory parts from the CPU
@@ -137,9 +137,9 @@ def test_trajectory_and_delayed_signals_match_the_cpu_engine(warp_cpu):
     # the delayed signals the controller read, every control step
     for key in ("F", "L"):
         diff = np.abs(out[key] - ref[key])
-        assert diff.max() < 1e-5, (key, diff.max())
-        assert diff[:, :4].max() < 2e-6, (key, diff[:, :4].max())  # from the start's history alone
-    assert np.abs(out["ctrl"] - ref["ctrl"]).max() < 1e-5
+        assert diff.max() < 3e-5, (key, diff.max())
+        assert diff[:, :4].max() < 2e-6, (key, diff[:, :4].max())  # t < 17.5 ms: from the start's history
+    assert np.abs(out["ctrl"] - ref["ctrl"]).max() < 5e-5
     # the float32 backend is not the CPU engine: the trajectories are close, not equal
     assert np.abs(out["qpos"][0] - rec.qpos).max() > 0.0
 

@@ -8,22 +8,24 @@ sensor delays, the reflex law U = clip(C0 + KF F + KL L, 0, 1) is evaluated
 stepped ``control_dt / dt`` times. On CUDA the three are recorded once into a CUDA graph and
 replayed each control step.
 
-Measures: every measure sample (``engine.rollout.MEASURE_DT``) the fields the cost terms read
-(qpos, qvel, act, ctrl, sensordata, actuator length, velocity and force, COM, hoof and hoof
-sphere positions: about 350 numbers per world) are copied to the host, and the fall test and
-the cost terms' meters (``reflexctl.costs``, the same code as the CPU engine's) run there in
-float64 numpy. This keeps every cost term, present and future, identical in definition on both
-backends; the price is one device-to-host copy and one numpy pass per sample (at 8192 worlds
-about 11 MB and a few ms). The fall mask goes back to the device after each sample: a fallen
-world gets ctrl 0 and is parked at its start pose, at rest (``warp_kernels.park_fallen``), so it
-cannot blow up or pile up contacts while the others go on; its measures stop at the fall, as on
-the CPU engine. The run stops when every world has fallen.
+Measures: at every measure sample (``engine.rollout.MEASURE_DT``) a kernel gathers what the cost
+terms read (qpos, qvel, act, ctrl, vertical GRFs, actuator length, velocity and force, COM, hoof
+and hoof sphere positions: 323 numbers per world, ``SampleLayout``) into one row per world, which
+is copied to the host; the fall test and the cost terms' meters (``reflexctl.costs``, the CPU
+engine's own code) run there in float64 numpy. Every cost term, present and future, so has one
+definition on all backends; the price is a copy per sample (10.6 MB at 8192 worlds) and the
+host's numpy pass, which overlaps the device's work: the host scores sample j while the device
+runs on to sample j + 1. The fall mask then reaches the device one sample later than on the CPU
+engine: a fallen world gets ctrl 0 and is parked at its start pose, at rest
+(``warp_kernels.park_fallen``), so it cannot blow up or pile up contacts while the others go
+on. Nothing of a world after its fall enters a measure (its measures stop at the fall, as on
+the CPU engine), so the lag changes no result. The run stops when every world has fallen.
 
-Precision: MuJoCo Warp computes in float32 (the CPU engine in float64). One step agrees with
-MuJoCo's to ~1e-7 relative; a closed-loop trajectory drifts away from the CPU engine's as any
-chaotic rollout does under rounding (docs/gpu.md gives the measured tolerances). Costs are close
-to, not equal to, the CPU engine's, and a run on this backend is reproducible on the same device
-and nworld, not bit for bit across backends.
+Precision: MuJoCo Warp computes in float32 (the CPU engine in float64). After one step qpos
+agrees with MuJoCo's to ~1e-7 (qvel to ~1e-4); a closed-loop trajectory drifts away from the CPU
+engine's as any chaotic rollout does under rounding (docs/gpu.md gives the measured tolerances).
+Costs are close to, not equal to, the CPU engine's. On Warp's CPU device a row's result is
+repeatable and independent of the rows beside it (tested); on a GPU that is not yet checked.
 
 Not on the device: the initial state of each row (``engine.starts``, MuJoCo on the host, as the
 CPU engine does it) and recordings (``record=True`` is rolled out by the CPU engine, so a replay
