@@ -28,8 +28,9 @@ wall time spent simulating.
 Warp (``reflexctl bench --backend warp`` / :func:`warp_throughput`): for each nworld (default
 256, 1024, 4096, 8192), one generation of nworld rows rolled out as one MuJoCo Warp batch on
 ``--device``, every world the full duration; aggregate x real time (nworld x duration / wall)
-and the wall time per generation, split into start (initial states on the host), device
-(physics and reflex law) and host (copies, fall test and cost terms). The baseline in the same
+and the wall time per generation, split into start (initial states on the host), host (fall
+test and cost terms on the samples, overlapping the device on CUDA) and device (the rest:
+launching the control steps, waiting for the device and the copies). The baseline in the same
 run is the CPU engine at W workers (closed loop, full duration, as above) on ``cpu_rows`` rows:
 its x real time does not depend on the batch size (rows are independent), so its wall time per
 generation of nworld rows is nworld x duration / its x real time.

@@ -168,8 +168,9 @@ class WarpRollout:
     device: a Warp device string ('cuda:0', 'cpu'). The CPU engine of the same spec
     (``self.host``, a BatchRollout) supplies the initial states, the meters' set-up and
     recordings. After each run, ``last_timing`` splits its wall time (s): "start" (initial
-    states on the host, upload, forward), "device" (control steps, to the end of the device's
-    work), "host" (copies to the host, fall test and meters).
+    states on the host, upload, forward), "host" (scoring the samples: fall test and meters,
+    overlapping the device's work on CUDA) and "device" (the rest of the loop: launching the
+    control steps and waiting for the device and the copies).
     """
 
     def __init__(self, spec: "RolloutSpec | object", layout: ReflexLayout | None = None, device: str = "cuda:0") -> None:
