@@ -219,3 +219,27 @@ def test_a_row_does_not_depend_on_its_batch_on_the_cpu_device(warp_cpu):
     assert np.array_equal(warp.run(params)["cost"], a["cost"])  # repeatable
     assert np.array_equal(warp.run(params[::-1])["cost"][::-1], a["cost"])  # whatever the order
     assert warp.run(params[2:3])["cost"][0] == a["cost"][2]  # and alone
+
+
+@pytest.mark.slow
+def test_a_campaign_runs_on_the_warp_backend(warp_cpu, tmp_path):
+    import yaml
+
+    from reflexctl.optimize import run_campaign
+    from reflexctl.results import read_history
+
+    from conftest import make_campaign
+
+    c = make_campaign(simulation={"duration": 0.2, "initial_state": {"ground_contact": True}},
+                      optimizer={"population": 4, "max_generations": 2, "seed": 3, "robust_starts": 2}, workers=1,
+                      base_dir=tmp_path)
+    (local,) = run_campaign(c, out=tmp_path / "local", progress=False)
+    warp_c = c.with_value("execution.backend", "warp").with_value("execution.device", warp_cpu)
+    (warp,) = run_campaign(warp_c, out=tmp_path / "warp", progress=False)
+    assert yaml.safe_load((warp / "run.yaml").read_text())["backend"] == "warp"
+    a, b = read_history(local / "history.csv"), read_history(warp / "history.csv")
+    assert [r["generation"] for r in b] == [1, 2]
+    # the same CMA-ES draws scored in float32: costs close, not equal (a median 1.7e-4 apart when written)
+    for ra, rb in zip(a, b):
+        assert float(rb["best"]) == pytest.approx(float(ra["best"]), rel=1e-3)
+        assert float(rb["median"]) == pytest.approx(float(ra["median"]), rel=1e-3)
