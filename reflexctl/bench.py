@@ -447,7 +447,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--params", help="with --accuracy: perturb this parameter file instead of the defaults")
     p.add_argument("--accuracy-duration", type=float, default=2.0, help="with --accuracy: simulated s (default 2)")
     p.add_argument("--backend", help="compare execution backends instead (comma-separated, e.g. local,ray): "
-                                     "evaluations per second at the first --workers count, --duration s rollouts")
+                                     "evaluations per second at the first --workers count, --duration s rollouts; "
+                                     "warp: x real time per --nworld on --device, the CPU engine as the baseline")
     p.add_argument("--target", help="with --backend: population copies of this run folder's or parameter file's "
                                     "parameters, under its campaign (default: the default population)")
     p.add_argument("--generations", type=int, default=2, help="with --backend: timed evaluations (default 2)")

@@ -14,12 +14,16 @@ engine computes in float64), measured on the published gait:
 - costs of 8 perturbed controllers over 1 s: Spearman rank correlation >= 0.95 with the CPU
   engine's (measured 1.0), the same fall times (to one 5 ms sample), and at least 6 of the 8
   costs within 1e-4 relative (measured: 7 within 2e-5; one row's trajectory parts from the CPU
-  engine's and its discrete stepping term counts one step more, +14 % cost).
+  engine's and its discrete stepping term counts one step more, +14 % cost);
+- the reflex kernels on the same sensor values as the CPU law (length offsets none, free and
+  rectified): within 1e-5; 19D50M over 0.1 s: excitation within 5e-5 (measured 7e-7), costs
+  within 1e-4 (measured 2e-8).
 """
 
 import sys
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -243,3 +247,48 @@ def test_a_campaign_runs_on_the_warp_backend(warp_cpu, tmp_path):
     for ra, rb in zip(a, b):
         assert float(rb["best"]) == pytest.approx(float(ra["best"]), rel=1e-3)
         assert float(rb["median"]) == pytest.approx(float(ra["median"]), rel=1e-3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("offset", ["none", "free", "rectified"])
+def test_the_reflex_kernels_give_the_cpu_law(warp_cpu, offset):
+    from conftest import make_campaign
+
+    from reflexctl.controllers import SensorMap, build_controller
+
+    c = make_campaign(controller={"length_offset": offset}, simulation={"duration": 0.05})
+    layout = layout_from_campaign(c)
+    rng = np.random.default_rng(4)
+    params = layout.clip(layout.mean() + layout.std() * rng.standard_normal((6, layout.size)))
+    warp = wb.WarpRollout(c, device=warp_cpu)
+    # sensor values of a real start (its delay history read by a forward pass), +-10 % per row and sensor
+    base = warp.host.initial_state(params[0])
+    d = mujoco.MjData(warp.model)
+    d.qpos[:], d.qvel[:], d.act[:], d.history[:] = base["qpos"], base["qvel"], base["act"], base["history"]
+    mujoco.mj_forward(warp.model, d)
+    sensordata = d.sensordata[None, :] * (1.0 + 0.1 * rng.uniform(-1, 1, (6, warp.model.nsensordata)))
+    alive = np.array([True, True, True, True, True, False])
+    u = warp.excitation(params, sensordata, alive)
+    ctrl = build_controller(layout)
+    ctrl.reset(params)
+    F, L = SensorMap.from_model(warp.model).signals(sensordata)
+    ref = ctrl.excite(F, L, None)
+    assert np.abs(u[:5] - ref[:5]).max() < 1e-5
+    assert (u[5] == 0.0).all()
+    assert 0.05 < ref[:5].mean() < 0.95  # a law that is neither off nor saturated everywhere
+
+
+@pytest.mark.slow
+def test_the_unlocked_variant_matches_the_cpu_engine(warp_cpu):
+    from conftest import make_campaign
+
+    # not set down: ground_contact puts the lowest hoof sphere exactly on the floor, a contact
+    # float64 calls open (distance 1e-16) and float32 closed (-2e-7), and the rollouts part at once
+    c = make_campaign(model={"variant": "19D50M"}, simulation={"duration": 0.1, "initial_state": {"ground_contact": False}})
+    layout = layout_from_campaign(c)
+    rng = np.random.default_rng(2)
+    params = layout.clip(layout.mean() + layout.std() * rng.standard_normal((3, layout.size)))
+    out = wb.WarpRollout(c, device=warp_cpu).run(params, return_signals=True)
+    ref = BatchRollout(c).run(params, return_signals=True)
+    assert np.abs(out["ctrl"] - ref["ctrl"]).max() < 5e-5
+    np.testing.assert_allclose(out["cost"], ref["cost"], rtol=1e-4)

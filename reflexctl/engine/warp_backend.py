@@ -241,6 +241,43 @@ class WarpRollout:
             w.graph, w.graph_key = capture.graph, key
         wp.capture_launch(w.graph)
 
+    def _upload_gains(self, w: _Worlds, gains: SparseGains) -> bool:
+        """The rows' gains into the worlds' arrays (float32); whether they have length offsets."""
+        wp = self.wp
+        if self._source is None or len(gains.source) != self._source.shape[0]:
+            self._source = wp.array(gains.source.astype(np.int32), dtype=wp.int32)
+            self._starts = wp.array(np.append(gains.starts, len(gains.source)).astype(np.int32), dtype=wp.int32)
+        w.c0.assign(gains.c0.astype(np.float32))
+        w.kf.assign(gains.kf.astype(np.float32))
+        w.kl.assign(gains.kl.astype(np.float32))
+        if gains.l0ref is not None:
+            w.l0ref.assign(gains.l0ref.astype(np.float32))
+        return gains.l0ref is not None
+
+    def excitation(self, params: np.ndarray, sensordata: np.ndarray, alive: np.ndarray | None = None) -> np.ndarray:
+        """(N, M) excitation the device's reflex law gives (N, P) rows for sensordata (N,
+        nsensordata) (the delayed sensors as MuJoCo writes them); alive (N,) bool, default all:
+        a fallen row gets 0. The law alone, no physics step: for checks against the CPU law."""
+        wp = self.wp
+        params = np.atleast_2d(np.asarray(params, dtype=float))
+        n = params.shape[0]
+        sensordata = np.asarray(sensordata, dtype=float)
+        if sensordata.shape != (n, self.model.nsensordata):
+            raise ValueError(f"sensordata: expected ({n}, {self.model.nsensordata}), got {sensordata.shape}")
+        gains = SparseGains.from_dense(self.layout.gains(params, "stance"), self._mask)
+        w = self._allocate(n, len(gains.source))
+        d = w.data
+        with wp.ScopedDevice(self.device):
+            offset = self._upload_gains(w, gains)
+            w.alive.assign((np.ones(n, dtype=bool) if alive is None else np.asarray(alive, dtype=bool)).astype(np.int32))
+            d.sensordata.assign(sensordata.astype(np.float32))
+            wp.launch(_kernels().delayed_signals, dim=(n, self.model.nu), inputs=[d.sensordata, *self._sens],
+                      outputs=[w.F, w.L])
+            wp.launch(_kernels().reflex_excitation, dim=(n, self.model.nu),
+                      inputs=[w.F, w.L, w.c0, w.kf, w.kl, w.l0ref, self._source, self._starts, int(offset),
+                              int(gains.rectified), w.alive], outputs=[d.ctrl])
+            return d.ctrl.numpy().astype(float)
+
     # ------------------------------------------------------------------ rollout
     def run(self, params: np.ndarray, *, start_ids: np.ndarray | None = None, stop_when_all_dead: bool = True,
             return_signals: bool = False, return_qpos: bool = False) -> dict:
@@ -270,20 +307,12 @@ class WarpRollout:
         states = [host.initial_state(params[i], int(ids[i])) for i in range(n)]
         stack = lambda key: np.stack([s[key] for s in states])  # noqa: E731
         with wp.ScopedDevice(self.device):
-            if self._source is None or len(gains.source) != self._source.shape[0]:
-                self._source = wp.array(gains.source.astype(np.int32), dtype=wp.int32)
-                self._starts = wp.array(np.append(gains.starts, K).astype(np.int32), dtype=wp.int32)
+            offset = self._upload_gains(w, gains)
             self.mjw.reset_data(self.mw, d)
             for name, value in (("qpos", stack("qpos")), ("qvel", stack("qvel")), ("act", stack("act")),
                                 ("history", stack("history"))):
                 getattr(d, name).assign(value.astype(np.float32))
             w.qpos0.assign(stack("qpos").astype(np.float32))
-            w.c0.assign(gains.c0.astype(np.float32))
-            w.kf.assign(gains.kf.astype(np.float32))
-            w.kl.assign(gains.kl.astype(np.float32))
-            offset = gains.l0ref is not None
-            if offset:
-                w.l0ref.assign(gains.l0ref.astype(np.float32))
             w.alive.fill_(1)
             d.time.zero_()
             d.ctrl.zero_()
