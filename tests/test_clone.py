@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import falling_gait
 from reflexctl.config import ConfigError, load_campaign
 from reflexctl.controllers import layout_from_campaign, read_parameter_file
 from reflexctl.engine import BatchRollout
@@ -40,9 +41,10 @@ def test_a_campaign_cloned_from_the_teacher_starts_from_the_fit_and_says_so():
     assert not np.array_equal(sp.x0, teacher)  # the fit moved the teacher's own reflex gains
 
 
-def test_a_reference_that_falls_before_the_window_ends_is_refused():
+def test_a_reference_that_falls_before_the_window_ends_is_refused(tmp_path):
+    falling = falling_gait(tmp_path)  # falls within about 1 s
     c = load_campaign(RESULTS.parent / "gait_pipeline" / "track_w05.yaml")
-    c = c.with_value("controller.clone_from", {"reference": str(GAIT), "start": 1.0, "end": 45.0})  # falls at 42.7 s
+    c = c.with_value("controller.clone_from", {"reference": str(falling), "start": 0.2, "end": 5.0})
     with pytest.raises(ConfigError) as err:
         start_point(c, layout_from_campaign(c))
     assert err.value.errors[0][0] == "controller.clone_from.end" and "falls at" in str(err.value)

@@ -7,6 +7,8 @@ import numpy as np
 import pytest
 import yaml
 
+from conftest import falling_gait
+
 from reflexctl.config import ConfigError, campaign_from_dict
 from reflexctl.controllers import layout_from_campaign, read_parameter_file
 from reflexctl.engine import LocalEvaluator
@@ -20,7 +22,8 @@ TRACK = ROOT / "experiments" / "gait_pipeline" / "track_w05.yaml"
 
 def _tracking_campaign(duration=0.5, start_times=(1.0, 2.5), **tracking):
     d = load_campaign_file(TRACK).to_dict()
-    d["tracking"].update(reference=str(GAIT), start_times=list(start_times), **tracking)
+    d["tracking"].update(reference=str(GAIT), start_times=list(start_times))
+    d["tracking"].update(tracking)
     d["simulation"]["duration"] = duration
     d["controller"]["init_file"] = str(GAIT / "best.yaml")
     d["controller"]["clone_from"] = None
@@ -67,8 +70,8 @@ def test_a_start_time_must_fall_on_a_control_step_and_the_reference_must_exist()
     assert "measures.weights.tracking" in str(err.value)
 
 
-def test_a_reference_that_falls_before_the_last_window_ends_is_refused():
-    c = _tracking_campaign(duration=0.5, start_times=(1.0, 60.0))  # the gait lives ~42 s
+def test_a_reference_that_falls_before_the_last_window_ends_is_refused(tmp_path):
+    c = _tracking_campaign(duration=0.5, start_times=(0.1, 4.0), reference=str(falling_gait(tmp_path)))
     with pytest.raises(ConfigError, match="falls at") as err:
         rollout_spec(c)
     assert err.value.errors[0][0] == "tracking.reference"
