@@ -73,7 +73,7 @@ def warp_installed() -> bool:
     return importlib.util.find_spec("mujoco_warp") is not None and importlib.util.find_spec("warp") is not None
 
 
-def require_warp(device: str, campaign_name: str = "<campaign>"):
+def require_warp(device: str, campaign_name: str = "<campaign>") -> tuple:
     """The ``(warp, mujoco_warp, warp.Device)`` for ``device`` ('cpu', 'cuda', 'cuda:N').
 
     WarpUnavailable (naming execution.backend or execution.device) when the package is missing,
