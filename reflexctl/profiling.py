@@ -32,6 +32,7 @@ core; a run folder's or parameter file's controller, or the bench's default popu
 from __future__ import annotations
 
 import cProfile
+import math
 import os
 import pstats
 import subprocess
@@ -235,16 +236,19 @@ def _category(func: tuple[str, int, str]) -> str:
     return "loop (array work in run)"
 
 
-def loop_shares(campaign, layout, params: np.ndarray) -> dict[str, Any]:
-    """Closed loop vs bare physics of the same steps, and the profiled split of ``run`` (see the
-    module doc). Returns the rollout's output too (``out``) for the physics views."""
+def loop_shares(campaign, layout, params: np.ndarray, repeats: int = 2) -> dict[str, Any]:
+    """Closed loop vs bare physics of the same steps (the fastest of ``repeats`` runs of each),
+    and the profiled split of ``run`` (see the module doc). Returns the rollout's output too
+    (``out``) for the physics views."""
     rollout = BatchRollout(campaign, layout)
-    t0 = time.perf_counter()
-    out = rollout.run(params, stop_when_all_dead=False, return_ctrl=True)
-    closed = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    replay(rollout.model, out["state0"], out["ctrl"], rollout.control_steps)
-    bare = time.perf_counter() - t0
+    closed = bare = math.inf
+    for _ in range(repeats):  # the fastest of each: warm caches, the least interference
+        t0 = time.perf_counter()
+        out = rollout.run(params, stop_when_all_dead=False, return_ctrl=True)
+        closed = min(closed, time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        replay(rollout.model, out["state0"], out["ctrl"], rollout.control_steps)
+        bare = min(bare, time.perf_counter() - t0)
     prof = cProfile.Profile()
     prof.enable()
     rollout.run(params, stop_when_all_dead=False)
