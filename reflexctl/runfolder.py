@@ -148,7 +148,8 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
 
     Returns (metrics, recording, gait report): metrics has fell (bool), time_simulated (s),
     target_speed and mean_speed (m/s), mcot (J/(kg m)), cost, terms (cost term -> value, with
-    distance in m), missing_parameters and unused_parameters (counts of layout names absent from
+    distance in m), weighted_terms (term -> weight x value, for the campaign's non-zero weights: what
+    the cost is made of), missing_parameters and unused_parameters (counts of layout names absent from
     the file and file names absent from the layout) and, with a recording of more than two
     samples, the gait analysis' gait, strides, duty_factor, stride_length (m),
     stride_frequency (Hz) and froude. The recording and report are None without ``record``.
@@ -180,6 +181,7 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
         "fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
         "mean_speed": row["mean_speed"], "mcot": row["mcot"], "cost": row["cost"],
         "terms": {k: row[k] for k in (*results.TERM_NAMES, "distance") if k in row},
+        "weighted_terms": {k: float(w) * row[k] for k, w in c.measures.weights.items() if float(w) != 0.0 and k in row},
         "missing_parameters": len(missing), "unused_parameters": len(unused)}
     report = None
     rec = res.recordings[0] if record and res.recordings else None

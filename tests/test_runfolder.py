@@ -58,3 +58,19 @@ def test_campaign_for_output_accepts_files_that_do_not_exist_yet(tmp_path):
         load_campaign_file(tmp_path / "c.yaml")  # the loader needs both files to exist
     c, state = campaign_for_output(tmp_path / "c.yaml", keep_state=False)
     assert c.name == "later" and c.controller.init_file is None and state == tmp_path / "state.yaml"
+
+
+def test_evaluate_says_what_the_cost_is_made_of():
+    """weighted_terms: weight x value for each non-zero weight of the campaign; they add up to the cost."""
+    import os
+
+    from reflexctl.runfolder import evaluate_file
+
+    walk = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "experiments", "results",
+                        "walk_track87")
+    m, _, _ = evaluate_file(os.path.join(walk, "best.yaml"), os.path.join(walk, "campaign.yaml"), duration=0.6,
+                            record=False)
+    w = m["weighted_terms"]
+    assert set(w) == {"gait", "mcot", "joint_limit", "stepping", "alternation", "antiphase"}  # effort weighs 0
+    assert w["mcot"] == pytest.approx(0.1 * m["terms"]["mcot"])
+    assert sum(w.values()) == pytest.approx(m["cost"])
