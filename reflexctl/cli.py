@@ -372,9 +372,10 @@ def parser() -> argparse.ArgumentParser:
                 description="Run a campaign (every seed x sweep value) or a pipeline file (its stages in order, "
                             "each from the previous stage's best). Rerunning the same command continues it.")
     o.add_argument("campaign", help="campaign or pipeline YAML")
-    o.add_argument("--backend", choices=("local", "ray"),
+    o.add_argument("--backend", choices=("local", "ray", "warp"),
                    help="execution backend (overrides the campaign's execution.backend, default local: worker "
-                        "processes on this machine; ray: actors of a Ray cluster, see docs/cluster.md)")
+                        "processes on this machine; ray: actors of a Ray cluster, see docs/cluster.md; warp: one MuJoCo "
+                        "Warp batch per generation on execution.device, see docs/gpu.md)")
     o.add_argument("--address", help="with --backend ray: the cluster, 'auto' or host:port (overrides "
                                      "execution.address; default: a private Ray instance on this machine)")
     o.add_argument("--report", action="store_true", help="when done, score the (last) run and write its report")

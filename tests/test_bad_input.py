@@ -128,3 +128,16 @@ def test_a_result_replayed_on_another_build_of_its_model_says_so(tmp_path, capsy
     (run / "run.yaml").write_text(yaml.safe_dump(meta))
     assert main(["evaluate", str(run), "--duration", "0.6", "--json"]) == 0
     assert "another build of 17D50M" in capsys.readouterr().err
+
+
+def test_the_warp_backend_without_mujoco_warp_exits_2_before_writing(tmp_path, capsys):
+    """Without the gpu extra, a warp campaign stops with the field and the install line; no run folder."""
+    import importlib.util
+
+    if importlib.util.find_spec("mujoco_warp") is not None:
+        pytest.skip("mujoco_warp is installed here")
+    for sections, flags in (({"execution": {"backend": "warp"}}, []), ({}, ["--backend", "warp"])):
+        assert main(["optimize", str(_campaign(tmp_path, **sections)), *flags]) == 2
+        err = capsys.readouterr().err
+        assert "execution.backend" in err and "pip install -e '.[gpu]'" in err
+        assert not (tmp_path / "runs").exists()

@@ -93,7 +93,8 @@ class Campaign(Section):
     workers: Annotated[OptInteger, Range(1, 1024)] = Field(
         None, description="Worker processes for the rollouts; null: the number of CPUs.")
     execution: _Execution = Field(
-        None, description="Where the rollouts run: local worker processes or a Ray cluster (no effect on results).",
+        None, description="Where the rollouts run: local worker processes or a Ray cluster (the same results bit for "
+                          "bit), or a GPU through MuJoCo Warp (float32: docs/gpu.md).",
         json_schema_extra=_NOT_SWEPT)
     output: _Output = Field(
         "runs", description="Folder the runs are written to, relative to the campaign file's folder.")

@@ -150,6 +150,11 @@ class Optimization:
 
             self.workers = actor_count(ex.address, workers or ex.actors)
         else:
+            if self.backend == "warp":  # the package, the device and the controller, before any file is written
+                from ..engine.warp_backend import check_supported, require_warp  # noqa: PLC0415
+
+                require_warp(ex.device, campaign.name)
+                check_supported(campaign, self.layout)
             self.workers = workers or campaign.worker_count()
         self.progress = progress
         self.curriculum = curriculum_for(campaign)
