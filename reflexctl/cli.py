@@ -308,6 +308,21 @@ def cmd_filmstrip(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_compare(a: argparse.Namespace) -> int:
+    from .report.sweep import format_sweep, sweep_rows, write_sweep
+
+    _check(a, {"--duration": _duration_ok(a)})
+    for t in a.targets:
+        if not Path(t).exists():
+            a.parser.error(f"TARGET: {t} does not exist (a run folder or parameter file)")
+    rows = sweep_rows(a.targets, a.duration)
+    if a.out:
+        for path in write_sweep(rows, a.out):
+            print(f"wrote {path}", file=sys.stderr)
+    print(json.dumps(rows) if a.json else format_sweep(rows))
+    return 0
+
+
 def cmd_energy(a: argparse.Namespace) -> int:
     from .energy_audit import energy_audit, format_audit
 
@@ -356,7 +371,8 @@ def cmd_bench(rest: list[str]) -> int:
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay, "report": cmd_report,
     "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "publish": cmd_publish,
-    "filmstrip": cmd_filmstrip, "profile": cmd_profile, "energy": cmd_energy}
+    "filmstrip": cmd_filmstrip, "profile": cmd_profile, "energy": cmd_energy,
+    "compare": cmd_compare}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -458,6 +474,16 @@ def parser() -> argparse.ArgumentParser:
     fs.add_argument("--out", required=True, help="PNG to write")
     fs.add_argument("--every", type=float, default=0.25, help="s between frames (default 0.25)")
     fs.add_argument("--columns", type=int, default=4, help="frames a row (default 4)")
+    cp = command("compare", help="several results side by side against speed and horse data (a speed sweep)",
+                 description="Replay each TARGET (run folder, or parameter file with the default campaign) and "
+                             "tabulate gait class, stride length and frequency against the warmblood's, duty factors, "
+                             "fore-hind lag, MCOT and Froude number, sorted by speed; --out also writes sweep.md, "
+                             "sweep.json and sweep.png (stride, duty factor and MCOT against speed, with the "
+                             "warmblood line, the walk-run Froude band and the horse's cost of transport).")
+    cp.add_argument("targets", metavar="TARGET", nargs="+", help="run folders or parameter files")
+    cp.add_argument("--duration", type=float, help="simulated s of each replay (default: each campaign's)")
+    cp.add_argument("--out", help="folder for sweep.md, sweep.json and sweep.png")
+    cp.add_argument("--json", action="store_true", help="one JSON list instead of the table")
     en = command("energy", help="where a gait's energy goes: metabolic terms, muscle and limit-spring work, "
                                 "co-contraction per joint",
                  description="Replay TARGET and split its metabolic cost of transport into basal, activation, "
