@@ -7,9 +7,13 @@ simulation:
   duration: 2.0
   dt: 0.001
   control_dt: 0.005
+  motor_noise: 0.0
+  motor_noise_seed: 0
   initial_state:
     forward_speed: 0.0
     pitch: 0.0
+    perturb_speed_scale: 1.0
+    perturb_pitch: 0.0
     joint_offsets: {}
     ground_contact: false
     stance_at_rest: false
@@ -66,10 +70,10 @@ measures:
   speed_from: com
   speed_start: 0.0
 optimizer:
-  population: 16
+  population: 24
   diagonal: true
   sigma0: 0.7
-  max_generations: 80
+  max_generations: 200
   min_progress: 1.0e-05
   progress_window: 100
   target_fitness: null
@@ -87,6 +91,13 @@ optimizer:
   fade_below: null
   evaluate_mean: false
 workers: null
+execution:
+  backend: local
+  address: null
+  actors: null
+  task_timeout_s: null
+  retries: 2
+  device: cuda:0
 output: ../../../runs
 tracking:
   reference: ../walk_stand20_cfade17_s042
