@@ -75,6 +75,22 @@ def default_population(layout: ReflexLayout, n: int, seed: int = 0) -> np.ndarra
     return layout.clip(layout.mean() + layout.std() * rng.standard_normal((n, layout.size)))
 
 
+def workload(target: str | None = None, duration: float = 10.0, seed: int = 0):
+    """(campaign, layout, rows_of): rows_of(n) gives (n, P) copies of ``target``'s parameters (a
+    run folder or a parameter file, under its campaign) or, without a target, n rows of the default
+    population under the bench campaign; ``duration`` s rollouts."""
+    if target is not None:
+        from .runfolder import load_target  # noqa: PLC0415
+
+        path, c = load_target(target, duration=duration)
+        layout = layout_from_campaign(c)
+        x, _, _ = layout.from_dict(read_parameter_file(path))
+        return c, layout, lambda n: np.tile(x, (n, 1))
+    c = bench_campaign(duration=duration)
+    layout = layout_from_campaign(c)
+    return c, layout, lambda n: default_population(layout, n, seed)
+
+
 def replay(model: mujoco.MjModel, state0: np.ndarray, ctrl: np.ndarray, control_steps: int,
            chunk: int = 1000) -> np.ndarray:
     """Open-loop replay in C of a recorded ctrl sequence; returns the final qpos (n, nq).
@@ -196,17 +212,8 @@ def backend_throughput(backends=("local", "ray"), workers: int = 2, population: 
     from .engine.local import deal  # noqa: PLC0415
     from .optimize import rollout_spec  # noqa: PLC0415
 
-    if target is not None:
-        from .runfolder import load_target  # noqa: PLC0415
-
-        path, c = load_target(target, duration=duration)
-        layout = layout_from_campaign(c)
-        x, _, _ = layout.from_dict(read_parameter_file(path))
-        params = np.tile(x, (population, 1))
-    else:
-        c = bench_campaign(duration=duration)
-        layout = layout_from_campaign(c)
-        params = default_population(layout, population, seed)
+    c, layout, rows_of = workload(target, duration, seed)
+    params = rows_of(population)
     if address is not None:
         c = c.with_value("execution.address", address)
     spec = rollout_spec(c)
@@ -261,17 +268,7 @@ def warp_throughput(nworlds=WARP_NWORLDS, duration: float = 2.0, device: str = "
 
     require_warp(device)  # the package and the device, before any work
 
-    if target is not None:
-        from .runfolder import load_target  # noqa: PLC0415
-
-        path, c = load_target(target, duration=duration)
-        layout = layout_from_campaign(c)
-        x, _, _ = layout.from_dict(read_parameter_file(path))
-        rows_of = lambda n: np.tile(x, (n, 1))  # noqa: E731
-    else:
-        c = bench_campaign(duration=duration)
-        layout = layout_from_campaign(c)
-        rows_of = lambda n: default_population(layout, n, seed)  # noqa: E731
+    c, layout, rows_of = workload(target, duration, seed)
     cpu_rows = cpu_rows or 8 * workers
     base = _measure(c, layout, rows_of(cpu_rows), min(workers, cpu_rows))
     x_cpu = base["closed_loop_x_realtime"]

@@ -44,7 +44,8 @@ import mujoco
 import numpy as np
 
 from .bench import bench_campaign, default_population, replay, throughput
-from .controllers import layout_from_campaign, read_parameter_file
+from .bench import workload as bench_workload
+from .controllers import layout_from_campaign
 from .engine import BatchRollout, LocalEvaluator, build_model
 
 __all__ = ["format_wraps", "wrap_engagement", "wraps_view", "fixed_costs", "format_profile", "loop_shares", "physics_stages", "position_functions", "profile",
@@ -74,18 +75,9 @@ _NAME_CATEGORIES = {"hoof_floor_clearance": "measures", "initial_state": "start 
 
 
 def workload(target: str | None = None, duration: float = 2.0, population: int = 8, seed: int = 0):
-    """(campaign, layout, params (N, P)): copies of ``target``'s parameters (run folder or
-    parameter file, under its campaign) or the bench's default population; ``duration`` s."""
-    if target is not None:
-        from .runfolder import load_target  # noqa: PLC0415
-
-        path, c = load_target(target, duration=duration)
-        layout = layout_from_campaign(c)
-        x, _, _ = layout.from_dict(read_parameter_file(path))
-        return c, layout, np.tile(x, (population, 1))
-    c = bench_campaign(duration=duration)
-    layout = layout_from_campaign(c)
-    return c, layout, default_population(layout, population, seed)
+    """(campaign, layout, params (N, P)): ``bench.workload``'s rows, ``population`` of them."""
+    c, layout, rows_of = bench_workload(target, duration, seed)
+    return c, layout, rows_of(population)
 
 
 def _replayed_states(rollout: BatchRollout, out: dict, every: int = 20):
