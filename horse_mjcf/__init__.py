@@ -21,9 +21,19 @@ def model_path(variant: str = "17D50M") -> Path:
     return MODELS_DIR / f"horse_{check_variant(variant)}.xml"
 
 
-def spec(variant: str = "17D50M") -> mujoco.MjSpec:
-    """An editable MjSpec of a variant (parsed from the committed XML)."""
-    return mujoco.MjSpec.from_file(str(model_path(variant)))
+def spec(variant: str = "17D50M", drop_idle_wraps: bool = False) -> mujoco.MjSpec:
+    """An editable MjSpec of a variant (parsed from the committed XML). With ``drop_idle_wraps``,
+    the tendon paths leave out the wrapping cylinders listed in data/idle_wraps.yaml, which no
+    path wraps on anywhere in the joint ranges (see horse_mjcf.wraps): same lengths and moment
+    arms, fewer wrap tests per step."""
+    path = model_path(variant)
+    if not drop_idle_wraps:
+        return mujoco.MjSpec.from_file(str(path))
+    from .wraps import idle_wraps, xml_without_wraps
+
+    s = mujoco.MjSpec.from_string(xml_without_wraps(path.read_text(encoding="utf-8"), idle_wraps(variant)))
+    s.modelfiledir = str(path.parent)
+    return s
 
 
 def set_timestep(spec: mujoco.MjSpec, timestep: float, delay_scale: float = 1.0,

@@ -35,6 +35,12 @@ run is the CPU engine at W workers (closed loop, full duration, as above) on ``c
 its x real time does not depend on the batch size (rows are independent), so its wall time per
 generation of nworld rows is nworld x duration / its x real time.
 
+Settings (``reflexctl bench --setting K=V --setting K=V ...`` / :func:`settings_throughput`): the
+same rows under each campaign setting (e.g. ``model.drop_idle_wraps=false`` against ``true``, or
+``simulation.dt=0.002,simulation.control_dt=0.006``), measured in turn: closed-loop throughput,
+the speedup over the first setting, and how far each setting's gait measures (cost, mean speed,
+MCOT, falls) are from the first's, so that a faster setting is kept only when its gait holds.
+
 Accuracy (``reflexctl bench --accuracy`` / :func:`accuracy_study`): 8 fixed controllers for
 2 s at dt in {0.00025 (reference), 0.0005, 0.001, 0.002} s and control_dt in {dt, 0.002,
 0.005, 0.01} s (a control_dt is rounded to a whole number of steps, and skipped when
@@ -59,6 +65,7 @@ from .config import campaign_from_dict
 from .controllers import ReflexLayout, layout_from_campaign, read_parameter_file
 from .engine import BatchRollout, LocalEvaluator
 
+MEASURE_KEYS = ("mean_speed", "mcot", "time_simulated")  # gait measures compared across settings
 ACCURACY_DTS = (0.00025, 0.0005, 0.001, 0.002)  # s; the first is the reference
 ACCURACY_CONTROL_DTS = (None, 0.002, 0.005, 0.01)  # s; None = control_dt = dt
 _BARRIER_TIMEOUT = 900.0  # s, so that a crashed worker cannot hang the others forever
@@ -127,7 +134,9 @@ def _shard(campaign, layout: ReflexLayout, params: np.ndarray, barrier, conn) ->
         replay(worker.model, out["state0"], out["ctrl"], worker.control_steps)
         t3 = time.perf_counter()
         conn.send({"closed": (t0, t1), "limit": (t2, t3), "n": len(params),
-                   "steps": out["ctrl"].shape[1] * worker.control_steps})
+                   "steps": out["ctrl"].shape[1] * worker.control_steps,
+                   "measures": {"cost": out["cost"], "fell": out["fell"],
+                                **{k: out["terms"][k] for k in MEASURE_KEYS if k in out["terms"]}}})
     except BaseException as err:  # report, and let the parent raise
         barrier.abort()
         conn.send({"error": f"{type(err).__name__}: {err}"})
@@ -157,7 +166,8 @@ def _measure(campaign, layout: ReflexLayout, params: np.ndarray, workers: int) -
     sim_s = sum(r["n"] * r["steps"] for r in parts) * dt
     wall = {k: max(r[k][1] for r in parts) - min(r[k][0] for r in parts) for k in ("closed", "limit")}
     control_steps = max(1, int(round(campaign.simulation.control_dt / dt)))
-    return {"dt": dt, "control_dt": dt * control_steps, "workers": workers,
+    measures = {k: np.concatenate([r["measures"][k] for r in parts]) for k in parts[0]["measures"]}
+    return {"dt": dt, "control_dt": dt * control_steps, "workers": workers, "_measures": measures,
             "limit_sim_s_per_s": sim_s / wall["limit"] / workers,
             "closed_loop_sim_s_per_s": sim_s / wall["closed"] / workers,
             "ratio": wall["closed"] / wall["limit"],
@@ -189,6 +199,66 @@ def format_table(rows: list[dict]) -> str:
                    f"{r['limit_sim_s_per_s']:18.2f} {r['closed_loop_sim_s_per_s']:19.2f} {r['ratio']:6.3f} "
                    f"{r['limit_x_realtime']:10.2f} {r['closed_loop_x_realtime']:11.2f} "
                    f"{r['_wall_s']['limit']:12.2f} {r['_wall_s']['closed']:13.2f}")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------- settings
+def parse_setting(text: str) -> dict:
+    """``"key.path=value,key.path=value"`` -> {dotted key: value}; values are YAML scalars."""
+    import yaml  # noqa: PLC0415
+
+    out = {}
+    for item in (t.strip() for t in text.split(",")):
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ValueError(f"expected key.path=value, got {item!r}")
+        out[key.strip()] = yaml.safe_load(value)
+    return out
+
+
+def settings_throughput(settings: list[dict], target: str | None = None, duration: float = 10.0,
+                        population: int = 16, workers: int = 1, rounds: int = 2, seed: int = 0) -> list[dict]:
+    """The same rows (``target``'s parameters, or the default population) under each of ``settings``
+    (dotted campaign key -> value, applied together; ``{}`` = the campaign as it is), measured in
+    turn ``rounds`` times so that a drift of the machine's speed falls on every setting alike.
+    One row per setting: its best round's throughput (as ``throughput``), ``speedup`` (its
+    closed-loop sim-s/s over the first setting's) and the gait measures of its rows against the
+    first setting's: ``max_abs_dcost``, ``max_rel_dspeed``, ``max_rel_dmcot``, ``fell``
+    (rows that fell) and ``bit_equal`` (every measure identical). Raises ConfigError (naming
+    the key) for a setting the campaign refuses, before anything runs."""
+    base, layout, rows_of = workload(target, duration, seed)
+    campaigns = [base.with_values(st) for st in settings]
+    params = rows_of(population)
+    best: list[dict | None] = [None] * len(campaigns)
+    for _ in range(rounds):
+        for i, c in enumerate(campaigns):
+            r = _measure(c, layout, params, min(workers, population))
+            if best[i] is None or r["closed_loop_sim_s_per_s"] > best[i]["closed_loop_sim_s_per_s"]:
+                best[i] = r
+    ref = best[0]["_measures"]
+    out = []
+    for st, r in zip(settings, best):
+        m = r["_measures"]
+        rel = lambda k: float(np.max(np.abs(m[k] - ref[k]) / np.maximum(np.abs(ref[k]), 1e-12)))  # noqa: E731
+        out.append({"setting": ", ".join(f"{k}={v}" for k, v in st.items()) or "as the campaign",
+                    **{k: r[k] for k in ("dt", "control_dt", "workers", "limit_sim_s_per_s",
+                                         "closed_loop_sim_s_per_s", "ratio")},
+                    "speedup": r["closed_loop_sim_s_per_s"] / best[0]["closed_loop_sim_s_per_s"],
+                    "max_abs_dcost": float(np.max(np.abs(m["cost"] - ref["cost"]))),
+                    "max_rel_dspeed": rel("mean_speed"), "max_rel_dmcot": rel("mcot"),
+                    "fell": int(m["fell"].sum()),
+                    "bit_equal": all(np.array_equal(m[k], ref[k]) for k in ref)})
+    return out
+
+
+def format_settings(rows: list[dict]) -> str:
+    out = [f"{'setting':44s} {'dt ms':>5s} {'ctrl ms':>7s} {'closed sim-s/s/core':>19s} {'speedup':>7s} "
+           f"{'ratio':>6s} {'|dcost|':>8s} {'dspeed':>7s} {'dMCOT':>7s} {'fell':>4s} {'bit-equal':>9s}"]
+    for r in rows:
+        out.append(f"{r['setting'][:44]:44s} {1000 * r['dt']:5.3g} {1000 * r['control_dt']:7.3g} "
+                   f"{r['closed_loop_sim_s_per_s']:19.2f} {r['speedup']:7.3f} {r['ratio']:6.3f} "
+                   f"{r['max_abs_dcost']:8.2g} {100 * r['max_rel_dspeed']:6.2f}% {100 * r['max_rel_dmcot']:6.2f}% "
+                   f"{r['fell']:4d} {'yes' if r['bit_equal'] else 'no':>9s}")
     return "\n".join(out)
 
 
@@ -432,6 +502,35 @@ def _bench_warp(p: argparse.ArgumentParser, a: argparse.Namespace, backends: lis
     return 0
 
 
+def _bench_settings(p: argparse.ArgumentParser, a: argparse.Namespace) -> int:
+    from .config import ConfigError, format_errors  # noqa: PLC0415
+
+    if len(a.setting) < 2:
+        p.error("--setting: give at least two settings to compare (the first is the baseline)")
+    try:
+        settings = [parse_setting(t) for t in a.setting]
+    except ValueError as err:
+        p.error(f"--setting: {err}")
+    try:
+        w = int(a.workers.split(",")[0])
+    except ValueError:
+        p.error(f"--workers: expected an integer, got {a.workers!r}")
+    if w < 1 or a.population < 1 or a.duration <= 0 or a.rounds < 1:
+        p.error("--workers, --population, --duration and --rounds must be positive")
+    try:
+        rows = settings_throughput(settings, a.target, a.duration, a.population, w, a.rounds, a.seed)
+    except ConfigError as err:
+        print("reflexctl bench: --setting refused by the campaign:\n" + format_errors(err), file=sys.stderr)
+        return 2
+    if a.json:
+        print(json.dumps({"settings": rows}))
+    else:
+        print(f"{a.population} rollouts of {a.duration:g} s{' of ' + a.target if a.target else ''}, full duration, "
+              f"{w} worker(s), best of {a.rounds} round(s); differences against the first setting")
+        print(format_settings(rows))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="reflexctl bench", description=__doc__.split("\n\n")[0])
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
@@ -446,10 +545,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--backend", help="compare execution backends instead (comma-separated, e.g. local,ray): "
                                      "evaluations per second at the first --workers count, --duration s rollouts; "
                                      "warp: x real time per --nworld on --device, the CPU engine as the baseline")
-    p.add_argument("--target", help="with --backend: population copies of this run folder's or parameter file's "
+    p.add_argument("--target", help="with --backend or --setting: population copies of this run folder's or parameter file's "
                                     "parameters, under its campaign (default: the default population)")
     p.add_argument("--generations", type=int, default=2, help="with --backend: timed evaluations (default 2)")
-    p.add_argument("--rounds", type=int, default=1, help="with --backend: times the backends are run in turn")
+    p.add_argument("--rounds", type=int, default=1, help="with --backend or --setting: times the backends (settings) are run in turn")
     p.add_argument("--address", help="with --backend ray: the cluster (default: a private Ray on this machine)")
     p.add_argument("--nworld", default=",".join(map(str, WARP_NWORLDS)),
                    help="with --backend warp: comma-separated batch sizes (default 256,1024,4096,8192; smaller "
@@ -457,7 +556,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--device", default="cuda:0", help="with --backend warp: the Warp device (default cuda:0; cpu)")
     p.add_argument("--cpu-rows", type=int, help="with --backend warp: rows the CPU engine baseline rolls out "
                                                 "(default 8 per worker)")
+    p.add_argument("--setting", action="append", metavar="KEY=VALUE[,KEY=VALUE]",
+                   help="compare campaign settings instead (give it twice or more; the first is the baseline): "
+                        "the same rows under each, --rounds times in turn, at the first --workers count; "
+                        "throughput, speedup over the first, and the gait measures' differences")
     a = p.parse_args(sys.argv[1:] if argv is None else argv)
+    if a.setting is not None:
+        return _bench_settings(p, a)
     if a.backend is not None:
         backends = [b.strip() for b in a.backend.split(",") if b.strip()]
         from .engine import BACKENDS  # noqa: PLC0415

@@ -24,7 +24,9 @@ core; a run folder's or parameter file's controller, or the bench's default popu
 - ``wrap_engagement`` (``reflexctl profile --wraps``): per tendon and wrapping cylinder, the
   fraction of states in which the tendon's path actually wraps on it, over the workload's replay
   (every control step of row 0) and over random joint configurations within the joint ranges
-  widened by 10 % each side. A wrap that never engages costs tendon time and changes nothing.
+  widened by 10 % each side, on the model with every cylinder. A wrap that never engages costs
+  tendon time and changes nothing; those idle over the ranges widened by 25 % are dropped by
+  default (``model.drop_idle_wraps``, horse_mjcf.wraps).
 - ``workers``: closed-loop and bare-physics sim-s per wall-s per core at 1 and 2 workers
   (``bench.throughput``: the bench's default population at the workload's control step).
 """
@@ -42,6 +44,8 @@ from typing import Any
 
 import mujoco
 import numpy as np
+
+from horse_mjcf.wraps import engagement_counts, range_samples
 
 from .bench import bench_campaign, default_population, replay, throughput
 from .bench import workload as bench_workload
@@ -154,41 +158,13 @@ def position_functions(rollout: BatchRollout, out: dict, repeats: int = 20) -> l
     return [{"function": name, "us_per_call": total[name] / max(1, calls) * 1e6} for name, _ in POSITION_FUNCTIONS]
 
 
-def _engaged_counts(m: mujoco.MjModel, qpos: np.ndarray) -> dict[tuple[int, int], int]:
-    """(tendon id, cylinder geom id) -> number of the (K, nq) states in which the path wraps on it."""
-    d = mujoco.MjData(m)
-    counts = {}
-    for t in range(m.ntendon):
-        for j in range(m.tendon_adr[t], m.tendon_adr[t] + m.tendon_num[t]):
-            if m.wrap_type[j] == mujoco.mjtWrap.mjWRAP_CYLINDER:
-                counts[(t, int(m.wrap_objid[j]))] = 0
-    for q in qpos:
-        d.qpos[:] = q
-        mujoco.mj_kinematics(m, d)
-        mujoco.mj_comPos(m, d)
-        mujoco.mj_tendon(m, d)
-        obj = d.wrap_obj.reshape(-1)
-        for t in range(m.ntendon):
-            a = d.ten_wrapadr[t]
-            for g in set(obj[a: a + d.ten_wrapnum[t]].tolist()):
-                if g >= 0 and (t, g) in counts:
-                    counts[(t, g)] += 1
-    return counts
-
-
 def wrap_engagement(m: mujoco.MjModel, replay_qpos: np.ndarray, samples: int = 2000,
-                    seed: int = 0) -> list[dict[str, Any]]:
+                    seed: int = 0, margin: float = 0.1) -> list[dict[str, Any]]:
     """Per (tendon, cylinder): ``replay`` and ``ranges``, the fractions of the replay's (K, nq)
     states and of ``samples`` random configurations (every limited joint uniform in its range
-    widened by 10 % each side, the rest as in the replay's first state) in which it engages."""
-    rng = np.random.default_rng(seed)
-    qs = np.repeat(replay_qpos[:1], samples, axis=0)
-    for j in range(m.njnt):
-        if m.jnt_limited[j]:
-            lo, hi = m.jnt_range[j]
-            pad = 0.1 * (hi - lo)
-            qs[:, m.jnt_qposadr[j]] = rng.uniform(lo - pad, hi + pad, samples)
-    walk, wide = _engaged_counts(m, replay_qpos), _engaged_counts(m, qs)
+    widened by ``margin`` each side, the rest as in the replay's first state) in which it engages."""
+    qs = range_samples(m, replay_qpos[0], samples, margin, seed)
+    walk, wide = engagement_counts(m, replay_qpos), engagement_counts(m, qs)
     rows = [{"tendon": m.tendon(t).name, "wrap": m.geom(g).name, "replay": walk[(t, g)] / len(replay_qpos),
              "ranges": wide[(t, g)] / samples} for (t, g) in walk]
     return sorted(rows, key=lambda r: (r["ranges"], r["replay"], r["tendon"]))
@@ -198,7 +174,7 @@ def wraps_view(target: str | None, duration: float = 20.0, samples: int = 2000) 
     """wrap_engagement over ``target``'s replay (its first row, ``duration`` s, recorded), with
     mj_tendon's time per call on the replayed states."""
     c, layout, params = workload(target, duration, 1)
-    rollout = BatchRollout(c, layout)
+    rollout = BatchRollout(c.with_values({"model.drop_idle_wraps": False}), layout)  # every cylinder
     rec = rollout.run(params[:1], record=True)["recordings"][0]
     rows = wrap_engagement(rollout.model, rec.qpos, samples)
     return {"target": target, "duration": float(rec.time[-1]) if len(rec.time) else 0.0, "states": len(rec.qpos),

@@ -27,6 +27,13 @@ class ModelConfig(Section):
         description="Couple each hind stifle and hock by a passive tendon spring (the peroneus tertius / "
                     "superficial digital flexor link; joints.yaml reciprocal_*). Not in the study's model.",
     )
+    drop_idle_wraps: Flag = Field(
+        True,
+        description="Leave out of the tendon paths the wrapping cylinders that no path wraps on anywhere in the "
+                    "joint ranges widened by 25 % (horse_mjcf/data/idle_wraps.yaml, from python -m "
+                    "horse_mjcf.wraps). Tendon lengths and moment arms stay bit-equal, so this is the study's "
+                    "model; it only saves MuJoCo the wrap tests. false keeps every cylinder.",
+    )
     muscle_strength: Annotated[Number, Range(0.0, 10.0, lo_open=True)] = Field(
         1.0,
         description="Every muscle's maximum isometric force F0 (active and passive) times this factor "

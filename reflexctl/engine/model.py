@@ -16,9 +16,10 @@ LIMBS = horse_mjcf.LIMB_ORDER  # LH, LF, RF, RH
 
 
 def build_model(campaign) -> mujoco.MjModel:
-    """The campaign's horse variant (model section) with its time step (simulation.dt) and reflex
+    """The campaign's horse variant (model section: idle wrapping cylinders dropped unless
+    model.drop_idle_wraps is false) with its time step (simulation.dt) and reflex
     delays (controller.delay_scale, controller.delay_overrides)."""
-    spec = horse_mjcf.spec(campaign.model.variant)
+    spec = horse_mjcf.spec(campaign.model.variant, drop_idle_wraps=campaign.model.drop_idle_wraps)
     if campaign.model.reciprocal_apparatus:
         horse_mjcf.add_reciprocal_apparatus(spec)
     if campaign.model.muscle_strength != 1.0:
