@@ -153,12 +153,19 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
     the file and file names absent from the layout) and, with a recording of more than two
     samples, the gait analysis' gait, strides, duty_factor, stride_length (m),
     stride_frequency (Hz) and froude. The recording and report are None without ``record``.
+    Under a tracking campaign the controller is rolled out from each of the reference's starts and
+    scored as ``reflexctl optimize`` scores it (cost, terms and time_simulated the means over the
+    starts, fell if any start fell), with ``starts`` listing each start's cost, time_simulated and
+    fell; the recording and gait analysis are those of the first start.
     A file found at another feedforward scale than the campaign's is noted on stderr.
     Raises ParameterFileError (bad file, a value outside its bounds) or ConfigError."""
     from . import gait
     from .config import Campaign
     from .controllers import layout_from_campaign, read_parameter_file
-    from .engine import LocalEvaluator
+    import numpy as np
+
+    from .engine import EvaluationResult, LocalEvaluator
+    from .optimize.tracking import rollout_spec
 
     c = campaign if isinstance(campaign, Campaign) else load_campaign_file(campaign)
     if duration is not None:
@@ -174,8 +181,15 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
         print(f"note: {params_path} was found at feedforward_scale {found_at:g}; evaluating at "
               f"{c.controller.feedforward_scale:g}", file=sys.stderr)
     x, missing, unused = layout.from_dict(values)
-    with LocalEvaluator(c, layout, workers=1) as ev:
-        res = ev.evaluate(x[None], record=record)
+    spec = rollout_spec(c)
+    starts = len(spec.starts) if spec.starts is not None else 1
+    with LocalEvaluator(spec, layout, workers=1) as ev:
+        if starts > 1:  # a tracking campaign: one rollout per reference start, scored as optimize does
+            per = ev.evaluate(np.tile(x, (starts, 1)), record=record, start_ids=np.arange(starts))
+            res = EvaluationResult(per.cost.mean(keepdims=True), {k: v.mean(keepdims=True) for k, v in per.terms.items()},
+                                   per.fell.any(keepdims=True), per.time_simulated.mean(keepdims=True), per.recordings)
+        else:
+            res = ev.evaluate(x[None], record=record)
     row = res.row(0)
     metrics: dict[str, Any] = {
         "fell": row["fell"], "time_simulated": row["time_simulated"], "target_speed": c.measures.target_speed,
@@ -183,6 +197,9 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
         "terms": {k: row[k] for k in (*results.TERM_NAMES, "distance") if k in row},
         "weighted_terms": {k: float(w) * row[k] for k, w in c.measures.weights.items() if float(w) != 0.0 and k in row},
         "missing_parameters": len(missing), "unused_parameters": len(unused)}
+    if starts > 1:
+        metrics["starts"] = [{"cost": float(per.cost[i]), "time_simulated": float(per.time_simulated[i]),
+                              "fell": bool(per.fell[i])} for i in range(starts)]
     report = None
     rec = res.recordings[0] if record and res.recordings else None
     if rec is not None and len(rec.time) > 2:

@@ -141,3 +141,21 @@ def test_a_pipeline_can_start_at_a_later_stage_from_a_committed_best(tmp_path, c
     with pytest.raises(SystemExit):
         main(["optimize", str(tmp_path / "short.yaml"), "--from-stage", "2", "--init", str(GAIT / "best.yaml")])
     assert "--from-stage and --init are for a pipeline" in capsys.readouterr().err
+
+
+def test_evaluate_scores_a_tracking_campaign_from_every_start_as_optimize_does():
+    """``evaluate_file`` under a tracking campaign rolls the controller out from each reference
+    start: its cost is the mean of the starts' costs (the optimizer's score), and each start is listed."""
+    from reflexctl.optimize.starts import evaluate_robust
+    from reflexctl.runfolder import evaluate_file
+
+    c = _tracking_campaign()
+    metrics, rec, _ = evaluate_file(GAIT / "best.yaml", c, record=True, unknown_ok=True)
+    assert len(metrics["starts"]) == 2 and rec is not None
+    spec, lay = rollout_spec(c), layout_from_campaign(c)
+    x, _, _ = lay.from_dict(read_parameter_file(GAIT / "best.yaml"))
+    with LocalEvaluator(spec, lay, workers=1) as ev:
+        scored = evaluate_robust(ev, lay, x[None], np.zeros((2, lay.size)), np.arange(2))
+    assert metrics["cost"] == float(scored.cost[0])
+    assert metrics["cost"] == pytest.approx(np.mean([s["cost"] for s in metrics["starts"]]), rel=1e-12)
+    assert metrics["terms"]["tracking"] < 0.03

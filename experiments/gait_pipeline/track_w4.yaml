@@ -23,7 +23,7 @@ measures:
   weights: {tracking: 1.0, gait: 0.0, mcot: 0.0, joint_limit: 0.0, effort: 0.0}
 optimizer:
   population: 24
-  sigma0: 0.7
+  sigma0: 1.0   # the original chain's 4 s stage stepped at 1.0; at 0.7 it stalled at 0.67 (lives ~2.5 s of 4)
   diagonal: true
   max_generations: 150
   progress_window: 100
