@@ -128,7 +128,15 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         print(json.dumps(metrics, allow_nan=False, default=lambda v: None))
     else:
         for k, v in metrics.items():
-            print(f"{k:20s} {v}")
+            if k != "checks":
+                print(f"{k:20s} {v}")
+        for name, ch in metrics.get("checks", {}).items():
+            if name == "walk":
+                print(f"{'true walk':20s} {'yes' if ch else 'no'} (needs strides, both lags, duty_min, hind_grf_dip, "
+                      "swing_drag and hard_stop to pass)")
+            else:
+                value = "n/a" if ch["value"] is None else f"{ch['value']:.3g}"
+                print(f"check {name:14s} {value:>8s}  {'pass' if ch['pass'] else 'FAIL'}  ({ch['target']})")
     return 0
 
 

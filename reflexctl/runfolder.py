@@ -152,7 +152,10 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
     the cost is made of), missing_parameters and unused_parameters (counts of layout names absent from
     the file and file names absent from the layout) and, with a recording of more than two
     samples, the gait analysis' gait, strides, duty_factor, stride_length (m),
-    stride_frequency (Hz) and froude. The recording and report are None without ``record``.
+    stride_frequency (Hz) and froude, and ``checks``: the horse-gait checks of ``gait.checks``
+    (Hildebrand lags, duty factors, M-shaped hind GRF, toe drag, rigid joint stops, stride against the
+    warmblood's; ``checks["walk"]`` whether it is a true walk). The recording and report are None
+    without ``record``.
     Under a tracking campaign the controller is rolled out from each of the reference's starts and
     scored as ``reflexctl optimize`` scores it (cost, terms and time_simulated the means over the
     starts, fell if any start fell), with ``starts`` listing each start's cost, time_simulated and
@@ -164,7 +167,8 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
     from .controllers import layout_from_campaign, read_parameter_file
     import numpy as np
 
-    from .engine import EvaluationResult, LocalEvaluator
+    from .engine import EvaluationResult, LocalEvaluator, build_model
+    from .gait.checks import gait_checks, hard_stop_fractions, hoof_clearance, swing_drag_fractions
     from .optimize.tracking import rollout_spec
 
     c = campaign if isinstance(campaign, Campaign) else load_campaign_file(campaign)
@@ -208,4 +212,7 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
         g = report.to_dict()
         metrics.update(gait=g["gait"], strides=g["strides"], duty_factor=g["duty_factor"],
                        stride_length=g["stride_length"], stride_frequency=g["stride_frequency"], froude=g["froude"])
+        model = build_model(c)
+        metrics["checks"] = gait_checks(report, swing_drag_fractions(rec.time, hoof_clearance(model, rec.qpos), report),
+                                        hard_stop_fractions(model, rec.qpos))
     return metrics, rec, report

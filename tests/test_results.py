@@ -40,6 +40,12 @@ def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
     assert min(metrics["strides"].values()) >= 12
     assert metrics["gait"] not in ("irregular", None)
     assert metrics["terms"]["feedforward"] == 0.0
+    # ... and the horse-gait checks name what it is not: a true walk (lateral couplets, fore
+    # landing ~0.1 of a stride after its hind; a stride well short of a warmblood's)
+    checks = metrics["checks"]
+    assert checks["strides"]["pass"] and not checks["walk"]
+    assert checks["lag_left"]["value"] < 0.15 and checks["lag_right"]["value"] < 0.15
+    assert not checks["stride_length"]["pass"]
 
 
 def _hybrid_walks_20_s(name: str, scale: float, speed: tuple, strides: int) -> dict:
