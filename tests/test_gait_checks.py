@@ -84,3 +84,14 @@ def test_hard_stop_fraction_counts_samples_at_the_rigid_limit():
     f = hard_stop_fractions(m, q)
     assert f["r_wrist"] == 0.5 and f["l_wrist"] == 0.0
     assert all(m.jnt_type[m.joint(name).id] == mujoco.mjtJoint.mjJNT_HINGE for name in f)
+
+
+def test_the_report_section_lists_every_check_and_the_verdict():
+    from reflexctl.report import check_lines
+
+    report, _ = _report("walk")
+    checks = gait_checks(report, {limb: 0.0 for limb in ("LH", "LF", "RF", "RH")}, {"l_knee": 0.0})
+    text = "\n".join(check_lines(checks))
+    assert "not a true walk" in text and "| hind_grf_dip |" in text and "FAIL" in text
+    assert all(f"| {name} |" in text for name in checks if name != "walk")
+    assert check_lines(None) == []

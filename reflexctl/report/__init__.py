@@ -38,7 +38,7 @@ from .references import (GALLOP_FROUDE, HIP_HEIGHT, HORSE_GROSS_COT, STUDY_TOLT,
 
 __all__ = ["DPI", "FIGURES", "GALLOP_FROUDE", "HIP_HEIGHT", "HORSE_GROSS_COT", "LIMBS", "LIMB_COLORS",
            "NO_STRIDES", "STUDY_TOLT", "THOROUGHBRED_GALLOP", "TITLES", "WALK_RUN_FROUDE", "WARMBLOOD",
-           "LimbContacts", "all_contact_events", "band_position", "best_so_far", "campaign_weights",
+           "LimbContacts", "all_contact_events", "band_position", "check_lines", "best_so_far", "campaign_weights",
            "contact_events", "contact_time_fraction", "contact_window", "flexion_sign", "joint_angle_cycles",
            "left_limb_joints", "new_figure", "percent_difference", "plot_contacts", "plot_convergence",
            "plot_footfalls", "plot_grf", "plot_joint_angles", "plot_stride_vs_speed", "read_history",
@@ -188,6 +188,17 @@ def _make_figures(jobs: Mapping[str, Callable[[], Figure] | str], out_dir: Path)
     return lines
 
 
+def check_lines(checks: Mapping[str, Any] | None) -> list[str]:
+    """The report's "Horse-gait checks" section (``gait.checks``): one row per check; [] without checks."""
+    if not checks:
+        return []
+    rows = [[name, "n/a" if c["value"] is None else f"{c['value']:.3g}", c["target"], "pass" if c["pass"] else "FAIL"]
+            for name, c in checks.items() if name != "walk"]
+    verdict = "a true walk" if checks.get("walk") else "not a true walk"
+    return (["## Horse-gait checks", "", f"By the checks of `reflexctl/gait/checks.py` this gait is {verdict}.", ""]
+            + table(["check", "value", "target", "result"], rows) + [""])
+
+
 def write_report(
     run_dir: str | Path,
     recording: Recording | None,
@@ -239,6 +250,7 @@ def write_report(
     else:
         lines += ["## Comparison with horse data", "", f"_Skipped: {NO_STRIDES}: no stride length to compare._", ""]
     lines += contact_lines(recording, gait_report) + [""]
+    lines += check_lines(metrics.get("checks"))
     jobs = _figure_jobs(recording, gait_report, point, history_path, weights, hip_height)
     lines += _make_figures(jobs, out_dir)
 
