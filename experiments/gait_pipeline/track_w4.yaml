@@ -22,10 +22,12 @@ measures:
   speed_tolerance: 0.125
   weights: {tracking: 1.0, gait: 0.0, mcot: 0.0, joint_limit: 0.0, effort: 0.0}
 optimizer:
-  population: 24
-  sigma0: 1.0   # the original chain's 4 s stage stepped at 1.0; at 0.7 it stalled at 0.67 (lives ~2.5 s of 4)
+  # a population twice the others': with 24 (at sigma 0.7 or 1.0) this stage stalled at 0.67,
+  # its candidates living ~2.5 s of the 4 s windows
+  population: 48
+  sigma0: 1.0
   diagonal: true
-  max_generations: 150
+  max_generations: 100
   progress_window: 100
   seed: 8301
 output: ../../runs
