@@ -22,12 +22,10 @@ measures:
   speed_tolerance: 0.125
   weights: {tracking: 1.0, gait: 0.0, mcot: 0.0, joint_limit: 0.0, effort: 0.0}
 optimizer:
-  # a population twice the others': with 24 (at sigma 0.7 or 1.0) this stage stalled at 0.67,
-  # its candidates living ~2.5 s of the 4 s windows
-  population: 48
-  sigma0: 1.0
+  population: 24
+  sigma0: 1.0   # as the chain that found the published gait
   diagonal: true
-  max_generations: 100
+  max_generations: 150
   progress_window: 100
   seed: 8301
 output: ../../runs
