@@ -17,8 +17,9 @@ scenarios (``default_scenarios``) are the checks a published gait must pass:
 
 Gait measures per rollout come from ``runfolder.evaluate_file`` (the same as ``reflexctl
 evaluate``): mean speed (m/s), MCOT (J/(kg m)), gait class, stride length (m) and frequency
-(Hz), the mean duty factor of the hind and the fore limbs and the fewest steady strides of
-any limb. Rollouts run in ``workers`` processes, one rollout each.
+(Hz), the mean duty factor of the hind and the fore limbs, the fewest steady strides of
+any limb, and how many of the lived rollouts pass every walk check of ``gait.checks`` (true
+walks). Rollouts run in ``workers`` processes, one rollout each.
 """
 
 from __future__ import annotations
@@ -124,7 +125,8 @@ def _measures(m: dict[str, Any]) -> dict[str, Any]:
             "gait": m.get("gait"), "stride_length": _num(m.get("stride_length")),
             "stride_frequency": _num(m.get("stride_frequency")),
             "duty_hind": mean(("LH", "RH")), "duty_fore": mean(("LF", "RF")),
-            "min_strides": int(min(strides.values())) if strides else 0}
+            "min_strides": int(min(strides.values())) if strides else 0,
+            "true_walk": bool((m.get("checks") or {}).get("walk", False))}
 
 
 def _num(v) -> float:
@@ -142,6 +144,7 @@ def _row(s: Scenario, outs: list[dict[str, Any]]) -> ScenarioRow:
         meas[k] = float(np.mean(v)) if v else None
     gaits = Counter(o["gait"] for o in lived if o["gait"])
     meas["gait"] = gaits.most_common(1)[0][0] if gaits else None
+    meas["true_walks"] = sum(o["true_walk"] for o in lived)
     return ScenarioRow(s.name, s.note, len(outs), len(lived), [o["time_simulated"] for o in outs], meas)
 
 
@@ -185,7 +188,7 @@ def _fmt(v, spec: str) -> str:
 def markdown_table(rows: list[ScenarioRow]) -> str:
     """The rows as a Markdown table (measures are means over the rollouts that lived)."""
     head = ("| scenario | lived | shortest life s | gait | speed m/s | MCOT J/(kg m) | stride m | stride Hz "
-            "| duty hind | duty fore | strides (fewest limb) | note |")
+            "| duty hind | duty fore | strides (fewest limb) | true walks | note |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         m = r.measures
@@ -193,5 +196,5 @@ def markdown_table(rows: list[ScenarioRow]) -> str:
                      f"| {_fmt(m.get('mean_speed'), '.3f')} | {_fmt(m.get('mcot'), '.2f')} "
                      f"| {_fmt(m.get('stride_length'), '.3f')} | {_fmt(m.get('stride_frequency'), '.3f')} "
                      f"| {_fmt(m.get('duty_hind'), '.3f')} | {_fmt(m.get('duty_fore'), '.3f')} "
-                     f"| {_fmt(m.get('min_strides'), '.0f')} | {r.note} |")
+                     f"| {_fmt(m.get('min_strides'), '.0f')} | {m.get('true_walks', 0)}/{r.lived} | {r.note} |")
     return "\n".join(lines)

@@ -177,11 +177,13 @@ def test_table_has_one_row_per_check_and_writes_its_files_into_the_run(tmp_path,
     assert rows["speed x0.95"]["mean_speed"] < nominal < rows["speed x1.05"]["mean_speed"]
     assert rows["pitch +0.02"]["mean_speed"] != nominal
     assert "control step 6 ms" in rows["dt 2 ms"]["note"]
+    assert rows["nominal"]["true_walks"] == 0  # 0.6 s: too short for the strides a walk check needs
     assert out["mujoco"] and out["duration"] == 0.6
     written = json.loads((run / "robustness.json").read_text())
     assert [r["scenario"] for r in written["scenarios"]] == names
     md = (run / "robustness.md").read_text()
     assert md.startswith("# Robustness of walk_track87") and md.count("\n| ") == len(names) + 1
+    assert "| true walks |" in md and "| 0/1 |" in md
 
 
 @pytest.mark.parametrize("argv, message", [
