@@ -17,6 +17,7 @@ def test_rows_sorted_by_speed_with_reference_stride_and_files_written(tmp_path, 
     assert [os.path.basename(r["target"]) for r in rows] == ["stand_upright", "walk_track87"]  # slower first
     walk = rows[1]
     assert walk["lived"] and walk["duration"] == 3.0 and walk["mean_speed"] > 1.0
+    assert walk["true_walk"] is False  # lateral couplets, and 3 s gives too few strides anyway
     # the warmblood line through 1.84 m @ 1.53 m/s and 2.52 m @ 3.25 m/s, at the walk's own speed
     assert walk["warmblood_stride_length"] == pytest.approx(1.84 + (2.52 - 1.84) * (walk["mean_speed"] - 1.53) / 1.72)
     for f in ("sweep.md", "sweep.json", "sweep.png"):

@@ -4,7 +4,8 @@
 ``runfolder.evaluate_file`` and keeps, per result: target and mean speed (m/s), gait class,
 stride length (m) and frequency (Hz), the warmblood stride length at its speed (m), duty factor
 of the hind and fore limbs (means of the two sides), the fore-hind lag (Hildebrand's
-diagonality, cycles), MCOT (J/(kg m)), Froude number, and whether it lived the duration.
+diagonality, cycles), the hind GRF dip (BW) and whether every walk check passes (``gait.checks``),
+MCOT (J/(kg m)), Froude number, and whether it lived the duration.
 ``sweep_figure(rows)`` draws stride length, duty factor and MCOT against speed, with the
 warmblood stride line, the study's tölt, the walk-run Froude band (0.4-0.6) and the horse's
 gross cost of transport (references.py). ``write_sweep(rows, out)`` writes sweep.md, sweep.json
@@ -58,7 +59,9 @@ def sweep_rows(targets: Sequence[str], duration: float | None = None) -> list[di
             "lag_fore_hind": (None if report is None or not math.isfinite(report.phase_lag_fore_hind)
                               else float(report.phase_lag_fore_hind)),
             "mcot": float(m["mcot"]), "froude": m.get("froude"),
-            "min_strides": int(min(m["strides"].values())) if m.get("strides") else 0})
+            "min_strides": int(min(m["strides"].values())) if m.get("strides") else 0,
+            "true_walk": bool((m.get("checks") or {}).get("walk", False)),
+            "hind_grf_dip": ((m.get("checks") or {}).get("hind_grf_dip") or {}).get("value")})
     return sorted(rows, key=lambda r: r["mean_speed"])
 
 
@@ -69,14 +72,15 @@ def _fmt(v: Any, spec: str) -> str:
 def format_sweep(rows: Sequence[dict[str, Any]]) -> str:
     """The rows as a Markdown table."""
     head = ("| result | lived | target m/s | speed m/s | gait | stride m | warmblood m | stride Hz | duty hind "
-            "| duty fore | fore-hind lag | MCOT J/(kg m) | Froude | strides |")
+            "| duty fore | fore-hind lag | hind GRF dip BW | true walk | MCOT J/(kg m) | Froude | strides |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         out.append(f"| {r['target']} | {'yes' if r['lived'] else 'fell at %.2f s' % r['time_simulated']} "
                    f"| {r['target_speed']:.2f} | {r['mean_speed']:.3f} | {r['gait'] or '-'} "
                    f"| {_fmt(r['stride_length'], '.3f')} | {_fmt(r['warmblood_stride_length'], '.2f')} "
                    f"| {_fmt(r['stride_frequency'], '.3f')} | {_fmt(r['duty_hind'], '.3f')} "
-                   f"| {_fmt(r['duty_fore'], '.3f')} | {_fmt(r['lag_fore_hind'], '.3f')} | {r['mcot']:.2f} "
+                   f"| {_fmt(r['duty_fore'], '.3f')} | {_fmt(r['lag_fore_hind'], '.3f')} "
+                   f"| {_fmt(r['hind_grf_dip'], '.3f')} | {'yes' if r['true_walk'] else 'no'} | {r['mcot']:.2f} "
                    f"| {_fmt(r['froude'], '.3f')} | {r['min_strides']} |")
     return "\n".join(out)
 
