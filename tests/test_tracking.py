@@ -159,3 +159,41 @@ def test_evaluate_scores_a_tracking_campaign_from_every_start_as_optimize_does()
     assert metrics["cost"] == float(scored.cost[0])
     assert metrics["cost"] == pytest.approx(np.mean([s["cost"] for s in metrics["starts"]]), rel=1e-12)
     assert metrics["terms"]["tracking"] < 0.03
+
+
+def test_a_stage_with_several_seeds_goes_on_from_the_one_best_under_the_next_stage(tmp_path):
+    """Each seed runs into its own folder; the pipeline scores every seed's best under the next
+    stage's campaign, goes on from the lowest and says so in selection.yaml."""
+    from reflexctl.optimize import select_seed_run
+    from reflexctl.runfolder import evaluate_file
+
+    _stage(tmp_path, "short", 0.1, 1)
+    _stage(tmp_path, "long", 0.2, 2)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml", "seeds": [3, 4]},
+                                                                {"campaign": "long.yaml"}]}))
+    name, stages = load_pipeline(pipe, load_campaign_file)
+    assert [c.optimizer.seed for c in stages[0]] == [3, 4]
+    dirs = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)
+    first = dirs[0]
+    sel = yaml.safe_load((first / "selection.yaml").read_text())
+    assert set(sel["scores"]) == {"seed-3", "seed-4"} and sel["scored_under"] == "long"
+    for run in ("seed-3", "seed-4"):  # each score is that seed's best under the next campaign
+        m, _, _ = evaluate_file(first / run / "best.yaml", stages[1], record=False, unknown_ok=True)
+        assert sel["scores"][run] == m["cost"]
+    assert sel["chosen"] == min(sel["scores"], key=sel["scores"].get)
+    assert (first / "best.yaml").read_bytes() == (first / sel["chosen"] / "best.yaml").read_bytes()
+    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(first / "best.yaml")
+    chosen, scores = select_seed_run([first / "seed-3", first / "seed-4"], stages[1])
+    assert chosen.name == sel["chosen"] and scores == sel["scores"]
+
+
+@pytest.mark.parametrize("seeds", [[5], [5, 5], [1, "2"], "12", [-1, 2]])
+def test_bad_stage_seeds_are_named(tmp_path, seeds):
+    _stage(tmp_path, "ok", 0.1, 1)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "p", "stages": [{"campaign": "ok.yaml", "seeds": seeds}]}))
+    with pytest.raises(ConfigError) as err:
+        load_pipeline(pipe, load_campaign_file)
+    assert "stages[0].seeds" in str(err.value) and "two or more distinct integers" in str(err.value)

@@ -135,9 +135,10 @@ def is_pipeline(path: str | Path) -> bool:
 
 
 def load_pipeline(path: str | Path, load) -> tuple[str, list]:
-    """(name, [Campaign, ...]) of a pipeline file: ``name`` and ``stages``, a list of
-    ``{campaign: FILE}`` (relative to the pipeline file). ``load`` loads one campaign file
-    (raising ConfigError); a bad pipeline raises ConfigError naming the file and field."""
+    """(name, stages) of a pipeline file: ``name`` and ``stages``, a list of ``{campaign: FILE}``
+    (relative to the pipeline file), each loaded as a Campaign, or ``{campaign: FILE, seeds: [S, ...]}``,
+    loaded as a list of the campaign under each seed (see run_pipeline). ``load`` loads one campaign
+    file (raising ConfigError); a bad pipeline raises ConfigError naming the file and field."""
     from ..config import ConfigError  # noqa: PLC0415
 
     path = Path(path)
@@ -155,20 +156,46 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
         problems.append((k, "unknown key (known: name, stages, output)"))
     campaigns = []
     for i, st in enumerate(stages):
-        if not isinstance(st, dict) or set(st) != {"campaign"} or not isinstance(st["campaign"], str):
-            problems.append((f"stages[{i}]", "must be a mapping {campaign: FILE}"))
+        if (not isinstance(st, dict) or "campaign" not in st or not set(st) <= {"campaign", "seeds"}
+                or not isinstance(st["campaign"], str)):
+            problems.append((f"stages[{i}]", "must be a mapping {campaign: FILE} or {campaign: FILE, seeds: [S, ...]}"))
+            continue
+        seeds = st.get("seeds")
+        if seeds is not None and (not isinstance(seeds, list) or len(seeds) < 2 or len(set(map(repr, seeds))) != len(seeds)
+                                  or not all(type(v) is int and v >= 0 for v in seeds)):
+            problems.append((f"stages[{i}].seeds", f"must be a list of two or more distinct integers >= 0, got {seeds!r}"))
             continue
         file = (path.parent / st["campaign"]).resolve()
         if not file.is_file():
             problems.append((f"stages[{i}].campaign", f"no such file: {file}"))
             continue
         try:
-            campaigns.append(load(file))
+            c = load(file)
         except ConfigError as err:
             problems.extend((f"stages[{i}].campaign ({err.file}) {key}", why) for key, why in err.errors)
+            continue
+        campaigns.append(c if seeds is None else [c.with_value("optimizer.seed", s) for s in seeds])
     if problems:
         raise ConfigError(str(path), problems[0][0], problems[0][1], *problems[1:])
     return name, campaigns
+
+
+def _stage_campaign(stage):
+    return stage[0] if isinstance(stage, list) else stage
+
+
+def select_seed_run(runs: list[Path], next_campaign) -> tuple[Path, dict[str, float]]:
+    """The run (folder) of a several-seed stage to go on from: the one whose best scores lowest
+    under ``next_campaign`` (the next stage's objective: what a stage's result is for), or with no
+    next stage under its own campaign. Returns it and each run's score (folder name -> cost)."""
+    from ..runfolder import evaluate_file  # noqa: PLC0415
+
+    scores = {}
+    for run in runs:
+        campaign = next_campaign if next_campaign is not None else run / "campaign.yaml"
+        metrics, _, _ = evaluate_file(run / "best.yaml", campaign, record=False, unknown_ok=True)
+        scores[run.name] = float(metrics["cost"])
+    return min(runs, key=lambda r: scores[r.name]), scores
 
 
 def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None = None, progress: bool = True,
@@ -176,25 +203,51 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
     """Run the stages in order under out/name/, each from the previous stage's best; returns the
     stage folders run so far. ``first_stage`` K > 1 starts at stage K (1-based) from ``init``, a
     parameter file such as a committed best of stage K - 1: a pipeline longer than one sitting is
-    carried across machines or sessions by its stage bests, which are small text files."""
+    carried across machines or sessions by its stage bests, which are small text files.
+
+    A stage given as a list of campaigns (a pipeline stage with ``seeds``) runs once per campaign
+    into ``0N_<name>/seed-<S>/``; the pipeline goes on from the run whose best scores lowest under
+    the next stage's campaign (``select_seed_run``), copied (best.yaml, campaign.yaml) to
+    ``0N_<name>/`` with every
+    run's score in ``0N_<name>/selection.yaml``. A stage's own best can sit in a basin the next,
+    longer window does not leave; scored on that window, the seeds say which one carries over."""
+    from .. import results  # noqa: PLC0415
+
     if not 1 <= first_stage <= len(campaigns):
         raise ValueError(f"first_stage must be in [1, {len(campaigns)}], got {first_stage}")
     if (first_stage > 1) != (init is not None):
         raise ValueError("a pipeline started after its first stage needs the parameter file to start from, and only then")
     dirs, previous = [], None if init is None else Path(init)
-    for i, c in enumerate(campaigns):
+    for i, stage in enumerate(campaigns):
         if i + 1 < first_stage:
             continue
-        if previous is not None:
-            c = c.with_value("controller.init_file", str(previous)).with_value("controller.init_use", "best")
-        run_dir = Path(out) / name / f"{i + 1:02d}_{c.name}"
-        opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
-        _announce(opt, f"{name} stage {i + 1}/{len(campaigns)} ({c.name})")
-        st = run_to(opt)
-        dirs.append(run_dir)
-        if stop_requested():
-            break
-        print(f"{name} stage {i + 1}/{len(campaigns)} ({c.name}): {st.stop or 'stopped'} after {st.generation} "
-              f"generations, best {st.best_cost:.4g}", file=sys.stderr)
-        previous = run_dir / "best.yaml"
+        runs = stage if isinstance(stage, list) else [stage]
+        stage_dir = Path(out) / name / f"{i + 1:02d}_{runs[0].name}"
+        done = []
+        for c in runs:
+            if previous is not None:
+                c = c.with_value("controller.init_file", str(previous)).with_value("controller.init_use", "best")
+            run_dir = stage_dir / f"seed-{c.optimizer.seed}" if len(runs) > 1 else stage_dir
+            label = f"{name} stage {i + 1}/{len(campaigns)} ({c.name}{', seed %d' % c.optimizer.seed if len(runs) > 1 else ''})"
+            opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
+            _announce(opt, label)
+            st = run_to(opt)
+            if stop_requested():
+                return dirs + [run_dir]
+            print(f"{label}: {st.stop or 'stopped'} after {st.generation} generations, best {st.best_cost:.4g}",
+                  file=sys.stderr)
+            done.append(run_dir)
+        if len(runs) > 1:
+            nxt = _stage_campaign(campaigns[i + 1]) if i + 1 < len(campaigns) else None
+            chosen, scores = select_seed_run(done, nxt)
+            for f in ("best.yaml", "campaign.yaml"):  # the stage folder then evaluates as its chosen run
+                results.atomic_write(stage_dir / f, (chosen / f).read_bytes())
+            results.write_yaml(stage_dir / "selection.yaml", {
+                "scored_under": nxt.name if nxt is not None else "each run's own campaign",
+                "scores": scores, "chosen": chosen.name})
+            print(f"{name} stage {i + 1}: going on from {chosen.name} "
+                  f"({', '.join(f'{k} {v:.4g}' for k, v in scores.items())} under "
+                  f"{nxt.name if nxt is not None else 'their own campaign'})", file=sys.stderr)
+        dirs.append(stage_dir)
+        previous = stage_dir / "best.yaml"
     return dirs
