@@ -91,7 +91,7 @@ def cmd_optimize(a: argparse.Namespace) -> int:
             a.parser.error("--from-stage K > 1 and --init PARAMS go together (stage K starts from PARAMS)")
         if a.init is not None and not Path(a.init).is_file():
             raise InputError(f"--init {a.init}: no such parameter file")
-        stages = [[execution(c) for c in st] if isinstance(st, list) else execution(st) for st in stages]
+        stages = [st.map(execution) if isinstance(st, list) else execution(st) for st in stages]
         first = stages[0][0] if isinstance(stages[0], list) else stages[0]
         out = Path(a.out) if a.out else first.output
         dirs = run_pipeline(name, stages, out=out, workers=a.workers, progress=not a.quiet,

@@ -161,32 +161,32 @@ def test_evaluate_scores_a_tracking_campaign_from_every_start_as_optimize_does()
     assert metrics["terms"]["tracking"] < 0.03
 
 
-def test_a_stage_with_several_seeds_goes_on_from_the_one_best_under_the_next_stage(tmp_path):
-    """Each seed runs into its own folder; the pipeline scores every seed's best under the next
-    stage's campaign, goes on from the lowest and says so in selection.yaml."""
-    from reflexctl.optimize import select_seed_run
-    from reflexctl.runfolder import evaluate_file
-
+def test_a_stage_with_several_seeds_goes_on_from_the_seed_whose_trial_of_the_next_stage_went_best(tmp_path):
+    """Each seed runs into its own folder; the next stage is tried from each seed's best for a
+    few generations, and the trial with the lowest best goes on as the next stage."""
     _stage(tmp_path, "short", 0.1, 1)
     _stage(tmp_path, "long", 0.2, 2)
+    d = yaml.safe_load((tmp_path / "long.yaml").read_text())
+    d["optimizer"]["max_generations"] = 3
+    (tmp_path / "long.yaml").write_text(yaml.safe_dump(d))
     pipe = tmp_path / "pipe.yaml"
-    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml", "seeds": [3, 4]},
+    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml", "seeds": [3, 4], "trial": 1},
                                                                 {"campaign": "long.yaml"}]}))
     name, stages = load_pipeline(pipe, load_campaign_file)
-    assert [c.optimizer.seed for c in stages[0]] == [3, 4]
+    assert [c.optimizer.seed for c in stages[0]] == [3, 4] and stages[0].trial == 1
     dirs = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)
-    first = dirs[0]
+    first = tmp_path / "out" / "pipe" / "01_short"
     sel = yaml.safe_load((first / "selection.yaml").read_text())
-    assert set(sel["scores"]) == {"seed-3", "seed-4"} and sel["scored_under"] == "long"
-    for run in ("seed-3", "seed-4"):  # each score is that seed's best under the next campaign
-        m, _, _ = evaluate_file(first / run / "best.yaml", stages[1], record=False, unknown_ok=True)
-        assert sel["scores"][run] == m["cost"]
-    assert sel["chosen"] == min(sel["scores"], key=sel["scores"].get)
+    trials = {s: tmp_path / "out" / "pipe" / "02_long" / f"from-{s}" for s in ("seed-3", "seed-4")}
+    assert set(sel["best_cost"]) == set(trials) and sel["scored_by"] == "long after 1 generations"
+    assert sel["chosen"] == min(sel["best_cost"], key=sel["best_cost"].get)
+    assert dirs == [first, trials[sel["chosen"]]]
     assert (first / "best.yaml").read_bytes() == (first / sel["chosen"] / "best.yaml").read_bytes()
-    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
-    assert second["controller"]["init_file"] == str(first / "best.yaml")
-    chosen, scores = select_seed_run([first / "seed-3", first / "seed-4"], stages[1])
-    assert chosen.name == sel["chosen"] and scores == sel["scores"]
+    chosen_hist = (trials[sel["chosen"]] / "history.csv").read_text().strip().splitlines()
+    other = next(t for s, t in trials.items() if s != sel["chosen"])
+    assert len(chosen_hist) == 1 + 3 and len((other / "history.csv").read_text().strip().splitlines()) == 1 + 1
+    again = run_pipeline(name, stages, out=tmp_path / "out", workers=1, progress=False)
+    assert again == dirs and (trials[sel["chosen"]] / "history.csv").read_text().strip().splitlines() == chosen_hist
 
 
 @pytest.mark.parametrize("seeds", [[5], [5, 5], [1, "2"], "12", [-1, 2]])
@@ -197,3 +197,21 @@ def test_bad_stage_seeds_are_named(tmp_path, seeds):
     with pytest.raises(ConfigError) as err:
         load_pipeline(pipe, load_campaign_file)
     assert "stages[0].seeds" in str(err.value) and "two or more distinct integers" in str(err.value)
+
+
+@pytest.mark.parametrize("stage", [{"campaign": "ok.yaml", "trial": 5}, {"campaign": "ok.yaml", "seeds": [1, 2], "trial": 0}])
+def test_a_trial_needs_seeds_and_a_positive_count(tmp_path, stage):
+    _stage(tmp_path, "ok", 0.1, 1)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "p", "stages": [stage]}))
+    with pytest.raises(ConfigError, match=r"stages\[0\]\.trial"):
+        load_pipeline(pipe, load_campaign_file)
+
+
+def test_a_stage_with_seeds_cannot_follow_one(tmp_path):
+    _stage(tmp_path, "ok", 0.1, 1)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "p", "stages": [{"campaign": "ok.yaml", "seeds": [1, 2]},
+                                                             {"campaign": "ok.yaml", "seeds": [3, 4]}]}))
+    with pytest.raises(ConfigError, match=r"stages\[1\]\.seeds"):
+        load_pipeline(pipe, load_campaign_file)

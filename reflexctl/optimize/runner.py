@@ -136,8 +136,9 @@ def is_pipeline(path: str | Path) -> bool:
 
 def load_pipeline(path: str | Path, load) -> tuple[str, list]:
     """(name, stages) of a pipeline file: ``name`` and ``stages``, a list of ``{campaign: FILE}``
-    (relative to the pipeline file), each loaded as a Campaign, or ``{campaign: FILE, seeds: [S, ...]}``,
-    loaded as a list of the campaign under each seed (see run_pipeline). ``load`` loads one campaign
+    (relative to the pipeline file), each loaded as a Campaign, or ``{campaign: FILE, seeds: [S, ...],
+    trial: G}`` (trial optional, default TRIAL_GENERATIONS), loaded as a SeededStage: the campaign
+    under each seed (see run_pipeline). ``load`` loads one campaign
     file (raising ConfigError); a bad pipeline raises ConfigError naming the file and field."""
     from ..config import ConfigError  # noqa: PLC0415
 
@@ -156,11 +157,17 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
         problems.append((k, "unknown key (known: name, stages, output)"))
     campaigns = []
     for i, st in enumerate(stages):
-        if (not isinstance(st, dict) or "campaign" not in st or not set(st) <= {"campaign", "seeds"}
+        if (not isinstance(st, dict) or "campaign" not in st or not set(st) <= {"campaign", "seeds", "trial"}
                 or not isinstance(st["campaign"], str)):
-            problems.append((f"stages[{i}]", "must be a mapping {campaign: FILE} or {campaign: FILE, seeds: [S, ...]}"))
+            problems.append((f"stages[{i}]", "must be a mapping {campaign: FILE} or {campaign: FILE, seeds: [S, ...], "
+                                             "trial: G}"))
             continue
         seeds = st.get("seeds")
+        trial = st.get("trial", TRIAL_GENERATIONS)
+        if "trial" in st and (seeds is None or type(trial) is not int or trial < 1):
+            problems.append((f"stages[{i}].trial", f"generations of the next stage that choose among this stage's "
+                                                   f"seeds: an integer >= 1 beside seeds, got {trial!r}"))
+            continue
         if seeds is not None and (not isinstance(seeds, list) or len(seeds) < 2 or len(set(map(repr, seeds))) != len(seeds)
                                   or not all(type(v) is int and v >= 0 for v in seeds)):
             problems.append((f"stages[{i}].seeds", f"must be a list of two or more distinct integers >= 0, got {seeds!r}"))
@@ -174,28 +181,36 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
         except ConfigError as err:
             problems.extend((f"stages[{i}].campaign ({err.file}) {key}", why) for key, why in err.errors)
             continue
-        campaigns.append(c if seeds is None else [c.with_value("optimizer.seed", s) for s in seeds])
+        if seeds is not None and i > 0 and isinstance(stages[i - 1], dict) and stages[i - 1].get("seeds") is not None:
+            problems.append((f"stages[{i}].seeds", "a stage with seeds cannot follow one: its seeds are chosen by "
+                                                   "trials of this stage"))
+            continue
+        campaigns.append(c if seeds is None else SeededStage([c.with_value("optimizer.seed", s) for s in seeds], trial))
     if problems:
         raise ConfigError(str(path), problems[0][0], problems[0][1], *problems[1:])
     return name, campaigns
 
 
-def _stage_campaign(stage):
-    return stage[0] if isinstance(stage, list) else stage
+TRIAL_GENERATIONS = 20  # default generations of the next stage that choose among a stage's seeds
 
 
-def select_seed_run(runs: list[Path], next_campaign) -> tuple[Path, dict[str, float]]:
-    """The run (folder) of a several-seed stage to go on from: the one whose best scores lowest
-    under ``next_campaign`` (the next stage's objective: what a stage's result is for), or with no
-    next stage under its own campaign. Returns it and each run's score (folder name -> cost)."""
-    from ..runfolder import evaluate_file  # noqa: PLC0415
+class SeededStage(list):
+    """A pipeline stage run under several seeds: its campaigns (one per seed), and ``trial``, the
+    generations of the next stage tried from each seed's best to choose among them."""
 
-    scores = {}
-    for run in runs:
-        campaign = next_campaign if next_campaign is not None else run / "campaign.yaml"
-        metrics, _, _ = evaluate_file(run / "best.yaml", campaign, record=False, unknown_ok=True)
-        scores[run.name] = float(metrics["cost"])
-    return min(runs, key=lambda r: scores[r.name]), scores
+    def __init__(self, campaigns, trial: int = TRIAL_GENERATIONS):
+        super().__init__(campaigns)
+        self.trial = trial
+
+    def map(self, fn) -> "SeededStage":
+        """The same stage with ``fn`` applied to each campaign."""
+        return SeededStage([fn(c) for c in self], self.trial)
+
+
+def _with_init(c, init: Path | None):
+    if init is None:
+        return c
+    return c.with_value("controller.init_file", str(init)).with_value("controller.init_use", "best")
 
 
 def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None = None, progress: bool = True,
@@ -206,11 +221,14 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
     carried across machines or sessions by its stage bests, which are small text files.
 
     A stage given as a list of campaigns (a pipeline stage with ``seeds``) runs once per campaign
-    into ``0N_<name>/seed-<S>/``; the pipeline goes on from the run whose best scores lowest under
-    the next stage's campaign (``select_seed_run``), copied (best.yaml, campaign.yaml) to
-    ``0N_<name>/`` with every
-    run's score in ``0N_<name>/selection.yaml``. A stage's own best can sit in a basin the next,
-    longer window does not leave; scored on that window, the seeds say which one carries over."""
+    into ``0N_<name>/seed-<S>/``. Then the next stage is tried from each seed's best for the
+    stage's ``trial`` generations (a SeededStage; a plain list: TRIAL_GENERATIONS) (``0M_<next>/from-seed-<S>/``), and the pipeline goes on
+    from the seed whose trial reached the lowest cost: that trial runs on as the next stage. The
+    trials' bests and the choice are in ``0N_<name>/selection.yaml``; the chosen seed's best.yaml and
+    campaign.yaml are copied to ``0N_<name>/``. A stage's best can score well on its own window
+    and still sit in a basin that the next, longer window does not leave, and its score under that
+    window at the start does not tell: a few generations of the next stage do. A several-seed last
+    stage goes on from its lowest own best."""
     from .. import results  # noqa: PLC0415
 
     if not 1 <= first_stage <= len(campaigns):
@@ -218,6 +236,7 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
     if (first_stage > 1) != (init is not None):
         raise ValueError("a pipeline started after its first stage needs the parameter file to start from, and only then")
     dirs, previous = [], None if init is None else Path(init)
+    chosen_trial: tuple[Path, Path] | None = None  # (the next stage's folder, its start) picked by trials
     for i, stage in enumerate(campaigns):
         if i + 1 < first_stage:
             continue
@@ -225,10 +244,13 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
         stage_dir = Path(out) / name / f"{i + 1:02d}_{runs[0].name}"
         done = []
         for c in runs:
-            if previous is not None:
-                c = c.with_value("controller.init_file", str(previous)).with_value("controller.init_use", "best")
+            start = previous
             run_dir = stage_dir / f"seed-{c.optimizer.seed}" if len(runs) > 1 else stage_dir
-            label = f"{name} stage {i + 1}/{len(campaigns)} ({c.name}{', seed %d' % c.optimizer.seed if len(runs) > 1 else ''})"
+            if chosen_trial is not None:  # this stage goes on from the winning trial
+                run_dir, start = chosen_trial
+            c = _with_init(c, start)
+            many = f", seed {c.optimizer.seed}" if len(runs) > 1 else ""
+            label = f"{name} stage {i + 1}/{len(campaigns)} ({c.name}{many})"
             opt = Optimization(c, run_dir, workers=workers, progress=progress, backend=backend)
             _announce(opt, label)
             st = run_to(opt)
@@ -237,17 +259,37 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
             print(f"{label}: {st.stop or 'stopped'} after {st.generation} generations, best {st.best_cost:.4g}",
                   file=sys.stderr)
             done.append(run_dir)
+        chosen_trial = None
         if len(runs) > 1:
-            nxt = _stage_campaign(campaigns[i + 1]) if i + 1 < len(campaigns) else None
-            chosen, scores = select_seed_run(done, nxt)
+            trial_generations = getattr(stage, "trial", TRIAL_GENERATIONS)
+            nxt = campaigns[i + 1] if i + 1 < len(campaigns) else None
+            if nxt is None:
+                costs = {r.name: float(results.read_yaml(r / "best.yaml")["cost"]) for r in done}
+                chosen, how = min(done, key=lambda r: costs[r.name]), "own best"
+            else:
+                costs = {}
+                for r in done:
+                    tdir = Path(out) / name / f"{i + 2:02d}_{nxt.name}" / f"from-{r.name}"
+                    opt = Optimization(_with_init(nxt, r / "best.yaml"), tdir, workers=workers, progress=progress,
+                                       backend=backend)
+                    _announce(opt, f"{name} stage {i + 2} trial from {r.name}")
+                    ran = opt.checkpoint_generation()
+                    if ran is None or ran < trial_generations:
+                        opt.run(max_generations=trial_generations)
+                        if stop_requested():
+                            return dirs + [tdir]
+                    costs[r.name] = float(results.read_yaml(tdir / "best.yaml")["cost"])
+                chosen = min(done, key=lambda r: costs[r.name])
+                how = f"{nxt.name} after {trial_generations} generations"
+                chosen_trial = (Path(out) / name / f"{i + 2:02d}_{nxt.name}" / f"from-{chosen.name}",
+                                chosen / "best.yaml")
             for f in ("best.yaml", "campaign.yaml"):  # the stage folder then evaluates as its chosen run
                 results.atomic_write(stage_dir / f, (chosen / f).read_bytes())
-            results.write_yaml(stage_dir / "selection.yaml", {
-                "scored_under": nxt.name if nxt is not None else "each run's own campaign",
-                "scores": scores, "chosen": chosen.name})
+            results.write_yaml(stage_dir / "selection.yaml", {"scored_by": how, "best_cost": costs,
+                                                              "chosen": chosen.name})
             print(f"{name} stage {i + 1}: going on from {chosen.name} "
-                  f"({', '.join(f'{k} {v:.4g}' for k, v in scores.items())} under "
-                  f"{nxt.name if nxt is not None else 'their own campaign'})", file=sys.stderr)
-        dirs.append(stage_dir)
-        previous = stage_dir / "best.yaml"
+                  f"({', '.join(f'{k} {v:.4g}' for k, v in costs.items())}; {how})", file=sys.stderr)
+        folder = stage_dir if len(runs) > 1 else done[0]  # done[0]: the winning trial's folder after a seeds stage
+        dirs.append(folder)
+        previous = folder / "best.yaml"
     return dirs
