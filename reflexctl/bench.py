@@ -252,10 +252,10 @@ def settings_throughput(settings: list[dict], target: str | None = None, duratio
 
 
 def format_settings(rows: list[dict]) -> str:
-    out = [f"{'setting':44s} {'dt ms':>5s} {'ctrl ms':>7s} {'closed sim-s/s/core':>19s} {'speedup':>7s} "
+    out = [f"{'setting':58s} {'dt ms':>5s} {'ctrl ms':>7s} {'closed sim-s/s/core':>19s} {'speedup':>7s} "
            f"{'ratio':>6s} {'|dcost|':>8s} {'dspeed':>7s} {'dMCOT':>7s} {'fell':>4s} {'bit-equal':>9s}"]
     for r in rows:
-        out.append(f"{r['setting'][:44]:44s} {1000 * r['dt']:5.3g} {1000 * r['control_dt']:7.3g} "
+        out.append(f"{r['setting'][:58]:58s} {1000 * r['dt']:5.3g} {1000 * r['control_dt']:7.3g} "
                    f"{r['closed_loop_sim_s_per_s']:19.2f} {r['speedup']:7.3f} {r['ratio']:6.3f} "
                    f"{r['max_abs_dcost']:8.2g} {100 * r['max_rel_dspeed']:6.2f}% {100 * r['max_rel_dmcot']:6.2f}% "
                    f"{r['fell']:4d} {'yes' if r['bit_equal'] else 'no':>9s}")
