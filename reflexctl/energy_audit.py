@@ -34,13 +34,13 @@ import mujoco
 import numpy as np
 
 from .energetics import muscle_power_terms
+from .gait.checks import at_hard_stop
 
 if TYPE_CHECKING:
     from .config import Campaign
 
 __all__ = ["energy_audit", "format_audit"]
 
-HARD_STOP_TOL = math.radians(0.5)  # rad: within this of the rigid joint limit counts as at the stop
 
 
 def _base(name: str) -> str:
@@ -130,7 +130,7 @@ def energy_audit(campaign: Campaign, params_path: str, duration: float | None = 
         lim_pos += np.maximum(lp, 0.0) * h
         lim_neg += np.minimum(lp, 0.0) * h
         past += ((q < lo) | (q > hi)) * h
-        at_stop += ((q <= hard[:, 0] + HARD_STOP_TOL) | (q >= hard[:, 1] - HARD_STOP_TOL)) * h
+        at_stop += at_hard_stop(q, hard[:, 0], hard[:, 1]) * h
         tj = tau[:, j_dof]  # (M, J)
         tau_abs += np.abs(tj).sum(axis=0) * h
         tau_cancel += (np.abs(tj).sum(axis=0) - np.abs(tj.sum(axis=0))) * h

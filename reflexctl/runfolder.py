@@ -167,8 +167,9 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
     from .controllers import layout_from_campaign, read_parameter_file
     import numpy as np
 
-    from .engine import EvaluationResult, LocalEvaluator, build_model
+    from .engine import LocalEvaluator, build_model
     from .gait.checks import gait_checks, hard_stop_fractions, hoof_clearance, swing_drag_fractions
+    from .optimize.starts import over_starts
     from .optimize.tracking import rollout_spec
 
     c = campaign if isinstance(campaign, Campaign) else load_campaign_file(campaign)
@@ -190,8 +191,7 @@ def evaluate_file(params_path: str | os.PathLike[str], campaign: str | os.PathLi
     with LocalEvaluator(spec, layout, workers=1) as ev:
         if starts > 1:  # a tracking campaign: one rollout per reference start, scored as optimize does
             per = ev.evaluate(np.tile(x, (starts, 1)), record=record, start_ids=np.arange(starts))
-            res = EvaluationResult(per.cost.mean(keepdims=True), {k: v.mean(keepdims=True) for k, v in per.terms.items()},
-                                   per.fell.any(keepdims=True), per.time_simulated.mean(keepdims=True), per.recordings)
+            res = over_starts(per, 1, starts)
         else:
             res = ev.evaluate(x[None], record=record)
     row = res.row(0)

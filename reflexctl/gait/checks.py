@@ -39,7 +39,7 @@ import numpy as np
 from .analysis import LIMBS, GaitReport
 from .horse_reference import reference_stride_length
 
-__all__ = ["DRAG_CLEARANCE_M", "HARD_STOP_TOL", "MAX_DRAG_FRACTION", "MAX_HARD_STOP", "MIN_STEADY_STRIDES",
+__all__ = ["DRAG_CLEARANCE_M", "HARD_STOP_TOL", "at_hard_stop", "MAX_DRAG_FRACTION", "MAX_HARD_STOP", "MIN_STEADY_STRIDES",
            "MIN_STRIDE_RATIO", "M_DIP_BW", "WALK_LAG", "WALK_CHECKS", "gait_checks", "grf_dip", "hard_stop_fractions",
            "hoof_clearance", "ipsilateral_lags", "swing_drag_fractions"]
 
@@ -88,14 +88,13 @@ def hoof_clearance(model: mujoco.MjModel, qpos: np.ndarray) -> np.ndarray:
     limb_of = {model.body(horse_mjcf.HOOF_BODY[limb]).id: k for k, limb in enumerate(LIMBS)}
     owner = np.array([limb_of[model.geom_bodyid[g]] for g in spheres])
     d = mujoco.MjData(model)
-    out = np.full((len(qpos), 4), np.inf)
+    low = np.empty((len(qpos), len(spheres)))
     for t, q in enumerate(qpos):
         d.qpos[:] = q
         mujoco.mj_kinematics(model, d)
-        low = d.geom_xpos[spheres, 2] - model.geom_size[spheres, 0]
-        for k in range(4):
-            out[t, k] = low[owner == k].min()
-    return out
+        low[t] = d.geom_xpos[spheres, 2]
+    low -= model.geom_size[spheres, 0]
+    return np.stack([low[:, owner == k].min(axis=1) for k in range(4)], axis=1)
 
 
 def swing_drag_fractions(time: np.ndarray, clearance: np.ndarray, report: GaitReport) -> dict[str, float]:
@@ -118,6 +117,12 @@ def swing_drag_fractions(time: np.ndarray, clearance: np.ndarray, report: GaitRe
     return out
 
 
+def at_hard_stop(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Whether each joint angle q (rad) lies within HARD_STOP_TOL of its rigid range [lo, hi]
+    (MuJoCo's jnt_range); any broadcastable shapes."""
+    return (q <= lo + HARD_STOP_TOL) | (q >= hi - HARD_STOP_TOL)
+
+
 def hard_stop_fractions(model: mujoco.MjModel, qpos: np.ndarray) -> dict[str, float]:
     """Per limited hinge joint: the fraction of the (T, nq) samples within HARD_STOP_TOL of
     either end of its hard range (model.jnt_range)."""
@@ -126,7 +131,7 @@ def hard_stop_fractions(model: mujoco.MjModel, qpos: np.ndarray) -> dict[str, fl
         if model.jnt_limited[j] and model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE:
             q = qpos[:, model.jnt_qposadr[j]]
             lo, hi = model.jnt_range[j]
-            out[model.joint(j).name] = float(((q <= lo + HARD_STOP_TOL) | (q >= hi - HARD_STOP_TOL)).mean())
+            out[model.joint(j).name] = float(at_hard_stop(q, lo, hi).mean())
     return out
 
 

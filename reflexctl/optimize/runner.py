@@ -138,8 +138,8 @@ def load_pipeline(path: str | Path, load) -> tuple[str, list]:
     """(name, stages) of a pipeline file: ``name`` and ``stages``, a list of ``{campaign: FILE}``
     (relative to the pipeline file), each loaded as a Campaign, or ``{campaign: FILE, seeds: [S, ...],
     trial: G}`` (trial optional, default TRIAL_GENERATIONS), loaded as a SeededStage: the campaign
-    under each seed (see run_pipeline). ``load`` loads one campaign
-    file (raising ConfigError); a bad pipeline raises ConfigError naming the file and field."""
+    under each seed (see run_pipeline). ``load`` loads one campaign file (raising ConfigError); a
+    bad pipeline raises ConfigError naming the file and field."""
     from ..config import ConfigError  # noqa: PLC0415
 
     path = Path(path)
@@ -222,8 +222,8 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
 
     A stage given as a list of campaigns (a pipeline stage with ``seeds``) runs once per campaign
     into ``0N_<name>/seed-<S>/``. Then the next stage is tried from each seed's best for the
-    stage's ``trial`` generations (a SeededStage; a plain list: TRIAL_GENERATIONS) (``0M_<next>/from-seed-<S>/``), and the pipeline goes on
-    from the seed whose trial reached the lowest cost: that trial runs on as the next stage. The
+    stage's ``trial`` generations (TRIAL_GENERATIONS for a plain list) in ``0M_<next>/from-seed-<S>/``,
+    and the pipeline goes on from the seed whose trial reached the lowest cost: that trial runs on as the next stage. The
     trials' bests and the choice are in ``0N_<name>/selection.yaml``; the chosen seed's best.yaml and
     campaign.yaml are copied to ``0N_<name>/``. A stage's best can score well on its own window
     and still sit in a basin that the next, longer window does not leave, and its score under that

@@ -107,7 +107,13 @@ def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets:
         return ev.evaluate(x)
     rows = layout.clip((x[:, None, :] + offsets[None, :, :]).reshape(n * k, -1))
     ids = None if start_ids is None else np.tile(np.asarray(start_ids, dtype=int), n)
-    r = ev.evaluate(rows, start_ids=ids)
+    return over_starts(ev.evaluate(rows, start_ids=ids), n, k)
+
+
+def over_starts(r: EvaluationResult, n: int, k: int) -> EvaluationResult:
+    """(N x K) rows, candidate-major, as (N,) candidates: cost, terms and time alive the means over
+    each candidate's K starts, fell true when any start fell; the recordings, if any, kept as they
+    are (N x K)."""
     mean = lambda a: np.asarray(a, dtype=float).reshape(n, k).mean(axis=1)  # noqa: E731
     return EvaluationResult(mean(r.cost), {t: mean(v) for t, v in r.terms.items()},
-                            np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated))
+                            np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated), r.recordings)
