@@ -19,6 +19,7 @@ from reflexctl.costs.clearance import clearance_term
 from reflexctl.costs.effort import EffortMeter
 from reflexctl.costs.gait import gait_score, speed_score
 from reflexctl.costs.joint_limit import LimitMeter, joint_limit_torque
+from reflexctl.costs.lag import FootfallLagMeter, lag_score
 from reflexctl.costs.mcot import cost_of_transport
 from reflexctl.costs.stepping import stepping_term
 from reflexctl.costs.swings import StepCounter
@@ -581,3 +582,38 @@ def test_tracking_sample_scores_cap_and_speed_band():
     capped = sample_scores(values, ref, scale, alive, alive_cap=0.3, speed_band=0.4)
     np.testing.assert_allclose(capped, [0.3, 0.3, 1.0, 1.0])  # row 2: 0.5 m/s off the reference speed
     assert sample_scores(values[:1], ref[:1], scale, np.array([False])).tolist() == [1.0]
+
+
+# ------------------------------------------------------------------------------ lag
+def test_lag_score_is_zero_in_the_band_and_one_opposite_circularly():
+    s = lag_score([0.25, 0.30, 0.20, 0.0, 0.75, 0.5, 0.95], 0.25, 0.05)
+    assert s == pytest.approx([0.0, 0.0, 0.0, 0.2 / 0.45, 1.0, 0.2 / 0.45, 0.25 / 0.45])
+    with pytest.raises(ValueError, match="tolerance"):
+        lag_score(0.1, 0.25, 0.5)
+
+
+@pytest.mark.parametrize("offsets, expect", [(WALK, 0.0), ((0.0, 0.0, 0.5, 0.5), 0.2 / 0.45),
+                                             ((0.0, 0.5, 0.0, 0.5), 0.2 / 0.45), ((0.0, 0.1, 0.6, 0.5), 0.1 / 0.45)])
+def test_lag_meter_places_each_fore_touchdown_in_its_hind_stride(offsets, expect):
+    """Synthetic 4 s at 5 ms with 1 s strides (duty 0.6): a lateral-sequence walk (lag 0.25) scores 0,
+    a pace (lag 0) and a trot (lag 0.5) 0.2/0.45 at the default 0.25 +- 0.05, a lag of 0.1 on each side
+    0.1/0.45; a stand has no footfalls and scores 1, as does a row dead from the start."""
+    times = np.arange(0.005, 4.0001, 0.005)
+    traces = [_walk_contacts(times, 0.6, offsets), np.full((len(times), 4), 1000.0), _walk_contacts(times, 0.6, offsets)]
+    meter = _meter("lag", _info(3, 4.0, sample_dt=0.005))
+    for i, t in enumerate(times):
+        meter.sample(_sample(t, 0.005, [True, True, False], grf_z=np.stack([tr[i] for tr in traces])))
+    term = meter.finish(_end(4.0, [4.0, 4.0, 0.0]))
+    assert term == pytest.approx([expect, 1.0, 1.0], abs=0.012)  # touchdowns fall on 5 ms samples
+
+
+def test_lag_meter_ignores_chatter_shorter_than_min_swing():
+    """A walk whose hooves each lose contact for 20 ms in mid-stance scores as the clean walk does."""
+    times = np.arange(0.005, 4.0001, 0.005)
+    grf = _walk_contacts(times, 0.6, WALK)
+    chatter = ((times[:, None] - np.asarray(WALK)) % 1.0 > 0.3) & ((times[:, None] - np.asarray(WALK)) % 1.0 < 0.32)
+    grf = np.where(chatter, 0.0, grf)
+    meter = FootfallLagMeter(1, CONTACT, 0.15, 0.25, 0.05)
+    for i, t in enumerate(times):
+        meter.update([True], t, grf[i][None])
+    assert meter.term() == pytest.approx([0.0]) and meter.count[0] >= 4

@@ -21,7 +21,7 @@ _Start = Range(0.0, MAX_DURATION, unit="s")
 
 class MeasuresConfig(Section):
     """Cost terms: the study's gait speed, MCOT, joint limit and effort, and shaping add-ons (stepping,
-    alternation, antiphase, clearance, feedforward) that are NOT the study's, all weight 0 by default."""
+    alternation, antiphase, clearance, lag, feedforward) that are NOT the study's, all weight 0 by default."""
 
     target_speed: Annotated[Number, Range(0.0, 20.0, unit="m/s")] = Field(
         1.5, description="Centre of the gait term's speed band (a horse's top speed is about 20 m/s).")
@@ -75,6 +75,15 @@ class MeasuresConfig(Section):
         description="Clearance term: every swing of at least min_swing that ends in a touchdown scores min(1, "
                     "max(0, 1 - rise / clearance_target)), rise being how high the hoof got above its lift-off "
                     "height; the term is the mean over such swings (1 when there are none).")
+    lag_target: Annotated[Number, Range(0.0, 1.0, hi_open=True, unit="cycles")] = Field(
+        0.25,
+        description="Lag term: the aimed phase of each fore touchdown in the stride of the hind limb on its side "
+                    "(Hildebrand's lag; a horse's walk is about 0.25, a pace near 0, a trot near 0.5).")
+    lag_tolerance: Annotated[Number, Range(0.0, 0.5, hi_open=True, unit="cycles")] = Field(
+        0.05,
+        description="Lag term: each fore touchdown scores min(1, max(0, d - lag_tolerance) / (0.5 - "
+                    "lag_tolerance)), d its circular phase distance from lag_target; the term is the mean over the "
+                    "scored touchdowns (1 when there are none).")
     speed_from: _SpeedFrom = Field(
         "com",
         description="Gait term's speed: 'com' (SCONE's: the integral of the per-step COM speed score) or "
