@@ -24,7 +24,8 @@ from .costs import CORE_TERMS, SHAPING_TERMS
 TERM_NAMES = CORE_TERMS + SHAPING_TERMS
 BEST_MEASURES = TERM_NAMES + ("mean_speed", "time_simulated")  # of each generation's best, in history.csv
 HISTORY_COLUMNS = ("generation", "evaluations", "best", "median", "mean", "sigma",
-                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "wall_s", "evals_per_s")
+                   *(f"best_{t}" for t in BEST_MEASURES), "feedforward_scale", "wall_s", "evals_per_s",
+                   "sim_fraction", "straggle")
 
 
 def atomic_write(path: str | Path, data: str | bytes) -> Path:

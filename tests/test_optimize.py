@@ -28,7 +28,7 @@ def _campaign(tmp_path, **opt):
 
 def _strip(rows):
     """History rows without their timings."""
-    return [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    return [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s", "sim_fraction", "straggle")} for r in rows]
 
 
 def test_resume_equals_uninterrupted(tmp_path):
@@ -115,7 +115,9 @@ def test_run_folder_contents(tmp_path):
     assert meta["variant"] == "17D50M" and len(meta["model_sha256"]) == 64 and meta["seed"] == 7
     best = yaml.safe_load((tmp_path / "run" / "best.yaml").read_text())
     assert "l_glut_med.C0" not in best["parameters"] and "glut_med.C0" in best["parameters"]
-    assert len(read_history(tmp_path / "run" / "history.csv")) == 2
+    hist = read_history(tmp_path / "run" / "history.csv")
+    assert len(hist) == 2
+    assert all(0 < h["sim_fraction"] <= 1 and h["straggle"] == 0 for h in hist)  # one worker: no straggler
 
 
 def test_seed_option_runs_once_with_that_seed(tmp_path):

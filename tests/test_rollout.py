@@ -17,8 +17,8 @@ from reflexctl.bench import default_population, replay
 from reflexctl.config import ConfigError, load_campaign
 from reflexctl.controllers import ReflexLayout, layout_from_campaign, muscle_limbs, read_parameter_file
 from reflexctl.costs.gait import gait_score, speed_score
-from reflexctl.engine import (BatchRollout, LocalEvaluator, RolloutSpec, StartState, build_model, hoof_spheres,
-                              muscle_passive_force)
+from reflexctl.engine import (BatchRollout, LocalEvaluator, RolloutSpec, ShardTiming, StartState, build_model,
+                              hoof_spheres, muscle_passive_force)
 
 CAMPAIGN = make_campaign(simulation={"duration": 0.5})
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -77,6 +77,23 @@ def test_same_results_any_worker_count_batch_and_order(layout, params, local):
         _assert_same(ref, local.evaluate(params[i: i + 1]), [i], [0])
     _assert_same(ref, local.evaluate(params[::-1]), slice(None), slice(None, None, -1))
     _assert_same(ref, local.evaluate(params))  # repeat: no state left over between calls
+
+
+def test_shard_timing_straggle():
+    assert ShardTiming(1.0, (0.5, 0.5)).straggle == 0.0
+    assert ShardTiming(1.0, (1.0, 0.5)).straggle == pytest.approx(0.25)  # the short shard idle half the time
+    assert ShardTiming(1.0, (0.8,)).straggle == 0.0 and ShardTiming(0.0, (0.0, 0.0)).straggle == 0.0
+
+
+def test_evaluations_say_how_long_each_shard_was_busy(layout, params, local):
+    """One shard in process, one per worker in a pool; each shard's busy time lies within the
+    evaluation's wall time."""
+    one = local.evaluate(params).timing
+    assert len(one.busy_s) == 1 and 0 < one.busy_s[0] <= one.wall_s
+    with LocalEvaluator(CAMPAIGN, layout, workers=2) as ev2:
+        two = ev2.evaluate(params).timing
+    assert len(two.busy_s) == 2 and all(0 < b <= two.wall_s for b in two.busy_s)
+    assert 0.0 <= two.straggle < 1.0
 
 
 def test_evaluator_refuses_wrong_shapes(layout, params, local):

@@ -8,13 +8,13 @@ Warp worlds on a GPU (the optional ``gpu`` extra); ``make_evaluator`` picks a ba
 
 from __future__ import annotations
 
-from .evaluator import EvaluationResult, Evaluator
+from .evaluator import EvaluationResult, Evaluator, ShardTiming
 from .local import LocalEvaluator
 from .model import LIMBS, build_model, hoof_spheres, muscle_passive_force, set_down, stand_on_floor
 from .rollout import BLOWUP_VELOCITY, CONTACT_THRESHOLD_BW, MEASURE_DT, BatchRollout, RolloutSpec
 from .starts import StartState, campaign_start
 
-__all__ = ["BLOWUP_VELOCITY", "BatchRollout", "CONTACT_THRESHOLD_BW", "EvaluationResult", "Evaluator", "LIMBS",
+__all__ = ["BLOWUP_VELOCITY", "BatchRollout", "CONTACT_THRESHOLD_BW", "EvaluationResult", "Evaluator", "ShardTiming", "LIMBS",
            "LocalEvaluator", "MEASURE_DT", "RolloutSpec", "StartState", "build_model", "campaign_start",
            "hoof_spheres", "make_evaluator", "muscle_passive_force", "set_down", "stand_on_floor"]
 

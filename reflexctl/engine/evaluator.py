@@ -14,6 +14,22 @@ from typing import Protocol
 import numpy as np
 
 
+@dataclass(frozen=True)
+class ShardTiming:
+    """Where one evaluation's wall time went: wall_s, s from dispatch to the merged result; busy_s
+    (W,) s each of the W shards spent inside its rollout. A backend that cannot tell gives none."""
+
+    wall_s: float
+    busy_s: tuple[float, ...]
+
+    @property
+    def straggle(self) -> float:
+        """1 - mean / max of the shards' busy times: the share of the slowest shard's time the
+        others, on average, sat idle waiting for it (0 for one shard or a perfect balance)."""
+        longest = max(self.busy_s, default=0.0)
+        return 0.0 if longest <= 0 else 1.0 - sum(self.busy_s) / (len(self.busy_s) * longest)
+
+
 @dataclass
 class EvaluationResult:
     """Per-row results, each (N,): cost, terms (name -> (N,), the cost terms plus distance,
@@ -25,6 +41,7 @@ class EvaluationResult:
     fell: np.ndarray
     time_simulated: np.ndarray
     recordings: list | None = None
+    timing: ShardTiming | None = None
 
     def row(self, i: int) -> dict:
         """Row i as plain floats: every term, cost, fell, time_simulated."""

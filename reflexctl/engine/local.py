@@ -12,11 +12,12 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import time
 
 import mujoco
 import numpy as np
 
-from .evaluator import EvaluationResult
+from .evaluator import EvaluationResult, ShardTiming
 from .rollout import BatchRollout, RolloutSpec
 
 _ROLLOUT: BatchRollout | None = None
@@ -32,18 +33,25 @@ def _init_worker(spec: RolloutSpec, layout) -> None:
 
 def _run_shard(args) -> dict:
     params, record, start_ids, step_dead = args
-    return _ROLLOUT.run(params, record, start_ids=start_ids, step_dead=step_dead)
+    t0 = time.perf_counter()
+    out = _ROLLOUT.run(params, record, start_ids=start_ids, step_dead=step_dead)
+    out["busy_s"] = time.perf_counter() - t0
+    return out
 
 
-def merge(parts: list[dict], idx: list[np.ndarray], record: bool) -> EvaluationResult:
-    """One EvaluationResult in row order from shard results ``parts`` of rows ``idx``."""
+def merge(parts: list[dict], idx: list[np.ndarray], record: bool, wall_s: float | None = None) -> EvaluationResult:
+    """One EvaluationResult in row order from shard results ``parts`` of rows ``idx``; with wall_s
+    (s) and each part's ``busy_s``, its timing."""
     order = np.argsort(np.concatenate(idx))
     cat = lambda arrays: np.concatenate(arrays)[order]  # noqa: E731
     terms = {k: cat([p["terms"][k] for p in parts]) for k in parts[0]["terms"]}
     recs = [r for p in parts for r in p.get("recordings", [])] if record else None
     recs = [recs[i] for i in order] if recs else recs
+    timing = None
+    if wall_s is not None and all("busy_s" in p for p in parts):
+        timing = ShardTiming(float(wall_s), tuple(float(p["busy_s"]) for p in parts))
     return EvaluationResult(cat([p["cost"] for p in parts]), terms, cat([p["fell"] for p in parts]),
-                            cat([p["time_simulated"] for p in parts]), recs)
+                            cat([p["time_simulated"] for p in parts]), recs, timing)
 
 
 def deal(n_rows: int, shards: int) -> list[np.ndarray]:
@@ -96,16 +104,18 @@ class LocalEvaluator:
         ids = np.zeros(n, dtype=int) if start_ids is None else np.asarray(start_ids, dtype=int).reshape(-1)
         if ids.shape != (n,):
             raise ValueError(f"start_ids: expected ({n},) indices, got shape {ids.shape}")
+        t0 = time.perf_counter()
         if self.workers == 1 or n == 1:
             out = self.rollout.run(params, record, start_ids=ids, step_dead=step_dead)
+            busy = time.perf_counter() - t0
             return EvaluationResult(out["cost"], out["terms"], out["fell"], out["time_simulated"],
-                                    out.get("recordings"))
+                                    out.get("recordings"), ShardTiming(busy, (busy,)))
         if self._pool is None:
             ctx = mp.get_context("fork")
             self._pool = ctx.Pool(self.workers, initializer=_init_worker, initargs=(self.spec, self.rollout.layout))
         idx = deal(n, min(self.workers, n))
         parts = self._pool.map(_run_shard, [(params[c], record, ids[c], step_dead) for c in idx])
-        return merge(parts, idx, record)
+        return merge(parts, idx, record, time.perf_counter() - t0)
 
     def close(self) -> None:
         if self._pool is not None:

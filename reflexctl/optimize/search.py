@@ -13,7 +13,8 @@ generation-best costs over the last ``progress_window`` generations, relative to
 current value, smaller than ``min_progress``.
 
 Run folder: campaign.yaml (resolved), run.yaml (model hash, versions, seed, backend), history.csv
-(a row per generation), best.yaml (the best so far with the search's mean and spread) and
+(a row per generation, with the loop's efficiency: sim_fraction of the workers' time inside rollouts
+and the shards' straggle), best.yaml (the best so far with the search's mean and spread) and
 checkpoint.pkl. Resume: 3 generations + resume + 3 equals 6 in one go, bit for bit.
 """
 
@@ -125,6 +126,16 @@ def progress_stalled(bests: list, window: int, min_progress: float) -> bool:
     slope, intercept = np.polyfit(x, y, 1)
     trend = abs(intercept + slope * (window - 1))
     return abs(slope) * window / max(trend, 1e-12) < min_progress
+
+
+def _loop_fields(timing, generation_s: float) -> dict:
+    """history.csv's loop efficiency of one generation: sim_fraction, the share of the workers' wall
+    time (generation_s, s, times the shards) spent inside rollouts, and straggle
+    (``ShardTiming.straggle``); none where the backend gives no timing."""
+    if timing is None or not timing.busy_s or generation_s <= 0:
+        return {}
+    return {"sim_fraction": round(sum(timing.busy_s) / (len(timing.busy_s) * generation_s), 4),
+            "straggle": round(timing.straggle, 4)}
 
 
 def _row_of(z: np.ndarray, row: np.ndarray) -> int:
@@ -335,7 +346,8 @@ class Optimization:
                     **({"mean": float(costs[at_mean])} if o.evaluate_mean else {}),
                     **{f"best_{t}": b[t] for t in results.BEST_MEASURES if t in b},
                     **self.curriculum.history_fields(st),
-                    "wall_s": round(st.wall_s, 3), "evals_per_s": round(len(z) * len(offsets) / dt, 3)})
+                    "wall_s": round(st.wall_s, 3), "evals_per_s": round(len(z) * len(offsets) / dt, 3),
+                    **_loop_fields(res.timing, dt)})
                 if improved:
                     self._write_best(st)
                 changed = self.curriculum.after_generation(self, st, costs, res, x)

@@ -112,8 +112,9 @@ def evaluate_robust(ev: Evaluator, layout: ReflexLayout, x: np.ndarray, offsets:
 
 def over_starts(r: EvaluationResult, n: int, k: int) -> EvaluationResult:
     """(N x K) rows, candidate-major, as (N,) candidates: cost, terms and time alive the means over
-    each candidate's K starts, fell true when any start fell; the recordings, if any, kept as they
-    are (N x K)."""
+    each candidate's K starts, fell true when any start fell; the recordings, if any, and the
+    timing kept as they are (N x K)."""
     mean = lambda a: np.asarray(a, dtype=float).reshape(n, k).mean(axis=1)  # noqa: E731
     return EvaluationResult(mean(r.cost), {t: mean(v) for t, v in r.terms.items()},
-                            np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated), r.recordings)
+                            np.asarray(r.fell).reshape(n, k).any(axis=1), mean(r.time_simulated), r.recordings,
+                            r.timing)
