@@ -1,5 +1,5 @@
 """The ``reflexctl`` command: optimize, evaluate, replay, report, static, robustness, save-state,
-publish, filmstrip, bench.
+own-start, publish, filmstrip, bench.
 
 Every subcommand that replays a result takes a TARGET: a run folder (its best.yaml, scored under
 its best_campaign.yaml or campaign.yaml) or a parameter file (scored under --campaign, or the
@@ -272,6 +272,23 @@ def cmd_save_state(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_own_start(a: argparse.Namespace) -> int:
+    from .own_start import NoStateFile, own_start
+
+    out = Path(a.out)
+    if out.exists() and not (out.is_dir() and not any(out.iterdir())):
+        a.parser.error(f"--out: {out}: exists and is not an empty folder")
+    params, c = load_target(a.target, a.campaign)
+    try:
+        own_start(params, c, out)
+    except NoStateFile as e:
+        raise InputError(f"{a.target}: {e}") from None
+    print(f"wrote {out / 'campaign.yaml'} and {out / 'best.yaml'}\n"
+          f"next: reflexctl evaluate {out}    (replays it from its own start)\n"
+          f"      reflexctl optimize {out / 'campaign.yaml'}    (optimises it there, from these parameters)")
+    return 0
+
+
 def cmd_publish(a: argparse.Namespace) -> int:
     import shutil
 
@@ -379,7 +396,8 @@ def cmd_bench(rest: list[str]) -> int:
 
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
     "optimize": cmd_optimize, "evaluate": cmd_evaluate, "replay": cmd_replay, "report": cmd_report,
-    "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "publish": cmd_publish,
+    "static": cmd_static, "robustness": cmd_robustness, "save-state": cmd_save_state, "own-start": cmd_own_start,
+    "publish": cmd_publish,
     "filmstrip": cmd_filmstrip, "profile": cmd_profile, "energy": cmd_energy,
     "compare": cmd_compare}
 
@@ -466,6 +484,15 @@ def parser() -> argparse.ArgumentParser:
     _replay_args(ss, duration=False)
     ss.add_argument("--time", type=float, required=True, help="T, s")
     ss.add_argument("--out", required=True, help="state file to write (YAML)")
+    os_ = command("own-start", help="fold a result's recorded start (state file) into its own init.* parameters",
+                  description="Write OUT/campaign.yaml and OUT/best.yaml: TARGET started from the 'stand' keyframe, "
+                              "its state file's posture and velocities plus its init.* offsets "
+                              "held in its own init.* parameters (with the trunk's init.height, init.vertical_speed and "
+                              "init.pitch_rate). The "
+                              "state's muscle activations are not carried over: activations start from the "
+                              "controller's own excitation (see reflexctl.own_start).")
+    _replay_args(os_, duration=False)
+    os_.add_argument("--out", required=True, help="folder to write (new, or empty)")
     pb = command("publish", help="copy a run's result files into a results folder, with metrics and report",
                  description="Copy RUN_DIR's best.yaml, history.csv, run.yaml and campaign (paths made relative) "
                              "into INTO/NAME, then score it there (metrics.json, report/).")

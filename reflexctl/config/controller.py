@@ -84,6 +84,11 @@ class ControllerConfig(Section):
     optimize_initial_velocities: Flag = Field(
         False, description="Add init.<joint>.vel (rad/s) per limb joint to the initial-state parameters (needs "
                            "optimize_initial_state).")
+    optimize_initial_trunk_state: Flag = Field(
+        False, description="Add the trunk's init.height (m), init.vertical_speed (m/s) and init.pitch_rate "
+                           "(rad/s) to the initial-state parameters (needs optimize_initial_velocities), so that a "
+                           "start from 'stand' can hold a whole mid-stride state as its own parameters "
+                           "('reflexctl own-start').")
     gait_state: Flag = Field(
         False,
         description="Add-on, NOT the study's constant-gain controller: switch each muscle between stance and "
@@ -106,4 +111,11 @@ class ControllerConfig(Section):
     def _needs_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
         if value and info.data.get("optimize_initial_state") is False:
             raise rule("needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
+        return value
+
+    @field_validator("optimize_initial_trunk_state")
+    @classmethod
+    def _needs_joint_velocities(cls, value: bool, info: ValidationInfo) -> bool:
+        if value and info.data.get("optimize_initial_velocities") is False:
+            raise rule("needs controller.optimize_initial_velocities: true")
         return value

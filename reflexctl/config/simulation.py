@@ -28,6 +28,15 @@ class InitialState(Section):
         0.0, description="Forward speed of the whole horse at the start (a horse's top speed is about 20 m/s).")
     pitch: Annotated[Number, Range(-1.5, 1.5, unit="rad")] = Field(
         0.0, description="Trunk pitch added at the start (about +-86 degrees at most).")
+    height: Annotated[Number, Range(-0.5, 0.5, unit="m")] = Field(
+        0.0, description="Trunk height added at the start (m, up positive; before ground_contact, which then "
+                         "moves it); the mean of init.height when the controller optimises the trunk's state.")
+    vertical_speed: Annotated[Number, Range(-5.0, 5.0, unit="m/s")] = Field(
+        0.0, description="Trunk vertical speed added at the start (up positive), before stance_at_rest; the mean "
+                         "of init.vertical_speed when the controller optimises the trunk's state.")
+    pitch_rate: Annotated[Number, Range(-20.0, 20.0, unit="rad/s")] = Field(
+        0.0, description="Trunk pitch rate added at the start, before stance_at_rest; the mean of init.pitch_rate "
+                         "when the controller optimises the trunk's state.")
     perturb_speed_scale: Annotated[Number, Range(0.0, 10.0)] = Field(
         1.0, description="A perturbation of the start, applied after everything else sets it (state file, "
                          "forward_speed, the init.* parameters): the trunk's forward speed times this, before "

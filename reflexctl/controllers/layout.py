@@ -21,7 +21,9 @@ Parameter names: ``<muscle>.C0``, ``<muscle>.KL``, ``<muscle>.KF``,
 ``<muscle>.ff.a<k>`` / ``.ff.b<k>``. With ``symmetric=True`` (default) left and right share one
 parameter and names drop the ``l_``/``r_`` prefix. Initial-state parameters (``init.*``):
 forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per joint
-and side), optionally joint angular velocities (``init.<joint>.vel``, rad/s).
+and side), optionally joint angular velocities (``init.<joint>.vel``, rad/s) and the trunk's
+height, vertical speed and pitch rate (``init.height`` m, ``init.vertical_speed`` m/s,
+``init.pitch_rate`` rad/s).
 
 Shapes: N = population, P = parameters, M = muscles.
 """
@@ -67,13 +69,17 @@ class ParamSpec:
 @dataclass
 class InitialState:
     """Per-simulation initial-state offsets: speed (N,) m/s, pitch (N,) rad, joints (N, J) rad,
-    joint velocities (N, J) rad/s (zeros unless the layout optimises them)."""
+    joint velocities (N, J) rad/s (zeros unless the layout optimises them), the trunk's height (N,) m,
+    vertical speed (N,) m/s and pitch rate (N,) rad/s (the campaign's fixed values unless optimised)."""
 
     forward_speed: np.ndarray
     pitch: np.ndarray
     joint_offsets: np.ndarray
     joint_names: tuple
     joint_velocities: np.ndarray | None = None
+    height: np.ndarray | None = None  # (N,) m, trunk
+    vertical_speed: np.ndarray | None = None  # (N,) m/s, trunk
+    pitch_rate: np.ndarray | None = None  # (N,) rad/s, trunk
 
 
 def side_free(muscle: str) -> str:
@@ -107,6 +113,7 @@ class ReflexLayout:
     feedforward_scale: float = 1.0  # multiplies the pattern; 0 gives exactly the pure controller
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
+    init_trunk_state: bool = False  # init.vertical_speed and init.pitch_rate are parameters
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -117,7 +124,9 @@ class ReflexLayout:
                    forward_speed: float = 0.0, pitch: float = 0.0,
                    joint_offsets: dict | None = None, optimize_initial_velocities: bool = False,
                    joint_velocities: dict | None = None, gait_state: bool = False,
-                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0) -> "ReflexLayout":
+                   feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
+                   optimize_initial_trunk_state: bool = False, height: float = 0.0,
+                   vertical_speed: float = 0.0, pitch_rate: float = 0.0) -> "ReflexLayout":
         """The layout of a model's muscles; options as the campaign's controller section."""
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
@@ -130,24 +139,32 @@ class ReflexLayout:
             raise ValueError(f"feedforward_scale must be >= 0, got {feedforward_scale!r}")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
+        if optimize_initial_trunk_state and not optimize_initial_velocities:
+            raise ValueError("optimize_initial_trunk_state needs optimize_initial_velocities")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
         # set the start: they are held fixed instead of becoming init.* parameters
         fixed = {} if optimize_initial_state else {
             "init.forward_speed": float(forward_speed), "init.pitch": float(pitch),
             **{f"init.{j}": float(v) for j, v in (joint_offsets or {}).items()}}
+        if not optimize_initial_trunk_state:
+            fixed.update({"init.height": float(height), "init.vertical_speed": float(vertical_speed),
+                          "init.pitch_rate": float(pitch_rate)})
         layout = cls(muscles, pathways, (), symmetric, length_offset,
                      limb_joints if optimize_initial_state else tuple(j for j in limb_joints if f"init.{j}" in fixed),
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
                      muscle_limbs(model), fixed)
+        layout.init_trunk_state = bool(optimize_initial_trunk_state)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
-                                                  joint_velocities or {}))
+                                                  joint_velocities or {},
+                                                  (float(height), float(vertical_speed), float(pitch_rate))))
         layout._finish()
         return layout
 
     def _pname(self, muscle: str) -> str:
         return side_free(muscle) if self.symmetric else muscle
 
-    def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict, velocities: dict):
+    def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict, velocities: dict,
+                     trunk: tuple[float, float, float] = (0.0, 0.0, 0.0)):
         seen = set()
 
         def add(name, mean, std, lo, hi):
@@ -194,6 +211,10 @@ class ReflexLayout:
                 for j in self.init_joints:
                     vel = float(velocities.get(j, 0.0))
                     add(f"init.{j}.vel", vel, 0.5, vel - 5.0, vel + 5.0)  # rad/s
+            if self.init_trunk_state:
+                add("init.height", trunk[0], 0.005, trunk[0] - 0.1, trunk[0] + 0.1)  # m
+                add("init.vertical_speed", trunk[1], 0.05, trunk[1] - 1.0, trunk[1] + 1.0)  # m/s
+                add("init.pitch_rate", trunk[2], 0.1, trunk[2] - 2.0, trunk[2] + 2.0)  # rad/s
         return specs
 
     def _finish(self) -> None:
@@ -312,7 +333,8 @@ class ReflexLayout:
         joints = np.stack([col(f"init.{j}") for j in self.init_joints], axis=1) if self.init_joints else np.zeros((n, 0))
         vels = (np.stack([col(f"init.{j}.vel") for j in self.init_joints], axis=1) if self.init_joints
                 else np.zeros((n, 0)))
-        return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints, vels)
+        return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints, vels,
+                            col("init.height"), col("init.vertical_speed"), col("init.pitch_rate"))
 
     # ------------------------------------------------------------------ files
     def to_dict(self, vector: np.ndarray) -> dict:
@@ -509,4 +531,7 @@ def layout_from_campaign(campaign, model: mujoco.MjModel | None = None) -> Refle
                                    optimize_initial_velocities=c.optimize_initial_velocities,
                                    joint_velocities=dict(init.joint_velocities), gait_state=c.gait_state,
                                    feedforward_harmonics=c.feedforward_harmonics,
-                                   feedforward_scale=c.feedforward_scale)
+                                   feedforward_scale=c.feedforward_scale,
+                                   optimize_initial_trunk_state=c.optimize_initial_trunk_state,
+                                   height=init.height, vertical_speed=init.vertical_speed,
+                                   pitch_rate=init.pitch_rate)

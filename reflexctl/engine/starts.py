@@ -54,6 +54,9 @@ class StartBuilder:
         self.d = mujoco.MjData(m)
         self.pitch_adr = m.jnt_qposadr[m.joint("root_pitch").id]
         self.root_x_dof = m.jnt_dofadr[m.joint("root_x").id]
+        self.root_z_dof = m.jnt_dofadr[m.joint("root_z").id]
+        self.root_z_adr = m.jnt_qposadr[m.joint("root_z").id]
+        self.pitch_dof = m.jnt_dofadr[m.joint("root_pitch").id]
 
         def adr(table, j):  # -1: joint absent in this variant
             return table[m.joint(j).id] if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0 else -1
@@ -125,12 +128,15 @@ class StartBuilder:
         if start.qpos is not None:
             d.qpos[:], d.qvel[:] = start.qpos, start.qvel
         d.qpos[self.pitch_adr] += offsets.pitch[0]
+        d.qpos[self.root_z_adr] += offsets.height[0]
         present = self.offset_qadr >= 0
         d.qpos[self.offset_qadr[present]] += offsets.joint_offsets[0, present]
         if start.qpos is not None:
             d.qvel[self.root_x_dof] += offsets.forward_speed[0]
         else:
             d.qvel[self.root_x_dof] = offsets.forward_speed[0]
+        d.qvel[self.root_z_dof] += offsets.vertical_speed[0]
+        d.qvel[self.pitch_dof] += offsets.pitch_rate[0]
         d.qvel[self.root_x_dof] *= init.perturb_speed_scale
         d.qpos[self.pitch_adr] += init.perturb_pitch
         if init.ground_contact:

@@ -1,0 +1,119 @@
+"""A result's start folded into its own parameters, so that it no longer needs a recorded state.
+
+A campaign may start from a state file: another controller's recorded state (``reflexctl
+save-state``), with the result's init.* parameters as offsets from it. ``own_start`` rewrites such
+a result to start from the model's 'stand' keyframe instead, with that state held in its own
+initial-state parameters: init.forward_speed, init.pitch, init.<joint> and init.<joint>.vel become
+the state's values plus the result's offsets, and init.height, init.vertical_speed and init.pitch_rate
+hold the trunk's (``controller.optimize_initial_trunk_state``). The one thing of the recorded state
+not carried over is the muscle activations: they start from the controller's own initial
+excitation, as in every start without a state file. A gait tuned to
+the recorded activations usually falls from its own start until it is optimised there
+(``reflexctl optimize`` on the written campaign continues from the written parameters).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import mujoco
+import numpy as np
+import yaml
+
+__all__ = ["NoStateFile", "own_start", "own_start_values"]
+
+
+class NoStateFile(ValueError):
+    """The result cannot be folded: it starts from 'stand' already, or its controller is not the
+    study's."""
+
+
+def own_start_values(campaign, params: dict[str, float], model: mujoco.MjModel) -> dict[str, Any]:
+    """The initial state of ``campaign``'s state file plus the offsets in ``params`` (name -> value),
+    relative to the 'stand' keyframe: forward_speed (m/s), pitch (rad), joint_offsets and
+    joint_velocities (joint -> rad, rad/s), height (m), vertical_speed (m/s) and pitch_rate (rad/s)."""
+    from .controllers import layout_from_campaign, read_state_file
+
+    init = campaign.simulation.initial_state
+    qpos, qvel, _ = read_state_file(init.state_file, model)
+    key = model.key("stand").id
+    key_qpos = model.key_qpos[key]
+    layout = layout_from_campaign(campaign, model)
+    row, _, _ = layout.from_dict(params)
+    off = layout.initial_state(row[None])
+    joint = lambda j: model.joint(j).id  # noqa: E731
+    q = lambda j: float(qpos[model.jnt_qposadr[joint(j)]] - key_qpos[model.jnt_qposadr[joint(j)]])  # noqa: E731
+    v = lambda j: float(qvel[model.jnt_dofadr[joint(j)]])  # noqa: E731
+    offsets = dict(zip(off.joint_names, off.joint_offsets[0]))
+    fixed_offsets = dict(init.joint_offsets)
+    velocities = dict(zip(off.joint_names, off.joint_velocities[0])) if layout.init_velocities else dict(init.joint_velocities)
+    limb_joints = [model.joint(j).name for j in range(model.njnt) if not model.joint(j).name.startswith("root_")]
+    return {
+        "forward_speed": v("root_x") + float(off.forward_speed[0]),
+        "pitch": q("root_pitch") + float(off.pitch[0]),
+        "joint_offsets": {j: q(j) + float(offsets.get(j, fixed_offsets.get(j, 0.0))) for j in limb_joints},
+        "joint_velocities": {j: v(j) + float(velocities.get(j, 0.0)) for j in limb_joints},
+        "height": q("root_z") + float(off.height[0]),
+        "vertical_speed": v("root_z") + float(off.vertical_speed[0]),
+        "pitch_rate": v("root_pitch") + float(off.pitch_rate[0]),
+    }
+
+
+def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.PathLike[str]) -> Path:
+    """Write ``out_dir``/campaign.yaml and ``out_dir``/best.yaml: the result (parameter file
+    ``params_path`` under ``campaign``, which starts from a state file) started from 'stand' with
+    the state folded into its init.* parameters (module docstring). The campaign's
+    controller.init_file is the written best.yaml, so that optimising the written campaign continues
+    from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
+    runs an add-on controller; nothing is written then, nor when a folded value leaves its bounds
+    (ParameterFileError)."""
+    from .controllers import layout_from_campaign, read_parameter_file
+    from .engine import build_model
+    from .results import atomic_write
+
+    if campaign.simulation.initial_state.state_file is None:
+        raise NoStateFile("the campaign starts from 'stand' already (no simulation.initial_state.state_file)")
+    if campaign.controller.feedforward_harmonics or campaign.controller.gait_state:
+        raise NoStateFile("own-start folds the start of the study's controller only (no feedforward, no gait_state)")
+    model = build_model(campaign)
+    values = read_parameter_file(params_path)
+    start = own_start_values(campaign, values, model)
+    out = Path(out_dir)
+    data = campaign.to_dict()
+    if campaign.simulation.initial_state.ground_contact or campaign.simulation.initial_state.stance_at_rest:
+        raise NoStateFile("own-start folds a state file's start as it is (ground_contact and stance_at_rest off)")
+    data["simulation"]["initial_state"].update(state_file=None, **start)
+    data["controller"].update(optimize_initial_state=True, optimize_initial_velocities=True,
+                              optimize_initial_trunk_state=True, init_file="best.yaml", init_use="best")
+    layout = layout_from_campaign(_validated(data, out), model)
+    folded = {"init.forward_speed": start["forward_speed"], "init.pitch": start["pitch"], "init.height": start["height"],
+              "init.vertical_speed": start["vertical_speed"], "init.pitch_rate": start["pitch_rate"],
+              **{f"init.{j}": a for j, a in start["joint_offsets"].items()},
+              **{f"init.{j}.vel": w for j, w in start["joint_velocities"].items()}}
+    row, _, _ = layout.from_dict({**values, **folded})
+    doc = yaml.safe_load(Path(params_path).read_text(encoding="utf-8"))
+    layout.check_bounds(layout.to_dict(row), out / "best.yaml")
+    rel = lambda p: os.path.relpath(Path(p).resolve(), out.resolve())  # noqa: E731
+    best = {"parameters": layout.to_dict(row),
+            "own_start": {"parameters": rel(params_path), "state_file": rel(campaign.simulation.initial_state.state_file)}}
+    for k in ("generation", "cost", "measures"):
+        if isinstance(doc, dict) and k in doc:
+            best[f"source_{k}"] = doc[k]
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write(out / "best.yaml", yaml.safe_dump(best, sort_keys=False))
+    atomic_write(out / "campaign.yaml", yaml.safe_dump(data, sort_keys=False))
+    return out
+
+
+def _validated(data: dict, out: Path):
+    """The campaign of ``data`` as it will read from ``out``/campaign.yaml, validated without its
+    init_file (written next)."""
+    from .config import campaign_from_dict
+    from .runfolder import model_names
+
+    muscles, joints = model_names()
+    ctrl = {k: v for k, v in data["controller"].items() if k != "init_file"}
+    return campaign_from_dict({**data, "controller": ctrl}, file=str(out / "campaign.yaml"), base_dir=out,
+                              muscles=muscles, joints=joints)

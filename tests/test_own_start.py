@@ -1,0 +1,85 @@
+"""``reflexctl own-start``: a result's recorded start folded into its own init.* parameters, and the
+trunk-velocity initial-state parameters it relies on."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import make_campaign
+from reflexctl.cli import main
+from reflexctl.config import ConfigError
+from reflexctl.controllers import layout_from_campaign
+from reflexctl.engine import BatchRollout, RolloutSpec, build_model
+from reflexctl.own_start import own_start
+from reflexctl.runfolder import load_target
+
+RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
+
+
+def _start(params_path, campaign):
+    """(qpos, qvel) of the row's start, without the controller's activations."""
+    layout = layout_from_campaign(campaign)
+    row, missing, _ = layout.from_dict(yaml.safe_load(Path(params_path).read_text())["parameters"])
+    assert not missing
+    st = BatchRollout(RolloutSpec(campaign), layout).initial_state(row, with_controller=False)
+    return st["qpos"], st["qvel"]
+
+
+def test_folded_start_is_the_recorded_start(tmp_path):
+    """walk_track87 starts from a state file plus its init.* offsets; folded, it starts from 'stand'
+    at the same posture and velocities, trunk included (only the activations are its own)."""
+    params, c = load_target(RESULTS / "walk_track87")
+    out = own_start(params, c, tmp_path / "own")
+    q0, v0 = _start(params, c)
+    own_params, own_c = load_target(out)
+    assert own_c.simulation.initial_state.state_file is None and own_c.controller.optimize_initial_trunk_state
+    assert Path(own_c.controller.init_file) == (out / "best.yaml").resolve()
+    q1, v1 = _start(own_params, own_c)
+    assert np.allclose(q1, q0, rtol=0, atol=1e-12) and np.allclose(v1, v0, rtol=0, atol=1e-12)
+
+
+def test_trunk_velocity_parameters_move_the_start_and_are_fixed_values_otherwise():
+    base = {"optimize_initial_state": True, "optimize_initial_velocities": True}
+    free = make_campaign(controller={**base, "optimize_initial_trunk_state": True},
+                         simulation={"initial_state": {"vertical_speed": 0.1, "pitch_rate": -0.3}})
+    layout = layout_from_campaign(free)
+    assert {"init.vertical_speed", "init.pitch_rate"} <= set(layout.names)
+    row, _, _ = layout.from_dict({})
+    assert row[layout.names.index("init.vertical_speed")] == pytest.approx(0.1)
+    fixed = make_campaign(controller=base, simulation={"initial_state": {"vertical_speed": 0.1, "pitch_rate": -0.3}})
+    assert "init.vertical_speed" not in layout_from_campaign(fixed).names
+    for c in (free, fixed):
+        _, v = _start_default(c)
+        model = build_model(c)
+        assert v[model.jnt_dofadr[model.joint("root_z").id]] == pytest.approx(0.1)
+        assert v[model.jnt_dofadr[model.joint("root_pitch").id]] == pytest.approx(-0.3)
+
+
+def _start_default(c):
+    layout = layout_from_campaign(c)
+    row, _, _ = layout.from_dict({})
+    st = BatchRollout(RolloutSpec(c), layout).initial_state(row, with_controller=False)
+    return st["qpos"], st["qvel"]
+
+
+def test_trunk_velocities_need_joint_velocities():
+    with pytest.raises(ConfigError, match="optimize_initial_trunk_state.*optimize_initial_velocities"):
+        make_campaign(controller={"optimize_initial_trunk_state": True})
+
+
+def test_cli_writes_a_replayable_own_start_and_refuses_bad_input(tmp_path, capsys):
+    out = tmp_path / "own"
+    assert main(["own-start", str(RESULTS / "walk_track87"), "--out", str(out)]) == 0
+    assert {p.name for p in out.iterdir()} == {"best.yaml", "campaign.yaml"}
+    assert main(["evaluate", str(out), "--duration", "0.6"]) == 0
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_:
+        main(["own-start", str(RESULTS / "walk_track87"), "--out", str(out)])  # not an empty folder
+    assert exit_.value.code == 2
+    assert "not an empty folder" in capsys.readouterr().err
+    stand = tmp_path / "stand"
+    assert main(["own-start", str(RESULTS / "stand_upright"), "--out", str(stand)]) == 2
+    err = capsys.readouterr().err
+    assert "stand_upright" in err and "no simulation.initial_state.state_file" in err and not stand.exists()
