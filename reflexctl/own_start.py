@@ -65,8 +65,8 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     """Write ``out_dir``/campaign.yaml and ``out_dir``/best.yaml: the result (parameter file
     ``params_path`` under ``campaign``, which starts from a state file) started from 'stand' with
     the state folded into its init.* parameters (module docstring). The campaign's
-    controller.init_file is the written best.yaml, so that optimising the written campaign continues
-    from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
+    controller.init_file is the written best.yaml (with the source's spreads, ``std``, when it has
+    them), so that optimising the written campaign continues from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
     runs an add-on controller; nothing is written then, nor when a folded value leaves its bounds
     (ParameterFileError)."""
     from .controllers import layout_from_campaign, read_parameter_file
@@ -98,6 +98,8 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     rel = lambda p: os.path.relpath(Path(p).resolve(), out.resolve())  # noqa: E731
     best = {"parameters": layout.to_dict(row),
             "own_start": {"parameters": rel(params_path), "state_file": rel(campaign.simulation.initial_state.state_file)}}
+    if isinstance(doc, dict) and isinstance(doc.get("std"), dict):  # a run's spreads mean the same about the folded values
+        best["std"] = {k: float(v) for k, v in doc["std"].items() if k in layout.names}
     for k in ("generation", "cost", "measures"):
         if isinstance(doc, dict) and k in doc:
             best[f"source_{k}"] = doc[k]

@@ -36,6 +36,8 @@ def test_folded_start_is_the_recorded_start(tmp_path):
     own_params, own_c = load_target(out)
     assert own_c.simulation.initial_state.state_file is None and own_c.controller.optimize_initial_trunk_state
     assert Path(own_c.controller.init_file) == (out / "best.yaml").resolve()
+    doc = yaml.safe_load((out / "best.yaml").read_text())
+    assert doc["std"]["init.l_hip"] == yaml.safe_load(Path(params).read_text())["std"]["init.l_hip"]
     q1, v1 = _start(own_params, own_c)
     assert np.allclose(q1, q0, rtol=0, atol=1e-12) and np.allclose(v1, v0, rtol=0, atol=1e-12)
 
