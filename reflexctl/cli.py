@@ -488,9 +488,9 @@ def parser() -> argparse.ArgumentParser:
                   description="Write OUT/campaign.yaml and OUT/best.yaml: TARGET started from the 'stand' keyframe, "
                               "its state file's posture and velocities plus its init.* offsets "
                               "held in its own init.* parameters (with the trunk's init.height, init.vertical_speed and "
-                              "init.pitch_rate). The "
-                              "state's muscle activations are not carried over: activations start from the "
-                              "controller's own excitation (see reflexctl.own_start).")
+                              "init.pitch_rate) and its muscle activations (init.<muscle>.act): the same start and the "
+                              "same replay, with nothing read from another controller's recording (see "
+                              "reflexctl.own_start).")
     _replay_args(os_, duration=False)
     os_.add_argument("--out", required=True, help="folder to write (new, or empty)")
     pb = command("publish", help="copy a run's result files into a results folder, with metrics and report",

@@ -4,12 +4,15 @@ A campaign may start from a state file: another controller's recorded state (``r
 save-state``), with the result's init.* parameters as offsets from it. ``own_start`` rewrites such
 a result to start from the model's 'stand' keyframe instead, with that state held in its own
 initial-state parameters: init.forward_speed, init.pitch, init.<joint> and init.<joint>.vel become
-the state's values plus the result's offsets, and init.height, init.vertical_speed and init.pitch_rate
-hold the trunk's (``controller.optimize_initial_trunk_state``). The one thing of the recorded state
-not carried over is the muscle activations: they start from the controller's own initial
-excitation, as in every start without a state file. A gait tuned to
-the recorded activations usually falls from its own start until it is optimised there
-(``reflexctl optimize`` on the written campaign continues from the written parameters).
+the state's values plus the result's offsets, init.height, init.vertical_speed and init.pitch_rate
+hold the trunk's (``controller.optimize_initial_trunk_state``), and init.<muscle>.act the state's
+muscle activations (``controller.optimize_initial_activations``). The start is then the recorded
+one, and the replay the same. The activations have to come along: a pure reflex controller's
+activations in mid-gait follow its delayed sensor history, and the excitation it computes from a
+posture alone is far from them (on the published walk: 0.16 mean absolute difference, up to 0.85;
+it falls within 0.8 s from such a start). A state file without activations is folded without them:
+the start's activations are then the controller's own initial excitation, as before.
+``reflexctl optimize`` on the written campaign continues from the written parameters.
 """
 
 from __future__ import annotations
@@ -33,11 +36,12 @@ class NoStateFile(ValueError):
 def own_start_values(campaign, params: dict[str, float], model: mujoco.MjModel) -> dict[str, Any]:
     """The initial state of ``campaign``'s state file plus the offsets in ``params`` (name -> value),
     relative to the 'stand' keyframe: forward_speed (m/s), pitch (rad), joint_offsets and
-    joint_velocities (joint -> rad, rad/s), height (m), vertical_speed (m/s) and pitch_rate (rad/s)."""
+    joint_velocities (joint -> rad, rad/s), height (m), vertical_speed (m/s), pitch_rate (rad/s) and
+    activations (muscle -> [0, 1]; empty when the state file has none)."""
     from .controllers import layout_from_campaign, read_state_file
 
     init = campaign.simulation.initial_state
-    qpos, qvel, _ = read_state_file(init.state_file, model)
+    qpos, qvel, act = read_state_file(init.state_file, model)
     key = model.key("stand").id
     key_qpos = model.key_qpos[key]
     layout = layout_from_campaign(campaign, model)
@@ -58,6 +62,7 @@ def own_start_values(campaign, params: dict[str, float], model: mujoco.MjModel) 
         "height": q("root_z") + float(off.height[0]),
         "vertical_speed": v("root_z") + float(off.vertical_speed[0]),
         "pitch_rate": v("root_pitch") + float(off.pitch_rate[0]),
+        "activations": {} if act is None else {model.actuator(i).name: float(act[i]) for i in range(model.nu)},
     }
 
 
@@ -86,12 +91,14 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
         raise NoStateFile("own-start folds a state file's start as it is (ground_contact and stance_at_rest off)")
     data["simulation"]["initial_state"].update(state_file=None, **start)
     data["controller"].update(optimize_initial_state=True, optimize_initial_velocities=True,
-                              optimize_initial_trunk_state=True, init_file="best.yaml", init_use="best")
+                              optimize_initial_trunk_state=True, optimize_initial_activations=bool(start["activations"]),
+                              init_file="best.yaml", init_use="best")
     layout = layout_from_campaign(_validated(data, out), model)
     folded = {"init.forward_speed": start["forward_speed"], "init.pitch": start["pitch"], "init.height": start["height"],
               "init.vertical_speed": start["vertical_speed"], "init.pitch_rate": start["pitch_rate"],
               **{f"init.{j}": a for j, a in start["joint_offsets"].items()},
-              **{f"init.{j}.vel": w for j, w in start["joint_velocities"].items()}}
+              **{f"init.{j}.vel": w for j, w in start["joint_velocities"].items()},
+              **{f"init.{m}.act": a for m, a in start["activations"].items()}}
     row, _, _ = layout.from_dict({**values, **folded})
     doc = yaml.safe_load(Path(params_path).read_text(encoding="utf-8"))
     layout.check_bounds(layout.to_dict(row), out / "best.yaml")

@@ -89,6 +89,11 @@ class ControllerConfig(Section):
                            "(rad/s) to the initial-state parameters (needs optimize_initial_velocities), so that a "
                            "start from 'stand' can hold a whole mid-stride state as its own parameters "
                            "('reflexctl own-start').")
+    optimize_initial_activations: Flag = Field(
+        False, description="Add init.<muscle>.act (the activation at the start, in [0, 1], per muscle and side) to "
+                           "the initial-state parameters (needs optimize_initial_state): a pure reflex controller's "
+                           "activations in mid-gait follow its delayed sensor history, which no posture gives back, "
+                           "so a mid-gait start of its own holds them ('reflexctl own-start').")
     gait_state: Flag = Field(
         False,
         description="Add-on, NOT the study's constant-gain controller: switch each muscle between stance and "
@@ -111,6 +116,13 @@ class ControllerConfig(Section):
     def _needs_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
         if value and info.data.get("optimize_initial_state") is False:
             raise rule("needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
+        return value
+
+    @field_validator("optimize_initial_activations")
+    @classmethod
+    def _activations_need_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
+        if value and info.data.get("optimize_initial_state") is False:
+            raise rule("needs controller.optimize_initial_state: true (activations are initial-state parameters)")
         return value
 
     @field_validator("optimize_initial_trunk_state")

@@ -17,6 +17,7 @@ _JointAngle = Annotated[Number, Range(-math.pi, math.pi, unit="rad")]
 _JointVelocity = Annotated[Number, Range(-50.0, 50.0, unit="rad/s")]
 _JointOffsets = name_map("joint", lambda c: c.joints, _JointAngle)
 _JointVelocities = name_map("joint", lambda c: c.joints, _JointVelocity)
+_Activations = name_map("muscle", lambda c: c.muscles, Annotated[Number, Range(0.0, 1.0)])
 _StateFile = path_type(must_exist=True, nullable=True)
 _HeightReference = choice(HEIGHT_REFERENCES)
 
@@ -66,6 +67,11 @@ class InitialState(Section):
                     "instead of 'stand' at rest; forward_speed, pitch and joint_offsets are added to it (set them "
                     "to 0 to start exactly there), and its activations, when it has them, replace the "
                     "controller's initial excitation. Relative to the campaign file's folder.")
+    activations: _Activations = Field(
+        default_factory=dict,
+        description="Muscle name -> activation at the start ([0, 1]), replacing the controller's initial "
+                    "excitation (or a state file's act) for the muscles named; the means of the init.<muscle>.act "
+                    "parameters when the controller optimises the activations.")
     joint_velocities: _JointVelocities = Field(
         default_factory=dict,
         description="Joint name -> angular velocity added at the start (rad/s, within +-50), after "

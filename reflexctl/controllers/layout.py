@@ -23,7 +23,7 @@ parameter and names drop the ``l_``/``r_`` prefix. Initial-state parameters (``i
 forward speed (m/s), root pitch (rad) and joint-angle offsets from 'stand' (rad, one per joint
 and side), optionally joint angular velocities (``init.<joint>.vel``, rad/s) and the trunk's
 height, vertical speed and pitch rate (``init.height`` m, ``init.vertical_speed`` m/s,
-``init.pitch_rate`` rad/s).
+``init.pitch_rate`` rad/s) and the muscles' activations (``init.<muscle>.act``, per side).
 
 Shapes: N = population, P = parameters, M = muscles.
 """
@@ -113,7 +113,8 @@ class ReflexLayout:
     feedforward_scale: float = 1.0  # multiplies the pattern; 0 gives exactly the pure controller
     muscle_limb: tuple = ()  # (M,) limb index (LIMB_ORDER) of each muscle
     fixed_init: dict = field(default_factory=dict)  # init.* name -> value used when it is not a parameter
-    init_trunk_state: bool = False  # init.vertical_speed and init.pitch_rate are parameters
+    init_trunk_state: bool = False  # init.height, init.vertical_speed and init.pitch_rate are parameters
+    init_activations: bool = False  # init.<muscle>.act are parameters
     _index: dict = field(default_factory=dict, repr=False)
     _slots: dict = field(default_factory=dict, repr=False)
 
@@ -126,7 +127,8 @@ class ReflexLayout:
                    joint_velocities: dict | None = None, gait_state: bool = False,
                    feedforward_harmonics: int = 0, feedforward_scale: float = 1.0,
                    optimize_initial_trunk_state: bool = False, height: float = 0.0,
-                   vertical_speed: float = 0.0, pitch_rate: float = 0.0) -> "ReflexLayout":
+                   vertical_speed: float = 0.0, pitch_rate: float = 0.0,
+                   optimize_initial_activations: bool = False, activations: dict | None = None) -> "ReflexLayout":
         """The layout of a model's muscles; options as the campaign's controller section."""
         if length_offset not in LENGTH_OFFSETS:
             raise ValueError(f"length_offset must be one of {LENGTH_OFFSETS}, got {length_offset!r}")
@@ -139,6 +141,8 @@ class ReflexLayout:
             raise ValueError(f"feedforward_scale must be >= 0, got {feedforward_scale!r}")
         if optimize_initial_velocities and not optimize_initial_state:
             raise ValueError("optimize_initial_velocities needs optimize_initial_state")
+        if optimize_initial_activations and not optimize_initial_state:
+            raise ValueError("optimize_initial_activations needs optimize_initial_state")
         if optimize_initial_trunk_state and not optimize_initial_velocities:
             raise ValueError("optimize_initial_trunk_state needs optimize_initial_velocities")
         # without optimize_initial_state the campaign's speed, pitch and joint offsets still
@@ -154,9 +158,11 @@ class ReflexLayout:
                      optimize_initial_velocities, gait_state, int(feedforward_harmonics), float(feedforward_scale),
                      muscle_limbs(model), fixed)
         layout.init_trunk_state = bool(optimize_initial_trunk_state)
+        layout.init_activations = bool(optimize_initial_activations)
         layout.params = tuple(layout._build_specs(optimize_initial_state, forward_speed, pitch, joint_offsets or {},
                                                   joint_velocities or {},
-                                                  (float(height), float(vertical_speed), float(pitch_rate))))
+                                                  (float(height), float(vertical_speed), float(pitch_rate)),
+                                                  activations or {}))
         layout._finish()
         return layout
 
@@ -164,7 +170,7 @@ class ReflexLayout:
         return side_free(muscle) if self.symmetric else muscle
 
     def _build_specs(self, with_init: bool, speed: float, pitch: float, offsets: dict, velocities: dict,
-                     trunk: tuple[float, float, float] = (0.0, 0.0, 0.0)):
+                     trunk: tuple[float, float, float] = (0.0, 0.0, 0.0), activations: dict | None = None):
         seen = set()
 
         def add(name, mean, std, lo, hi):
@@ -215,6 +221,9 @@ class ReflexLayout:
                 add("init.height", trunk[0], 0.005, trunk[0] - 0.1, trunk[0] + 0.1)  # m
                 add("init.vertical_speed", trunk[1], 0.05, trunk[1] - 1.0, trunk[1] + 1.0)  # m/s
                 add("init.pitch_rate", trunk[2], 0.1, trunk[2] - 2.0, trunk[2] + 2.0)  # rad/s
+            if self.init_activations:
+                for m in self.muscle_names:  # per side: in mid-gait left and right differ
+                    add(f"init.{m}.act", float((activations or {}).get(m, 0.05)), 0.05, 0.0, 1.0)
         return specs
 
     def _finish(self) -> None:
@@ -335,6 +344,13 @@ class ReflexLayout:
                 else np.zeros((n, 0)))
         return InitialState(col("init.forward_speed"), col("init.pitch"), joints, self.init_joints, vels,
                             col("init.height"), col("init.vertical_speed"), col("init.pitch_rate"))
+
+    def initial_activations(self, params: np.ndarray) -> np.ndarray | None:
+        """(N, M) the rows' activations at the start (init.<muscle>.act), None unless optimised."""
+        if not self.init_activations:
+            return None
+        x = np.atleast_2d(np.asarray(params, dtype=float))
+        return x[:, [self._index[f"init.{m}.act"] for m in self.muscle_names]]
 
     # ------------------------------------------------------------------ files
     def to_dict(self, vector: np.ndarray) -> dict:
@@ -534,4 +550,6 @@ def layout_from_campaign(campaign, model: mujoco.MjModel | None = None) -> Refle
                                    feedforward_scale=c.feedforward_scale,
                                    optimize_initial_trunk_state=c.optimize_initial_trunk_state,
                                    height=init.height, vertical_speed=init.vertical_speed,
-                                   pitch_rate=init.pitch_rate)
+                                   pitch_rate=init.pitch_rate,
+                                   optimize_initial_activations=c.optimize_initial_activations,
+                                   activations=dict(init.activations))

@@ -69,6 +69,8 @@ class StartBuilder:
         self.limb_dofs = [self._chain_dofs(b) for b in self.hoof_body]
         self.delayed = [i for i in range(m.nsensor) if m.sensor_history[i, 0] > 0]
         self.sensors = SensorMap.from_model(m)
+        acts = {} if layout.init_activations else dict(self.init.activations)
+        self.fixed_act = (np.array([m.actuator(k).id for k in acts], dtype=int), np.array(list(acts.values()), dtype=float))
 
     def _chain_dofs(self, body: int) -> np.ndarray:
         """qvel addresses of the limb joints between the trunk and ``body`` (root joints excluded)."""
@@ -111,8 +113,13 @@ class StartBuilder:
 
         With a ``controller``, activation starts at its own initial excitation (from the
         prefilled sensors, then prefilled again), as if it had been running before t = 0; a
-        start with activations uses those instead; otherwise activation starts at 0.
+        start with activations uses those instead; otherwise activation starts at 0. The row's
+        init.<muscle>.act parameters, when the layout has them, come before all of these, and the
+        campaign's fixed ``initial_state.activations`` replace the muscles they name.
         """
+        acts = self.layout.initial_activations(params_row[None])
+        if acts is not None:
+            return self._state(params_row, start, acts[0])
         if start.act is not None:
             return self._state(params_row, start, np.asarray(start.act))
         st = self._state(params_row, start, None)
@@ -151,6 +158,7 @@ class StartBuilder:
                 d.qvel[m.jnt_dofadr[m.joint(j).id]] += v
         if act0 is not None:
             d.act[:] = act0
+        d.act[self.fixed_act[0]] = self.fixed_act[1]
         mujoco.mj_forward(m, d)
         # Prefill with the *undelayed* quantity: the delayed sensor's own sensordata still reads
         # the empty (zero) history here.
