@@ -19,6 +19,8 @@ from reflexctl.costs.clearance import clearance_term
 from reflexctl.costs.effort import EffortMeter
 from reflexctl.costs.gait import gait_score, speed_score
 from reflexctl.costs.joint_limit import LimitMeter, joint_limit_torque
+from reflexctl.costs.drag import DragMeter
+from reflexctl.costs.hard_stop import HardStopMeter, limited_hinges
 from reflexctl.costs.lag import FootfallLagMeter, lag_score
 from reflexctl.costs.mcot import cost_of_transport
 from reflexctl.costs.stepping import stepping_term
@@ -68,14 +70,14 @@ def _meter(name, info):
 # ------------------------------------------------------------------------------ registry and combine
 def test_registry_holds_the_study_terms_and_the_shaping_terms():
     """The study's terms are core; every other term is a shaping term; every campaign weight
-    names a registered term; tracking is measured only with a reference."""
+    names a registered term; tracking is measured only with a reference, hard_stop with a model."""
     assert set(CORE_TERMS) == {"gait", "mcot", "joint_limit", "effort"}
     assert {n for n, t in TERMS.items() if t.core} == set(CORE_TERMS)
     assert set(TERMS) == set(CORE_TERMS) | set(SHAPING_TERMS)
     assert set(DEFAULT_WEIGHTS) <= set(TERMS)
     assert all(TERMS[n].name == n and TERMS[n].__doc__ for n in TERMS)
     info = _info(2, 1.0)
-    assert set(build_meters(info)) == set(TERMS) - {"tracking"}
+    assert set(build_meters(info)) == set(TERMS) - {"tracking", "hard_stop"}  # hard_stop reads the model's ranges
     ref = TrackingReference(np.zeros((1, 3, 1)), Channels(np.array([0]), 0, 0, 0.0, np.array([1.0])))
     assert "tracking" in build_meters(_info(2, 1.0, reference=ref, start_ids=np.zeros(2, dtype=int)))
 
@@ -617,3 +619,46 @@ def test_lag_meter_ignores_chatter_shorter_than_min_swing():
     for i, t in enumerate(times):
         meter.update([True], t, grf[i][None])
     assert meter.term() == pytest.approx([0.0]) and meter.count[0] >= 4
+
+
+# ------------------------------------------------------------------------------ drag and hard_stop
+def test_drag_meter_counts_skimming_and_scuffs_in_mid_swing_only():
+    """1 s strides at 5 ms samples, stance the first 0.6 s: row 0 lifts its hooves 5 cm in swing
+    (no drag), row 1 skims at 2 mm (all mid-swing samples drag), row 2 lifts 5 cm but scuffs the
+    floor for 10 ms in every swing (those samples drag, the swing goes on), row 3 touches down for
+    50 ms in mid-swing (a stance: the samples after it, 0.04 s into the new swing, count again)."""
+    times = np.arange(0.005, 4.0001, 0.005)
+    phase = times % 1.0
+    stance = phase < 0.6
+    grf = np.where(stance, 1000.0, 0.0)
+    z = np.where(stance, 0.0, 0.05)
+    rows_grf = [grf, grf, np.where((phase >= 0.8) & (phase < 0.81), 1000.0, grf),
+                np.where((phase >= 0.75) & (phase < 0.8), 1000.0, grf)]
+    rows_z = [z, np.where(stance, 0.0, 0.002), np.where((phase >= 0.8) & (phase < 0.81), 0.0, z),
+              np.where((phase >= 0.75) & (phase < 0.8), 0.0, z)]
+    meter = DragMeter(4, CONTACT, 0.005)
+    for i, t in enumerate(times):
+        meter.update(np.ones(4, dtype=bool), t, np.stack([np.full(4, g[i]) for g in rows_grf]),
+                     np.stack([np.full(4, h[i]) for h in rows_z]))
+    share = meter.dragging[:, 0] / meter.midswing[:, 0]
+    assert share[0] == 0.0 and share[1] == 1.0
+    assert share[2] == pytest.approx(2 / 72, abs=0.01)  # 2 scuff samples of (0.4 - 0.04) s / 5 ms
+    assert meter.dragging[3, 0] == 0.0 and meter.midswing[3, 0] < meter.midswing[0, 0]
+    assert meter.term()[1] == 1.0
+
+
+def test_hard_stop_meter_is_the_time_share_at_any_rigid_stop():
+    meter = HardStopMeter(2, np.array([0, 1]), np.array([-0.5, -1.0]), np.array([0.5, 1.0]))
+    for k in range(10):
+        q = np.array([[0.499 if k < 5 else 0.0, 0.0], [0.0, 0.2]])  # row 0 at joint 0's stop half the time
+        meter.sample(_sample(k * 0.1, 0.1, [True, True], qpos=q))
+    assert meter.finish(_end(1.0, [1.0, 1.0])) == pytest.approx([0.5, 0.0])
+
+
+def test_hard_stop_reads_the_limb_hinges_of_the_model():
+    from reflexctl.engine import build_model
+
+    model = build_model(make_campaign())
+    adr, lo, hi = limited_hinges(model)
+    names = {model.joint(j).name for j in range(model.njnt) if model.jnt_qposadr[j] in set(adr)}
+    assert "l_wrist" in names and not any(n.startswith("root_") for n in names) and np.all(lo < hi)

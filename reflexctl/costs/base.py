@@ -45,7 +45,8 @@ class RolloutInfo:
     campaign's measures section; reference: the tracking reference (None without tracking);
     start_ids: (N,) the start each row runs from (index into the rollout's starts); dt, s, the
     physics step and control_steps, physics steps per control step; shared: state that several
-    meters of this rollout read (``costs.swings.rollout_swings``).
+    meters of this rollout read (``costs.swings.rollout_swings``); model: the rollout's MjModel
+    (joint ranges and addresses for the meters that read qpos).
     """
 
     n: int
@@ -61,6 +62,7 @@ class RolloutInfo:
     dt: float = 0.001
     control_steps: int = 1
     shared: dict = field(default_factory=dict, compare=False)  # per-rollout state terms share (swings)
+    model: Any = field(default=None, compare=False)
 
 
 @dataclass(frozen=True)

@@ -162,7 +162,8 @@ class BatchRollout:
         sample_dt = control_dt * every
         contact_n = CONTACT_THRESHOLD_BW * self.weight
         info = RolloutInfo(n, sim.duration, sample_dt, control_dt, self.energetics.body_mass, self.weight,
-                           contact_n, c.measures, self.spec.reference, ids, sim.dt, self.control_steps)
+                           contact_n, c.measures, self.spec.reference, ids, sim.dt, self.control_steps,
+                           model=self.model)
         meters = build_meters(info)
         controlled = [m for m in meters.values() if type(m).control is not Meter.control]  # per control step
         speed_start = c.measures.speed_start

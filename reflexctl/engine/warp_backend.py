@@ -362,7 +362,7 @@ class WarpRollout:
         sample_dt = control_dt * every
         contact_n = CONTACT_THRESHOLD_BW * b.weight
         info = RolloutInfo(n, sim.duration, sample_dt, control_dt, b.energetics.body_mass, b.weight, contact_n,
-                           c.measures, self.spec.reference, ids, sim.dt, b.control_steps)
+                           c.measures, self.spec.reference, ids, sim.dt, b.control_steps, model=b.model)
         meters = build_meters(info)
         controlled = [mt for mt in meters.values() if type(mt).control is not Meter.control]
         state = {"window_open": c.measures.speed_start <= 0, "com_x_window": com0[:, 0].copy(),
