@@ -57,6 +57,10 @@ class FootfallLagMeter(Meter):
         lift = alive & ~self.in_swing & ~contact
         land = alive & self.in_swing & contact
         footfall = land & (t - self.swing_start >= self.min_swing)
+        self.in_swing = (self.in_swing | lift) & ~land
+        self.swing_start = np.where(lift, t, self.swing_start)
+        if not footfall.any():  # most samples: nothing to place
+            return
         self.before = np.where(footfall, self.touchdown, self.before)
         self.touchdown = np.where(footfall, t, self.touchdown)
         for hind, fore in SIDES:
@@ -66,8 +70,6 @@ class FootfallLagMeter(Meter):
                 phase = (t - self.touchdown[:, hind]) / period
             self.total += np.where(scored, lag_score(np.where(scored, phase, 0.0), self.target, self.tolerance), 0.0)
             self.count += scored
-        self.in_swing = (self.in_swing | lift) & ~land
-        self.swing_start = np.where(lift, t, self.swing_start)
 
     def term(self) -> np.ndarray:
         """(N,) mean score of the scored fore touchdowns, 1 where there were none."""
