@@ -14,6 +14,9 @@ unit of MCOT):
 - ``muscles``: per muscle (both sides summed): metabolic energy, positive and negative mechanical
   work (tension x shortening speed, integrated where positive / negative) and mean activation.
 - ``limbs``: the same summed per limb pair (fore, hind).
+- ``held``: the muscles held at ``HELD_ACTIVATION`` (half) or more of full activation on average,
+  their summed metabolic energy and its share of the MCOT: the price of posture carried actively
+  (a horse carries much of it passively, in tendons and ligaments).
 - ``joints``: per limb joint (both sides): the limit spring's positive and negative work
   (``<joint>_limit`` tendon: stiffness x depth beyond the range, times joint speed), the fraction of
   the time beyond the spring range and at the rigid stop (within 0.5 degree of it), and the
@@ -39,7 +42,9 @@ from .gait.checks import at_hard_stop
 if TYPE_CHECKING:
     from .config import Campaign
 
-__all__ = ["energy_audit", "format_audit"]
+__all__ = ["HELD_ACTIVATION", "energy_audit", "format_audit"]
+
+HELD_ACTIVATION = 0.5  # mean activation at or above which a muscle counts as held
 
 
 
@@ -165,12 +170,17 @@ def energy_audit(campaign: Campaign, params_path: str, duration: float | None = 
         r = {k: v for k, v in row.items() if not k.startswith("_")}
         r["cocontraction"] = row["_cancel"] / row["_abs"] if row["_abs"] > 0 else 0.0
         joint_list.append({"joint": name, **r})
+    muscle_rows = sorted(({"muscle": k, **v} for k, v in muscles.items()), key=lambda r: -r["metabolic"])
+    held = [r for r in muscle_rows if r["mean_activation"] >= HELD_ACTIVATION]
+    held_cost = float(sum(r["metabolic"] for r in held))
     return {"parameter_file": str(params_path), "duration": t_total, "fell": bool(out["fell"][0]),
             "distance": distance, "body_mass": mass, "mcot_rollout": float(out["terms"]["mcot"][0]),
             "metabolic": metabolic,
             "muscle_work": {"positive": float(pos_work.sum()) * per, "negative": float(neg_work.sum()) * per},
             "limit_work": {"positive": float(lim_pos.sum()) * per, "negative": float(lim_neg.sum()) * per},
-            "muscles": sorted(({"muscle": k, **v} for k, v in muscles.items()), key=lambda r: -r["metabolic"]),
+            "muscles": muscle_rows,
+            "held": {"threshold": HELD_ACTIVATION, "muscles": [r["muscle"] for r in held], "metabolic": held_cost,
+                     "share": held_cost / metabolic["total"] if metabolic["total"] > 0 else 0.0},
             "limbs": [{"limbs": k, **v} for k, v in sorted(limbs.items())],
             "joints": joint_list}
 
@@ -196,6 +206,9 @@ def format_audit(a: dict[str, Any], top: int = 12) -> str:
             f"{'limbs':8s} {'metabolic':>9s} {'+work':>7s} {'-work':>7s}"]
     out += [f"{r['limbs']:8s} {r['metabolic']:9.3f} {r['positive_work']:7.3f} {r['negative_work']:7.3f}"
             for r in a["limbs"]]
+    h = a["held"]
+    out += ["", f"held muscles (mean activation >= {h['threshold']:g}): {', '.join(h['muscles']) or 'none'}; "
+                f"{h['metabolic']:.3f} J/(kg m), {100 * h['share']:.0f} % of the MCOT"]
     out += ["", f"muscles (both sides), the {top} costliest", f"{'muscle':16s} {'metabolic':>9s} {'+work':>7s} "
             f"{'-work':>7s} {'mean act':>8s}"]
     out += [f"{r['muscle']:16s} {r['metabolic']:9.3f} {r['positive_work']:7.3f} {r['negative_work']:7.3f} "

@@ -46,6 +46,14 @@ def test_work_and_cocontraction_are_bounded(audit):
     assert all(0.0 <= r["mean_activation"] <= 1.0 for r in audit["muscles"])
 
 
+def test_held_muscles_are_those_at_half_activation_or_more(audit):
+    held = audit["held"]
+    expect = [r["muscle"] for r in audit["muscles"] if r["mean_activation"] >= held["threshold"]]
+    assert held["muscles"] == expect and expect  # the published walk holds some muscles
+    cost = sum(r["metabolic"] for r in audit["muscles"] if r["muscle"] in expect)
+    assert held["metabolic"] == pytest.approx(cost) and held["share"] == pytest.approx(cost / audit["metabolic"]["total"])
+
+
 def test_energy_cli_json(capsys):
     assert main(["energy", WALK, "--duration", "0.6", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
