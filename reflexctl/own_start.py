@@ -25,7 +25,7 @@ import mujoco
 import numpy as np
 import yaml
 
-__all__ = ["NoStateFile", "own_start", "own_start_values"]
+__all__ = ["NoStateFile", "folded_spreads", "own_start", "own_start_values"]
 
 
 class NoStateFile(ValueError):
@@ -71,7 +71,7 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     ``params_path`` under ``campaign``, which starts from a state file) started from 'stand' with
     the state folded into its init.* parameters (module docstring). The campaign's
     controller.init_file is the written best.yaml (with the source's spreads, ``std``, when it has
-    them), so that optimising the written campaign continues from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
+    them, ``folded_spreads``), so that optimising the written campaign continues from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
     runs an add-on controller; nothing is written then, nor when a folded value leaves its bounds
     (ParameterFileError)."""
     from .controllers import layout_from_campaign, read_parameter_file
@@ -106,7 +106,7 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     best = {"parameters": layout.to_dict(row),
             "own_start": {"parameters": rel(params_path), "state_file": rel(campaign.simulation.initial_state.state_file)}}
     if isinstance(doc, dict) and isinstance(doc.get("std"), dict):  # a run's spreads mean the same about the folded values
-        best["std"] = {k: float(v) for k, v in doc["std"].items() if k in layout.names}
+        best["std"] = folded_spreads(layout, {k: float(v) for k, v in doc["std"].items()})
     for k in ("generation", "cost", "measures"):
         if isinstance(doc, dict) and k in doc:
             best[f"source_{k}"] = doc[k]
@@ -114,6 +114,17 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     atomic_write(out / "best.yaml", yaml.safe_dump(best, sort_keys=False))
     atomic_write(out / "campaign.yaml", yaml.safe_dump(data, sort_keys=False))
     return out
+
+
+def folded_spreads(layout, source: dict[str, float]) -> dict[str, float]:
+    """Spreads of every parameter of ``layout``: the source run's where it has them; for the
+    parameters it lacks (the folded trunk state and activations), the layout's default spread times
+    the median ratio of the source's spreads to the layout's defaults, so that a converged run's
+    new parameters start as narrow as its others."""
+    default = dict(zip(layout.names, layout.std()))
+    ratios = [source[n] / default[n] for n in layout.names if n in source and default[n] > 0]
+    ratio = float(np.median(ratios)) if ratios else 1.0
+    return {n: float(source[n]) if n in source else ratio * float(default[n]) for n in layout.names}
 
 
 def _validated(data: dict, out: Path):

@@ -37,7 +37,13 @@ def test_folded_start_is_the_recorded_start_and_replays_the_same(tmp_path):
     assert own_c.simulation.initial_state.state_file is None and own_c.controller.optimize_initial_trunk_state
     assert Path(own_c.controller.init_file) == (out / "best.yaml").resolve()
     doc = yaml.safe_load((out / "best.yaml").read_text())
-    assert doc["std"]["init.l_hip"] == yaml.safe_load(Path(params).read_text())["std"]["init.l_hip"]
+    source = yaml.safe_load(Path(params).read_text())["std"]
+    assert doc["std"]["init.l_hip"] == source["init.l_hip"]
+    layout = layout_from_campaign(own_c)
+    assert set(doc["std"]) == set(layout.names)
+    default = dict(zip(layout.names, layout.std()))
+    ratio = np.median([source[n] / default[n] for n in layout.names if n in source])
+    assert doc["std"]["init.l_vasti.act"] == pytest.approx(ratio * default["init.l_vasti.act"])  # as narrow as the rest
     assert own_c.controller.optimize_initial_activations
     for a, b in zip(_start(params, c), _start(own_params, own_c)):
         assert np.array_equal(a, b)
