@@ -28,7 +28,7 @@ def _campaign(tmp_path, duration=0.25, **top):
 
 def _strip(rows):
     """History rows without their timings."""
-    return [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s")} for r in rows]
+    return [{k: v for k, v in r.items() if k not in ("wall_s", "evals_per_s", "sim_fraction", "straggle")} for r in rows]
 
 
 def _params(layout, n, seed=0):

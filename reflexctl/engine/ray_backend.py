@@ -412,6 +412,7 @@ class RayEvaluator:
         if ids.shape != (n,):
             raise ValueError(f"start_ids: expected ({n},) indices, got shape {ids.shape}")
         pool = self.pool
+        t0 = time.perf_counter()
         idx = deal(n, min(pool.size, n))
         futures = [pool.submit(_Task(self._key, self._box, params[c], record, ids[c], step_dead, self.timeout,
                                      self.retries)) for c in idx]
@@ -420,7 +421,7 @@ class RayEvaluator:
         names = list(good[0]["terms"]) if good else _term_names(self.spec)
         parts = [_penalty(p["n"], names) if p.get("penalised") else p for p in parts]
         self.last_busy_s = sum(float(p.get("busy_s", 0.0)) for p in parts)
-        return merge(parts, idx, record)
+        return merge(parts, idx, record, time.perf_counter() - t0)
 
     def close(self) -> None:
         """Release the shared pool (its actors stay up for the next evaluator; ``shutdown``
