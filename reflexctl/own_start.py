@@ -71,9 +71,11 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
     ``params_path`` under ``campaign``, which starts from a state file) started from 'stand' with
     the state folded into its init.* parameters (module docstring). The campaign's
     controller.init_file is the written best.yaml (with the source's spreads, ``std``, when it has
-    them, ``folded_spreads``), so that optimising the written campaign continues from it. Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file or
-    runs an add-on controller; nothing is written then, nor when a folded value leaves its bounds
-    (ParameterFileError)."""
+    them: ``folded_spreads``), so that optimising the written campaign continues from it.
+
+    Returns ``out_dir``. Raises NoStateFile when the campaign starts from no state file, sets the
+    start's height or hooves by rule (ground_contact, stance_at_rest) or runs an add-on controller,
+    and ParameterFileError when a folded value leaves its bounds; nothing is written then."""
     from .controllers import layout_from_campaign, read_parameter_file
     from .engine import build_model
     from .results import atomic_write
@@ -82,13 +84,13 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
         raise NoStateFile("the campaign starts from 'stand' already (no simulation.initial_state.state_file)")
     if campaign.controller.feedforward_harmonics or campaign.controller.gait_state:
         raise NoStateFile("own-start folds the start of the study's controller only (no feedforward, no gait_state)")
+    if campaign.simulation.initial_state.ground_contact or campaign.simulation.initial_state.stance_at_rest:
+        raise NoStateFile("own-start folds a state file's start as it is (ground_contact and stance_at_rest off)")
     model = build_model(campaign)
     values = read_parameter_file(params_path)
     start = own_start_values(campaign, values, model)
     out = Path(out_dir)
     data = campaign.to_dict()
-    if campaign.simulation.initial_state.ground_contact or campaign.simulation.initial_state.stance_at_rest:
-        raise NoStateFile("own-start folds a state file's start as it is (ground_contact and stance_at_rest off)")
     data["simulation"]["initial_state"].update(state_file=None, **start)
     data["controller"].update(optimize_initial_state=True, optimize_initial_velocities=True,
                               optimize_initial_trunk_state=True, optimize_initial_activations=bool(start["activations"]),
@@ -100,8 +102,8 @@ def own_start(params_path: str | os.PathLike[str], campaign, out_dir: str | os.P
               **{f"init.{j}.vel": w for j, w in start["joint_velocities"].items()},
               **{f"init.{m}.act": a for m, a in start["activations"].items()}}
     row, _, _ = layout.from_dict({**values, **folded})
-    doc = yaml.safe_load(Path(params_path).read_text(encoding="utf-8"))
     layout.check_bounds(layout.to_dict(row), out / "best.yaml")
+    doc = yaml.safe_load(Path(params_path).read_text(encoding="utf-8"))
     rel = lambda p: os.path.relpath(Path(p).resolve(), out.resolve())  # noqa: E731
     best = {"parameters": layout.to_dict(row),
             "own_start": {"parameters": rel(params_path), "state_file": rel(campaign.simulation.initial_state.state_file)}}
