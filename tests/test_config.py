@@ -62,7 +62,7 @@ def test_minimal_campaign_gets_every_default(tmp_path):
 def test_given_weights_replace_defaults_key_by_key():
     c = campaign_from_dict({"name": "x", "measures": {"weights": {"effort": 0.5, "gait": 10}}})
     assert c.measures.weights == {"gait": 10.0, "mcot": 0.1, "joint_limit": 0.01, "effort": 0.5, "stepping": 0.0,
-                                  "alternation": 0.0, "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0, "drag": 0.0, "hard_stop": 0.0, "lag": 0.0,
+                                  "alternation": 0.0, "antiphase": 0.0, "feedforward": 0.0, "clearance": 0.0, "drag": 0.0, "hard_stop": 0.0, "grf_dip": 0.0, "lag": 0.0,
                                   "tracking": 0.0}
     # every registered cost term is a weight, in the registry's order
     from reflexctl.costs import CORE_TERMS, SHAPING_TERMS

@@ -20,6 +20,7 @@ from reflexctl.costs.effort import EffortMeter
 from reflexctl.costs.gait import gait_score, speed_score
 from reflexctl.costs.joint_limit import LimitMeter, joint_limit_torque
 from reflexctl.costs.drag import DragMeter
+from reflexctl.costs.grf_dip import HindProfileMeter, profile_dip
 from reflexctl.costs.hard_stop import HardStopMeter, limited_hinges
 from reflexctl.costs.lag import FootfallLagMeter, lag_score
 from reflexctl.costs.mcot import cost_of_transport
@@ -662,3 +663,39 @@ def test_hard_stop_reads_the_limb_hinges_of_the_model():
     adr, lo, hi = limited_hinges(model)
     names = {model.joint(j).name for j in range(model.njnt) if model.jnt_qposadr[j] in set(adr)}
     assert "l_wrist" in names and not any(n.startswith("root_") for n in names) and np.all(lo < hi)
+
+
+# ------------------------------------------------------------------------------ grf_dip
+def _hind_stances(profile, times, duty=0.6):
+    """(T, 4) vertical GRF (N) whose hinds carry `profile(s)` body weights over each stance (s the
+    fraction of stance, 1 s strides), the fores nothing; body weight 1000 N."""
+    s = (times % 1.0) / duty
+    fz = np.where(s < 1.0, 1000.0 * profile(np.clip(s, 0, 1)), 0.0)
+    return np.stack([fz, np.zeros_like(fz), np.zeros_like(fz), fz], axis=1)
+
+
+def test_grf_dip_term_scores_a_hump_and_passes_an_m():
+    """Hind stances of 0.6 s at 5 ms: an M (two bumps, 0.2 BW dip) scores 0, a single half-sine of
+    0.5 BW scores (0.03 - dip) / 0.2 with its (negative) dip, and a row that never stands 1."""
+    times = np.arange(0.005, 6.0001, 0.005)
+    m_shape = lambda s: 0.3 - 0.2 * np.cos(4 * np.pi * s)  # noqa: E731  (peaks at 25 and 75 %)
+    hump = lambda s: 0.5 * np.sin(np.pi * s)  # noqa: E731
+    rows = [_hind_stances(m_shape, times), _hind_stances(hump, times), np.zeros((len(times), 4))]
+    meter = HindProfileMeter(3, 10.0, 1000.0, 0.005)
+    for i in range(len(times)):
+        meter.update(np.ones(3, dtype=bool), np.stack([r[i] for r in rows]))
+    assert meter.count[0].tolist() == [6, 6] and meter.count[2].tolist() == [0, 0]
+    dip = profile_dip(meter.profiles()[1])
+    assert np.all(dip < -0.02) and profile_dip(meter.profiles()[0]).min() > 0.1
+    assert meter.term() == pytest.approx([0.0, (0.03 - dip.mean()) / 0.2, 1.0], abs=1e-9)
+
+
+def test_grf_dip_meter_leaves_out_chatter_and_standing():
+    """Contacts shorter than 0.1 s and a stance longer than 3 s are not gait stances."""
+    times = np.arange(0.005, 8.0001, 0.005)
+    chatter = np.where((times % 0.5) < 0.05, 1000.0, 0.0)  # 50 ms touches
+    standing = np.where(times < 4.0, 1000.0, 0.0)  # one 4 s stance
+    meter = HindProfileMeter(2, 10.0, 1000.0, 0.005)
+    for i in range(len(times)):
+        meter.update(np.ones(2, dtype=bool), np.array([[chatter[i], 0, 0, chatter[i]], [standing[i], 0, 0, standing[i]]]))
+    assert meter.count.tolist() == [[0, 0], [0, 0]] and meter.term().tolist() == [1.0, 1.0]

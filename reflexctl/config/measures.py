@@ -21,7 +21,8 @@ _Start = Range(0.0, MAX_DURATION, unit="s")
 
 class MeasuresConfig(Section):
     """Cost terms: the study's gait speed, MCOT, joint limit and effort, and shaping add-ons (stepping,
-    alternation, antiphase, clearance, drag, hard_stop, lag, feedforward) that are NOT the study's, all weight 0 by default."""
+    alternation, antiphase, clearance, drag, grf_dip, hard_stop, lag,
+    feedforward) that are NOT the study's, all weight 0 by default."""
 
     target_speed: Annotated[Number, Range(0.0, 20.0, unit="m/s")] = Field(
         1.5, description="Centre of the gait term's speed band (a horse's top speed is about 20 m/s).")
