@@ -2,8 +2,9 @@
 
 The study's terms (``core``): gait (speed), mcot, joint_limit, effort. Shaping terms, NOT the
 study's: stepping, alternation, antiphase, clearance, drag, grf_dip, hard_stop, lag,
-feedforward, tracking. ``TERMS`` maps each name (a ``measures.weights`` key) to its term; ``build_meters`` makes the meters of one rollout
-and ``combine`` weighs the finished terms into the cost.
+feedforward, tracking. ``TERMS`` maps each name (a ``measures.weights`` key) to its term;
+``build_meters`` makes the meters of one rollout and ``combine`` weighs the finished terms into the
+cost.
 """
 
 from __future__ import annotations
