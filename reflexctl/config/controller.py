@@ -38,6 +38,14 @@ class CloneConfig(Section):
         1e-6, description="Weight of the pull towards the reference's own gains (0: none).")
 
 
+# initial-state flag -> (the flag it needs, why), checked in ControllerConfig._needs_its_base
+_INITIAL_STATE_NEEDS = {
+    "optimize_initial_velocities": ("optimize_initial_state", " (velocities are initial-state parameters)"),
+    "optimize_initial_trunk_state": ("optimize_initial_velocities", ""),
+    "optimize_initial_activations": ("optimize_initial_state", " (activations are initial-state parameters)"),
+}
+
+
 class ControllerConfig(Section):
     """Reflex controller layout (the study's constant-gain law U = C0 + kF*F + kL*L and its options)
     and where its parameters start."""
@@ -111,23 +119,10 @@ class ControllerConfig(Section):
         description="Multiplies the feedforward pattern (0 gives exactly the pure reflex controller): a sweep "
                     "over it, each step from the previous best, or optimizer.fade_to fades the pattern out.")
 
-    @field_validator("optimize_initial_velocities")
+    @field_validator("optimize_initial_velocities", "optimize_initial_trunk_state", "optimize_initial_activations")
     @classmethod
-    def _needs_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
-        if value and info.data.get("optimize_initial_state") is False:
-            raise rule("needs controller.optimize_initial_state: true (velocities are initial-state parameters)")
-        return value
-
-    @field_validator("optimize_initial_activations")
-    @classmethod
-    def _activations_need_initial_state(cls, value: bool, info: ValidationInfo) -> bool:
-        if value and info.data.get("optimize_initial_state") is False:
-            raise rule("needs controller.optimize_initial_state: true (activations are initial-state parameters)")
-        return value
-
-    @field_validator("optimize_initial_trunk_state")
-    @classmethod
-    def _needs_joint_velocities(cls, value: bool, info: ValidationInfo) -> bool:
-        if value and info.data.get("optimize_initial_velocities") is False:
-            raise rule("needs controller.optimize_initial_velocities: true")
+    def _needs_its_base(cls, value: bool, info: ValidationInfo) -> bool:
+        needed, why = _INITIAL_STATE_NEEDS[info.field_name]
+        if value and info.data.get(needed) is False:
+            raise rule(f"needs controller.{needed}: true{why}")
         return value
