@@ -299,8 +299,8 @@ def backend_throughput(backends=("local", "ray"), workers: int = 2, population: 
                 ev.evaluate(params, step_dead=True)
                 busy, t0 = 0.0, time.perf_counter()
                 for _ in range(generations):
-                    ev.evaluate(params, step_dead=True)
-                    busy += getattr(ev, "last_busy_s", float("nan"))
+                    timing = ev.evaluate(params, step_dead=True).timing
+                    busy += sum(timing.busy_s) if timing is not None else float("nan")
                 wall = (time.perf_counter() - t0) / generations
             row = {"backend": backend, "workers": workers, "population": population, "duration": duration,
                    "wall_s_per_generation": wall, "evals_per_s": population / wall,

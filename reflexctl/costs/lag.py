@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .base import CostTerm, Meter, RolloutEnd, RolloutInfo, Sample, register
+from .swings import StepCounter, rollout_swings
 
 SIDES = ((0, 1), (3, 2))  # (hind, fore) in LIMB_ORDER (LH, LF, RF, RH): left, right
 
@@ -35,30 +36,28 @@ def lag_score(phase: ArrayLike, target: float, tolerance: float) -> np.ndarray:
     return np.clip((d - tolerance) / (0.5 - tolerance), 0.0, 1.0)
 
 
-class FootfallLagMeter(Meter):
+class FootfallLagMeter:
     """Scores every fore touchdown of a rollout against the walk's lag; shapes (N, 4) per limb in
-    LIMB_ORDER. Only live rows are updated."""
+    LIMB_ORDER. Footfalls come from a ``StepCounter`` (a swing of at least min_swing s that lands):
+    the rollout's shared one (``place`` after it has taken the sample) or, through ``update``, the
+    meter's own."""
 
     def __init__(self, n: int, threshold: float, min_swing: float, target: float, tolerance: float) -> None:
         lag_score(0.0, target, tolerance)  # validates tolerance
-        self.threshold, self.min_swing = float(threshold), float(min_swing)
         self.target, self.tolerance = float(target), float(tolerance)
-        self.in_swing = np.zeros((n, 4), dtype=bool)
-        self.swing_start = np.zeros((n, 4))
+        self.counter = StepCounter(n, 4, threshold, min_swing)
         self.touchdown = np.full((n, 4), np.nan)  # s, the last one
         self.before = np.full((n, 4), np.nan)  # s, the one before it
         self.total = np.zeros(n)
         self.count = np.zeros(n, dtype=int)
 
     def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike) -> None:
-        """One sample at time t (s): alive (N,) bool, grf_z (N, 4) N."""
-        alive = np.asarray(alive, dtype=bool)[:, None]
-        contact = np.asarray(grf_z, dtype=float) > self.threshold
-        lift = alive & ~self.in_swing & ~contact
-        land = alive & self.in_swing & contact
-        footfall = land & (t - self.swing_start >= self.min_swing)
-        self.in_swing = (self.in_swing | lift) & ~land
-        self.swing_start = np.where(lift, t, self.swing_start)
+        """One sample at time t (s): alive (N,) bool, grf_z (N, 4) N, read by the meter's own counter."""
+        self.counter.update(alive, t, grf_z, np.zeros_like(np.asarray(grf_z, dtype=float)))
+        self.place(t, self.counter.touched_down)
+
+    def place(self, t: float, footfall: np.ndarray) -> None:
+        """Place the footfalls (N, 4) bool that happened at time t (s)."""
         if not footfall.any():  # most samples: nothing to place
             return
         self.before = np.where(footfall, self.touchdown, self.before)
@@ -79,10 +78,11 @@ class FootfallLagMeter(Meter):
 class _LagMeter(Meter):
     def __init__(self, info: RolloutInfo) -> None:
         m = info.measures
+        self.swings = rollout_swings(info)
         self.meter = FootfallLagMeter(info.n, info.contact_threshold, m.min_swing, m.lag_target, m.lag_tolerance)
 
     def sample(self, s: Sample) -> None:
-        self.meter.update(s.alive, s.t, s.grf_z)
+        self.meter.place(s.t, self.swings.update(s).touched_down)
 
     def finish(self, end: RolloutEnd) -> np.ndarray:
         return self.meter.term()

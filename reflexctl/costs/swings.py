@@ -21,6 +21,9 @@ class StepCounter:
     have to alternate (walk, trot, pace, gallop), while hopping both limbs of a girdle
     together (pronk, bound) earns nothing. Only live simulations are updated.
 
+    ``touched_down`` (N, L) marks the limbs that landed at the last update after a swing of at
+    least ``min_swing`` s (the footfalls the lag term places).
+
     When :meth:`update` is given hoof heights, every swing of at least ``min_swing`` s that
     ends in a touchdown (advancing or not) is also graded for clearance, for
     :func:`clearance_term`: its rise is the hoof's highest point in the swing above its height
@@ -49,6 +52,7 @@ class StepCounter:
         if self.partner is not None and self.partner.shape != (limbs,):
             raise ValueError(f"partner must have shape ({limbs},)")
         self.supported = np.ones((n, limbs), dtype=bool)
+        self.touched_down = np.zeros((n, limbs), dtype=bool)  # the last update's landings after a full swing
 
     def update(self, alive: ArrayLike, t: float, grf_z: ArrayLike, hoof_x: ArrayLike,
                hoof_z: ArrayLike | None = None) -> None:
@@ -60,6 +64,7 @@ class StepCounter:
         lift = alive & ~self.in_swing & ~contact
         land = alive & self.in_swing & contact
         long_enough = land & (t - self.swing_start >= self.min_swing)
+        self.touched_down = long_enough
         good = long_enough & self.supported & (x - self.lift_x >= self.min_advance)
         self.steps += good
         if hoof_z is not None:

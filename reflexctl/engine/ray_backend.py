@@ -386,7 +386,6 @@ class RayEvaluator:
         self._pool: ActorPool | None = None
         self._box: list | None = None
         self._key = hashlib.sha256(pickle.dumps((self.spec, self.layout))).hexdigest()
-        self.last_busy_s = 0.0  # s the actors spent in rollouts during the last evaluate
 
     @property
     def pool(self) -> ActorPool:
@@ -420,7 +419,6 @@ class RayEvaluator:
         good = [p for p in parts if not p.get("penalised")]
         names = list(good[0]["terms"]) if good else _term_names(self.spec)
         parts = [_penalty(p["n"], names) if p.get("penalised") else p for p in parts]
-        self.last_busy_s = sum(float(p.get("busy_s", 0.0)) for p in parts)
         return merge(parts, idx, record, time.perf_counter() - t0)
 
     def close(self) -> None:
