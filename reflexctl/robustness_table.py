@@ -11,8 +11,9 @@ scenarios (``default_scenarios``) are the checks a published gait must pass:
 - ``pitch +0.02`` / ``pitch -0.02``: the start's trunk pitch moved by that many rad
   (``simulation.initial_state.perturb_pitch``);
 - ``motor noise 1 %``: ``simulation.motor_noise`` 0.01 under seeds 0..seeds-1;
-- ``dt 0.5 ms`` and ``dt 2 ms``: the physics step (the control step kept, or made the nearest
-  whole multiple of the new step, as the row says);
+- ``dt 0.5 ms`` and ``dt 2 ms``: the physics step, the control step kept; where the control step
+  is not a whole multiple of the new step, one row for each multiple either side of it (a 5 ms
+  control step under dt 2 ms gives ``dt 2 ms, control 4 ms`` and ``dt 2 ms, control 6 ms``);
 - ``60 s``: the campaign's duration made 60 s.
 
 Gait measures per rollout come from ``runfolder.evaluate_file`` (the same as ``reflexctl
@@ -66,19 +67,27 @@ class ScenarioRow:
                 "time_alive": self.time_alive, **self.measures}
 
 
-def _control_for(campaign: Campaign, dt: float) -> tuple[float, str]:
-    """The campaign's control step if a whole multiple of dt, else the nearest one (>= dt)."""
+def _controls_for(campaign: Campaign, dt: float) -> list[float]:
+    """Control steps (s) to pair with physics step dt: the campaign's own if a whole multiple of
+    dt, else the whole multiples just below (if >= dt) and just above it. The control step moves
+    the gait more than the physics step does, so the table shows both neighbours rather than one."""
     control = campaign.simulation.control_dt
     k = control / dt
     if abs(k - round(k)) < 1e-9 * k and round(k) >= 1:
-        return control, ""
-    new = max(1, int(math.floor(k + 0.5))) * dt
-    return new, f"control step {new * 1e3:g} ms (from {control * 1e3:g})"
+        return [control]
+    below, above = int(math.floor(k)), int(math.ceil(k))
+    return [m * dt for m in (below, above) if m >= 1]
 
 
-def _dt_scenario(campaign: Campaign, dt: float) -> Scenario:
-    control, note = _control_for(campaign, dt)
-    return Scenario(f"dt {dt * 1e3:g} ms", ({"simulation.dt": dt, "simulation.control_dt": control},), note)
+def _dt_scenarios(campaign: Campaign, dt: float) -> list[Scenario]:
+    control0 = campaign.simulation.control_dt
+    controls = _controls_for(campaign, dt)
+    if controls == [control0]:
+        return [Scenario(f"dt {dt * 1e3:g} ms", ({"simulation.dt": dt, "simulation.control_dt": control0},))]
+    return [Scenario(f"dt {dt * 1e3:g} ms, control {c * 1e3:g} ms",
+                     ({"simulation.dt": dt, "simulation.control_dt": c},),
+                     f"control step {c * 1e3:g} ms (from {control0 * 1e3:g}): not a multiple of {dt * 1e3:g} ms")
+            for c in controls]
 
 
 def default_scenarios(campaign: Campaign, seeds: int = 10, long_duration: float = 60.0,
@@ -94,7 +103,9 @@ def default_scenarios(campaign: Campaign, seeds: int = 10, long_duration: float 
     if seeds > 0:
         s.append(Scenario("motor noise 1 %", tuple({"simulation.motor_noise": 0.01, "simulation.motor_noise_seed": k}
                                                   for k in range(seeds)), f"seeds 0-{seeds - 1}"))
-    s.extend(_dt_scenario(campaign, dt) for dt in dts if abs(dt - campaign.simulation.dt) > 1e-12)
+    for dt in dts:
+        if abs(dt - campaign.simulation.dt) > 1e-12:
+            s.extend(_dt_scenarios(campaign, dt))
     if long_duration > 0:
         s.append(Scenario(f"{long_duration:g} s", ({"simulation.duration": float(long_duration)},)))
     return s

@@ -168,7 +168,7 @@ def test_table_has_one_row_per_check_and_writes_its_files_into_the_run(tmp_path,
                 "--workers", "2", "--write")
     names = [r["scenario"] for r in out["scenarios"]]
     assert names == ["nominal", "speed x0.95", "speed x1.05", "pitch +0.02", "pitch -0.02", "motor noise 1 %",
-                     "dt 0.5 ms", "dt 2 ms", "0.8 s"]
+                     "dt 0.5 ms", "dt 2 ms, control 4 ms", "dt 2 ms, control 6 ms", "0.8 s"]
     rows = {r["scenario"]: r for r in out["scenarios"]}
     assert rows["motor noise 1 %"]["runs"] == 2 and rows["nominal"]["runs"] == 1
     assert rows["nominal"]["lived"] == 1 and rows["nominal"]["time_alive"] == [pytest.approx(0.6)]
@@ -176,7 +176,8 @@ def test_table_has_one_row_per_check_and_writes_its_files_into_the_run(tmp_path,
     nominal = rows["nominal"]["mean_speed"]
     assert rows["speed x0.95"]["mean_speed"] < nominal < rows["speed x1.05"]["mean_speed"]
     assert rows["pitch +0.02"]["mean_speed"] != nominal
-    assert "control step 6 ms" in rows["dt 2 ms"]["note"]
+    assert "control step 4 ms (from 5)" in rows["dt 2 ms, control 4 ms"]["note"]
+    assert "control step 6 ms (from 5)" in rows["dt 2 ms, control 6 ms"]["note"]
     assert rows["nominal"]["true_walks"] == 0  # 0.6 s: too short for the strides a walk check needs
     assert out["mujoco"] and out["duration"] == 0.6
     written = json.loads((run / "robustness.json").read_text())
@@ -199,3 +200,18 @@ def test_bad_table_flags_exit_2_before_any_rollout(argv, message, capsys):
     assert e.value.code == 2
     import re
     assert re.search(message, capsys.readouterr().err)
+
+
+def test_a_dt_row_keeps_the_control_step_when_it_is_a_whole_multiple():
+    """A 4 ms control step is kept under dt 2 ms and 0.5 ms (one row each); a 5 ms one gives the two
+    whole multiples of 2 ms either side of it, each row naming the step it used."""
+    from reflexctl.robustness_table import default_scenarios
+
+    c = load_campaign_file(os.path.join(WALK, "campaign.yaml"))
+    c4 = c.model_copy(update={"simulation": c.simulation.model_copy(update={"control_dt": 0.004})})
+    rows4 = {s.name: s for s in default_scenarios(c4, seeds=0, long_duration=0)}
+    assert [n for n in rows4 if n.startswith("dt")] == ["dt 0.5 ms", "dt 2 ms"]
+    assert rows4["dt 2 ms"].changes == ({"simulation.dt": 0.002, "simulation.control_dt": 0.004},)
+    rows5 = {s.name: s for s in default_scenarios(c, seeds=0, long_duration=0)}
+    assert [s.changes[0]["simulation.control_dt"] for n, s in rows5.items() if n.startswith("dt 2 ms")] == \
+        pytest.approx([0.004, 0.006])
