@@ -193,6 +193,24 @@ def test_sweep_continues_from_previous_best(tmp_path):
     assert third["controller"]["init_file"] is None  # each seed starts its own sequence
 
 
+def test_a_sweep_written_under_a_relative_out_continues_from_its_own_best(tmp_path, monkeypatch):
+    """A relative --out is the working directory's, although a campaign's own relative paths are
+    its file's: the second stage reads the first stage's best where it was written."""
+    from reflexctl.optimize import run_campaign
+
+    (tmp_path / "campaigns").mkdir()
+    c = campaign_from_dict({"name": "sw", "simulation": {"duration": 0.2},
+                            "optimizer": {"population": 4, "max_generations": 1},
+                            "sweep": {"field": "measures.target_speed", "values": [0.0, 0.5]},
+                            "workers": 1}, base_dir=tmp_path / "campaigns")
+    (tmp_path / "work").mkdir()
+    monkeypatch.chdir(tmp_path / "work")
+    dirs = run_campaign(c, out=Path("runs"), progress=False)
+    assert dirs[0] == tmp_path / "work" / "runs" / dirs[0].name
+    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(dirs[0] / "best.yaml")
+
+
 @pytest.mark.parametrize("target, stages", [(-1.0e9, 1), (1.0e9, 3)])
 def test_sweep_stops_after_a_stage_that_misses_the_target(tmp_path, target, stages):
     """With sweep.stop_unless_target a seed's sequence ends at the first stage whose best is above

@@ -112,6 +112,23 @@ def test_a_pipeline_runs_its_stages_in_order_each_from_the_previous_best(tmp_pat
     assert load_campaign_file(dst / "campaign.yaml").tracking.reference == GAIT
 
 
+def test_a_pipeline_under_a_relative_out_starts_each_stage_from_the_best_it_wrote(tmp_path, monkeypatch):
+    """``reflexctl optimize PIPELINE --out runs/x``: the stage folders are under the working
+    directory, and so is the path each stage is given to start from (a campaign's relative paths
+    are read relative to its file, which is elsewhere)."""
+    _stage(tmp_path, "short", 0.1, 1)
+    _stage(tmp_path, "long", 0.2, 2)
+    pipe = tmp_path / "pipe.yaml"
+    pipe.write_text(yaml.safe_dump({"name": "pipe", "stages": [{"campaign": "short.yaml"}, {"campaign": "long.yaml"}]}))
+    name, stages = load_pipeline(pipe, load_campaign_file)
+    (tmp_path / "work").mkdir()
+    monkeypatch.chdir(tmp_path / "work")
+    dirs = run_pipeline(name, stages, out=Path("runs"), workers=1, progress=False)
+    assert dirs == [tmp_path / "work" / "runs" / "pipe" / d for d in ("01_short", "02_long")]
+    second = yaml.safe_load((dirs[1] / "campaign.yaml").read_text())
+    assert second["controller"]["init_file"] == str(dirs[0] / "best.yaml")
+
+
 def test_a_bad_pipeline_names_the_file_and_every_bad_stage(tmp_path):
     _stage(tmp_path, "ok", 0.1, 1)
     pipe = tmp_path / "pipe.yaml"

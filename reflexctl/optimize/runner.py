@@ -48,7 +48,9 @@ def run_campaign(campaign, *, workers: int | None = None, out: Path | None = Non
     of runs (its sweep) in a thread of its own, all sharing the backend's workers, so that the
     seeds' generations interleave; None: when the backend is ray and there are several seeds.
     Each run gives the same run folder as on its own."""
-    base = Path(out) if out is not None else campaign.output
+    # absolute, because a sweep stage's init_file is its previous best and a relative campaign path
+    # is read relative to the campaign file, not the working directory
+    base = (Path(out) if out is not None else campaign.output).resolve()
     if generations is not None:
         campaign = campaign.with_value("optimizer.max_generations", generations)
     runs = campaign.expand_runs()
@@ -235,7 +237,8 @@ def run_pipeline(name: str, campaigns: list, *, out: Path, workers: int | None =
         raise ValueError(f"first_stage must be in [1, {len(campaigns)}], got {first_stage}")
     if (first_stage > 1) != (init is not None):
         raise ValueError("a pipeline started after its first stage needs the parameter file to start from, and only then")
-    dirs, previous = [], None if init is None else Path(init)
+    out = Path(out).resolve()  # each stage's init_file is a path under out, read relative to its campaign file
+    dirs, previous = [], None if init is None else Path(init).resolve()
     chosen_trial: tuple[Path, Path] | None = None  # (the next stage's folder, its start) picked by trials
     for i, stage in enumerate(campaigns):
         if i + 1 < first_stage:
