@@ -2,6 +2,7 @@ name: track_w2
 model:
   variant: 17D50M
   reciprocal_apparatus: false
+  drop_idle_wraps: true
   muscle_strength: 1.0
 simulation:
   duration: 2.0
@@ -12,12 +13,16 @@ simulation:
   initial_state:
     forward_speed: 0.0
     pitch: 0.0
+    height: 0.0
+    vertical_speed: 0.0
+    pitch_rate: 0.0
     perturb_speed_scale: 1.0
     perturb_pitch: 0.0
     joint_offsets: {}
     ground_contact: false
     stance_at_rest: false
     state_file: null
+    activations: {}
     joint_velocities: {}
   termination:
     min_com_height: 0.85
@@ -29,7 +34,7 @@ controller:
   length_offset: none
   delay_overrides: {}
   delay_scale: 1.0
-  init_file: init.yaml
+  init_file: ../gait_pipeline_track_w1/best.yaml
   init_use: best
   init_spread: file
   init_std_scale: 1.0
@@ -37,6 +42,8 @@ controller:
   - '*'
   optimize_initial_state: false
   optimize_initial_velocities: false
+  optimize_initial_trunk_state: false
+  optimize_initial_activations: false
   gait_state: false
   feedforward_harmonics: 0
   clone_from: null
@@ -54,6 +61,10 @@ measures:
     antiphase: 0.0
     feedforward: 0.0
     clearance: 0.0
+    drag: 0.0
+    grf_dip: 0.0
+    hard_stop: 0.0
+    lag: 0.0
     tracking: 1.0
   effort_exponent: 2
   slow_twitch: 0.5
@@ -67,6 +78,8 @@ measures:
   antiphase_signal: velocity
   antiphase_floor: 0.05
   clearance_target: 0.08
+  lag_target: 0.25
+  lag_tolerance: 0.05
   speed_from: com
   speed_start: 0.0
 optimizer:

@@ -7,7 +7,7 @@ backend: local
 workers: 2
 versions:
   reflexctl: 0.1.0
-  mujoco: 4.0.1
+  mujoco: 4.2.0
   numpy: 2.4.6
   cma: 4.6.0
   python: 3.11.7
