@@ -111,13 +111,14 @@ def test_an_actor_killed_mid_generation_has_its_shard_rerun(tmp_path, ray_cluste
         t = threading.Thread(target=lambda: out.update(res=ev.evaluate(params, step_dead=True)))
         t.start()
         pool = ev.pool
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 120  # generous: a loaded machine starts actors slowly
         while len(pool.busy_slots()) < 2 and time.monotonic() < deadline:
             time.sleep(0.01)
         time.sleep(0.1)
         victim = pool.actors[0]
         ray.kill(victim, no_restart=True)
-        t.join(30)
+        t.join(600)  # a bound, not a timing: on a loaded machine the new actor takes a while to build
+        assert not t.is_alive(), "the evaluation did not come back after its actor was lost"
         assert pool.actors[0] is not victim and pool.replaced >= 1
     _same(out["res"], expected)
     err = capsys.readouterr().err
