@@ -22,14 +22,15 @@ def test_committed_standing_controller_stands_5_s_upright():
 
 
 PURE_GAIT = "walk_track87"  # the published gait: the study's controller, no pattern, no gait state
+PIPELINE_GAIT = "gait_pipeline_walk20"  # the same method run again by experiments/gait_pipeline.yaml
 
 
-def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
-    """The published gait: the study's controller (constant gains and offsets, no
-    feedforward pattern, no gait state) replayed from its committed start for 20 s: no fall, mean
-    speed within 10 % of its 1.25 m/s target, >= 12 strides per limb, and footfalls the classifier
-    names (a lateral-couplet "pace" at ~1.14 m/s, not "irregular")."""
-    run = RESULTS / PURE_GAIT
+def _pure_gait_passes_replay_test(name: str) -> dict:
+    """Replay results/<name>, a gait of the study's controller (constant gains and offsets, no
+    feedforward pattern, no gait state), from its committed start for 20 s: no fall, mean speed
+    within 10 % of its 1.25 m/s target, >= 12 strides per limb, and footfalls the classifier names
+    (not "irregular"). Returns its metrics."""
+    run = RESULTS / name
     campaign = yaml.safe_load((run / "campaign.yaml").read_text())
     assert campaign["controller"].get("feedforward_harmonics", 0) == 0
     assert not campaign["controller"].get("gait_state", False)
@@ -40,12 +41,35 @@ def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
     assert min(metrics["strides"].values()) >= 12
     assert metrics["gait"] not in ("irregular", None)
     assert metrics["terms"]["feedforward"] == 0.0
+    return metrics
+
+
+def test_committed_pure_reflex_gait_locomotes_20_s_at_target_speed():
+    """The published gait passes the replay test (a lateral-couplet "pace" at ~1.14 m/s) ..."""
+    metrics = _pure_gait_passes_replay_test(PURE_GAIT)
     # ... and the horse-gait checks name what it is not: a true walk (lateral couplets, fore
     # landing ~0.1 of a stride after its hind; a stride well short of a warmblood's)
     checks = metrics["checks"]
     assert checks["strides"]["pass"] and not checks["walk"]
     assert checks["lag_left"]["value"] < 0.15 and checks["lag_right"]["value"] < 0.15
     assert not checks["stride_length"]["pass"]
+
+
+def test_the_gait_pipeline_reproduces_a_gait_that_passes_the_same_replay_test():
+    """The walking stage of experiments/gait_pipeline.yaml (stages 3-6 run from the committed 1 s
+    stage best, each stage from the one before; stage 6 from the 8 s tracker's best) passes the
+    published gait's replay test, and is the same kind of gait: lateral couplets."""
+    run = RESULTS / PIPELINE_GAIT
+    chain = [run]
+    while (init := yaml.safe_load((chain[-1] / "campaign.yaml").read_text())["controller"]["init_file"]):
+        parent = (chain[-1] / init).resolve().parent
+        if parent == chain[-1] or parent.parent != RESULTS or not (parent / "campaign.yaml").is_file():
+            break
+        chain.append(parent)
+    assert [d.name for d in chain] == [PIPELINE_GAIT, "gait_pipeline_track_w8", "gait_pipeline_track_w4",
+                                       "gait_pipeline_track_w2", "gait_pipeline_track_w1"]
+    metrics = _pure_gait_passes_replay_test(PIPELINE_GAIT)
+    assert metrics["gait"] == "pace"
 
 
 def _hybrid_walks_20_s(name: str, scale: float, speed: tuple, strides: int) -> dict:
