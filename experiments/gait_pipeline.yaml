@@ -7,8 +7,9 @@
 # starts from a clone of the teacher's reflexes (controller.clone_from). The first stage runs under
 # three seeds and the one whose 30-generation trial of the 1 s stage scores best goes on (its
 # 1 s stage then reaches 0.621, below the original chain's 0.640; seed 7901 alone gives 0.665).
-# The generation budgets are those of the chain that found the published gait: about 6 hours on
-# 2 cores in all.
+# The generation budgets are those of the chain that found the published gait. Measured on 2 cores:
+# stages 1-2 about 70 min, stages 3-6 about 2 h 10 min, ending in results/gait_pipeline_walk20 (a
+# pace at 1.255 m/s that passes the published gait's replay test); stage 7 about 25 min more.
 #   reflexctl optimize experiments/gait_pipeline.yaml      (rerun the same command to resume;
 #   raise a stage's optimizer.max_generations in its file to let it go on)
 name: gait_pipeline
